@@ -1,0 +1,174 @@
+//! `surfdem formula <name> [--param value ...]`: a registry of closed-form laws.
+//!
+//! Each law declares its parameters (name, unit, default, allowed range) so that
+//! `surfdem formula --list` documents them and every out-of-range value is
+//! rejected with a message naming the parameter and its range.
+
+mod bed;
+mod waves;
+
+use super::CliError;
+use serde_json::Value;
+use std::collections::BTreeMap;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Name of the law (see `--list`).
+    name: Option<String>,
+    /// List every law with its parameters and exit.
+    #[arg(long)]
+    list: bool,
+    /// Parameters as `--name value` pairs (e.g. `--alpha-deg 10`).
+    #[arg(trailing_var_arg = true, allow_hyphen_values = true)]
+    params: Vec<String>,
+}
+
+/// What values a parameter accepts.
+pub enum Kind {
+    /// A real number in `[min, max]` (bounds inclusive; use ±INFINITY for none).
+    Number { min: f64, max: f64 },
+    /// One of a fixed set of words.
+    Choice(&'static [&'static str]),
+}
+
+pub struct Param {
+    pub name: &'static str,
+    pub unit: &'static str,
+    pub kind: Kind,
+    /// Default as it would be typed on the command line; `None` means required.
+    pub default: Option<&'static str>,
+    pub help: &'static str,
+}
+
+pub struct Formula {
+    pub name: &'static str,
+    /// Equation number in the seed or literature reference.
+    pub source: &'static str,
+    pub summary: &'static str,
+    pub params: Vec<Param>,
+    pub eval: fn(&Values) -> Result<Value, CliError>,
+}
+
+/// Parameter values after range checking.
+pub struct Values {
+    numbers: BTreeMap<&'static str, f64>,
+    words: BTreeMap<&'static str, String>,
+}
+
+impl Values {
+    /// A numeric parameter (declared, so always present after parsing).
+    pub fn num(&self, name: &str) -> f64 {
+        self.numbers[name]
+    }
+    /// A choice parameter.
+    pub fn word(&self, name: &str) -> &str {
+        &self.words[name]
+    }
+}
+
+/// An out-of-range error for a constraint that depends on several parameters.
+pub fn out_of_range(param: &str, value: f64, allowed: &str) -> CliError {
+    CliError(format!("--{param} = {value} is out of range: allowed {allowed}"))
+}
+
+fn registry() -> Vec<Formula> {
+    let mut all = waves::formulas();
+    all.extend(bed::formulas());
+    all
+}
+
+fn describe(f: &Formula) -> Value {
+    let params: Vec<Value> = f
+        .params
+        .iter()
+        .map(|p| {
+            let allowed = match &p.kind {
+                Kind::Number { min, max } => format!("[{min}, {max}]"),
+                Kind::Choice(words) => words.join(" | "),
+            };
+            serde_json::json!({"name": p.name, "unit": p.unit, "allowed": allowed,
+                               "default": p.default, "help": p.help})
+        })
+        .collect();
+    serde_json::json!({"name": f.name, "source": f.source, "summary": f.summary, "params": params})
+}
+
+fn parse_values(f: &Formula, raw: &[String]) -> Result<Values, CliError> {
+    let mut given: BTreeMap<String, String> = BTreeMap::new();
+    let mut it = raw.iter();
+    while let Some(flag) = it.next() {
+        let name = flag
+            .strip_prefix("--")
+            .ok_or_else(|| CliError(format!("expected a parameter like --name, found `{flag}`")))?;
+        let (name, value) = match name.split_once('=') {
+            Some((n, v)) => (n.to_string(), v.to_string()),
+            None => {
+                let v = it
+                    .next()
+                    .ok_or_else(|| CliError(format!("--{name} needs a value")))?;
+                (name.to_string(), v.clone())
+            }
+        };
+        if !f.params.iter().any(|p| p.name == name) {
+            let known: Vec<&str> = f.params.iter().map(|p| p.name).collect();
+            return Err(CliError(format!(
+                "formula `{}` has no parameter --{name}; its parameters are: {}",
+                f.name,
+                known.join(", ")
+            )));
+        }
+        given.insert(name, value);
+    }
+    let mut values = Values { numbers: BTreeMap::new(), words: BTreeMap::new() };
+    for p in &f.params {
+        let text = match (given.get(p.name), p.default) {
+            (Some(v), _) => v.as_str(),
+            (None, Some(d)) => d,
+            (None, None) => return Err(CliError(format!("formula `{}` needs --{}", f.name, p.name))),
+        };
+        match &p.kind {
+            Kind::Number { min, max } => {
+                let x: f64 = text
+                    .parse()
+                    .map_err(|_| CliError(format!("--{} expects a number, found `{text}`", p.name)))?;
+                if !(x >= *min && x <= *max) {
+                    return Err(out_of_range(p.name, x, &format!("[{min}, {max}] {}", p.unit)));
+                }
+                values.numbers.insert(p.name, x);
+            }
+            Kind::Choice(words) => {
+                if !words.contains(&text) {
+                    return Err(CliError(format!(
+                        "--{} = `{text}` is not allowed: choose one of {}",
+                        p.name,
+                        words.join(", ")
+                    )));
+                }
+                values.words.insert(p.name, text.to_string());
+            }
+        }
+    }
+    Ok(values)
+}
+
+pub fn run(args: &Args) -> Result<Value, CliError> {
+    let all = registry();
+    if args.list {
+        return Ok(Value::Array(all.iter().map(describe).collect()));
+    }
+    let names: Vec<&str> = all.iter().map(|f| f.name).collect();
+    let Some(name) = &args.name else {
+        return Err(CliError(format!("name a formula: one of {}", names.join(", "))));
+    };
+    let f = all
+        .iter()
+        .find(|f| f.name == name)
+        .ok_or_else(|| CliError(format!("unknown formula `{name}`: choose one of {}", names.join(", "))))?;
+    let values = parse_values(f, &args.params)?;
+    let mut out = (f.eval)(&values)?;
+    if let Value::Object(map) = &mut out {
+        map.insert("formula".into(), Value::String(f.name.into()));
+        map.insert("source".into(), Value::String(f.source.into()));
+    }
+    Ok(out)
+}

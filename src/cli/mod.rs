@@ -1,0 +1,48 @@
+//! Command-line interface. `main` parses arguments with clap and dispatches to one
+//! module per sub-command; every failure becomes a one-line message and a
+//! non-zero exit code, never a panic.
+
+mod composite;
+mod formula;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(name = "surfdem", version, about = "Discrete particle model of sheet-flow bedload transport")]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Mass properties of a composite particle of two overlapping spheres (seed ch. 5), as JSON.
+    Composite(composite::Args),
+    /// Evaluate one closed-form law of the seed or of the reference literature, as JSON.
+    Formula(formula::Args),
+}
+
+/// A user-facing failure: printed as `surfdem: <message>` and exit code 2.
+#[derive(Debug, thiserror::Error)]
+#[error("{0}")]
+pub struct CliError(pub String);
+
+/// Entry point used by `src/main.rs`.
+pub fn main() -> ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Composite(args) => composite::run(&args),
+        Command::Formula(args) => formula::run(&args),
+    };
+    match result {
+        Ok(json) => {
+            println!("{}", serde_json::to_string_pretty(&json).expect("JSON values always serialise"));
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("surfdem: {e}");
+            ExitCode::from(2)
+        }
+    }
+}

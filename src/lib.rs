@@ -1,0 +1,15 @@
+//! surfdem: a verification-first discrete particle model of bedload (sheet-flow)
+//! sediment transport in the surf zone, after Calantoni (2002), "Discrete particle
+//! model for bedload sediment transport in the surf zone" (the *seed*).
+//!
+//! Equations are cited by their number in the seed (e.g. eq 3.12). Every model
+//! component has a page in `spec/` naming the tests that check it.
+
+pub mod cli;
+pub mod constants;
+pub mod contact;
+pub mod engine;
+pub mod particle;
+pub mod rigid_body;
+pub mod shape;
+pub mod theory;
