@@ -1,0 +1,3 @@
+//! Measurements made on simulation or model output (fits, later flux and profiles).
+
+pub mod fit;
