@@ -1,0 +1,139 @@
+//! Forces between one grain and the fluid around it (seed eq 3.12, Madsen 1991):
+//!
+//!   ρs V du_s/dt = (ρs − ρ) g V + ρ V Du_f/Dt + c_m ρ V (Du_f/Dt − du_s/dt)
+//!                  + ½ ρ C_d A |u_f − u_s| (u_f − u_s) + F_contacts,
+//!
+//! buoyancy, fluid acceleration, added mass and drag (eq 3.13). No lift, no
+//! Magnus force, no rotational drag (seed §3.2.3). The fluid velocity and
+//! acceleration "at the grain" are the slab values weighted by the grain's
+//! volume in each slab (`slab_volume`).
+//!
+//! Added mass is implicit: its du_s/dt term moves to the left-hand side, so the
+//! grain is integrated with mass ρs V + c_m ρ V (`FluidForce::added_mass`) and an
+//! explicit force; this stays stable however light the grain (an explicit
+//! −c_m ρ V du_s/dt is unstable for c_m ρ > ρs).
+//!
+//! Gravity ρs V g is the engine's own effect; buoyancy here is −ρ V g with the
+//! full (possibly tilted, eq 4.5) gravity vector: the hydrostatic pressure that
+//! balances the fluid's weight along a tilted bed acts on the grain's volume too
+//! (spec/coupling.md; cf. Maurin, Chauchat & Frey 2017).
+
+use crate::fluid::column::FluidProperties;
+use nalgebra::Vector3;
+
+/// c_m for a sphere (Batchelor 1967; seed §3.2.3).
+pub const ADDED_MASS_COEFFICIENT: f64 = 0.5;
+
+/// Which terms of eq 3.12 a scene enables; a disabled term is not computed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct ForceTerms {
+    pub buoyancy: bool,
+    pub fluid_acceleration: bool,
+    pub added_mass: bool,
+    pub drag: bool,
+}
+
+impl ForceTerms {
+    pub const ALL: ForceTerms = ForceTerms {
+        buoyancy: true,
+        fluid_acceleration: true,
+        added_mass: true,
+        drag: true,
+    };
+}
+
+/// Geometry of a grain as the fluid sees it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct GrainShape {
+    /// V, m³.
+    pub volume: f64,
+    /// Projected area A for drag, m² (πD²/4 for a sphere; a representative value
+    /// between the minimum and maximum for a composite, seed §5.6.1).
+    pub area: f64,
+    /// D for the particle Reynolds number of eq 3.13, m.
+    pub diameter: f64,
+}
+
+/// The fluid at the grain: volume-weighted slab velocity and acceleration, and
+/// the free-stream acceleration a∞ that the imposed pressure gradient gives.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FluidAtGrain {
+    pub velocity: Vector3<f64>,
+    pub acceleration: Vector3<f64>,
+    pub pressure_acceleration: Vector3<f64>,
+}
+
+/// The fluid's action on a grain and what the grain gives back.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FluidForce {
+    /// Explicit force on the grain, N.
+    pub on_grain: Vector3<f64>,
+    /// c_m ρ V, kg: added to the grain's mass when integrating.
+    pub added_mass: f64,
+    /// Part of the reaction that does not depend on the grain's acceleration, N.
+    reaction_explicit: Vector3<f64>,
+}
+
+impl FluidForce {
+    /// The grain's force on the fluid (equal and opposite), once its acceleration
+    /// du_s/dt over the step is known. The imposed pressure gradient acts on the
+    /// grain volume (ρ V a∞) and buoyancy (the hydrostatic pressure) are external,
+    /// so they have no reaction on the slabs; with them excluded, grain + fluid
+    /// exchange no net momentum.
+    pub fn on_fluid(&self, grain_acceleration: &Vector3<f64>) -> Vector3<f64> {
+        self.reaction_explicit + self.added_mass * grain_acceleration
+    }
+}
+
+/// Drag of eq 3.12 with C_d of eq 3.13, written as
+/// ½ρA[24ν/D + 4√(ν|w|/D) + 0.4|w|] w for w = u_f − u_s, which equals
+/// ½ρ C_d A |w| w and stays finite (Stokes drag) as |w| → 0.
+#[inline]
+pub fn drag_force(
+    fluid: &FluidProperties,
+    shape: &GrainShape,
+    relative_velocity: &Vector3<f64>,
+) -> Vector3<f64> {
+    let speed = relative_velocity.norm();
+    let nu_over_d = fluid.kinematic_viscosity / shape.diameter;
+    let factor = 24.0 * nu_over_d + 4.0 * (nu_over_d * speed).sqrt() + 0.4 * speed;
+    relative_velocity * (0.5 * fluid.density * shape.area * factor)
+}
+
+/// Eq 3.12's fluid terms for one grain of velocity `u_s` under `gravity`.
+pub fn fluid_force(
+    terms: ForceTerms,
+    fluid: &FluidProperties,
+    gravity: &Vector3<f64>,
+    shape: &GrainShape,
+    u_s: &Vector3<f64>,
+    at: &FluidAtGrain,
+) -> FluidForce {
+    let rho_v = fluid.density * shape.volume;
+    let mut on_grain = Vector3::zeros();
+    let mut reaction = Vector3::zeros();
+    if terms.buoyancy {
+        on_grain -= gravity * rho_v;
+    }
+    if terms.fluid_acceleration {
+        on_grain += at.acceleration * rho_v;
+        reaction -= (at.acceleration - at.pressure_acceleration) * rho_v;
+    }
+    let added_mass = if terms.added_mass {
+        ADDED_MASS_COEFFICIENT * rho_v
+    } else {
+        0.0
+    };
+    on_grain += at.acceleration * added_mass;
+    reaction -= at.acceleration * added_mass;
+    if terms.drag {
+        let drag = drag_force(fluid, shape, &(at.velocity - u_s));
+        on_grain += drag;
+        reaction -= drag;
+    }
+    FluidForce {
+        on_grain,
+        added_mass,
+        reaction_explicit: reaction,
+    }
+}
