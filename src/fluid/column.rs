@@ -254,9 +254,9 @@ impl SlabColumn {
             };
             self.nu_eff[i] = nu_eff;
             self.conductance[i] = rho * nu_eff / dist;
-            for c in 0..2 {
+            for (c, s) in shear.iter().enumerate() {
                 self.stiffness[c][i] = if nu_eff > nu && magnitude > 0.0 {
-                    rho * (nu_eff + nu_eff * shear[c] * shear[c] / (magnitude * magnitude)) / dist
+                    rho * (nu_eff + nu_eff * s * s / (magnitude * magnitude)) / dist
                 } else {
                     self.conductance[i]
                 };
@@ -272,11 +272,13 @@ impl SlabColumn {
     /// (Δu') of the step. For a constant viscosity this is the plain θ-method;
     /// with the eddy viscosity it converges to the steady state where a lagged
     /// (Picard) viscosity would oscillate from step to step at large dt.
+    // Slab-indexed parallel arrays read best with an index.
+    #[allow(clippy::needless_range_loop)]
     pub fn step(&mut self, dt: f64, a_inf: [f64; 2]) {
         let n = self.len();
         self.update_viscosity();
         let theta = self.theta;
-        for c in 0..2 {
+        for (c, &a) in a_inf.iter().enumerate() {
             let u = &self.velocity[c];
             let jump = |j: usize| if j == 0 { u[0] } else { u[j] - u[j - 1] };
             for i in 0..n {
@@ -296,7 +298,7 @@ impl SlabColumn {
                 self.lower[i] = -theta * kp_below;
                 self.upper[i] = -theta * kp_above;
                 self.diag[i] = m / dt + theta * (kp_below + kp_above);
-                self.rhs[i] = m * u[i] / dt + m * a_inf[c] + self.grain_force[c][i] + explicit;
+                self.rhs[i] = m * u[i] / dt + m * a + self.grain_force[c][i] + explicit;
             }
             tridiagonal::solve_in_place(
                 &self.lower,
