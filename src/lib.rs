@@ -8,7 +8,10 @@
 pub mod cli;
 pub mod constants;
 pub mod contact;
+pub mod coupling;
 pub mod engine;
+pub mod fluid;
+pub mod observe;
 pub mod particle;
 pub mod rigid_body;
 pub mod shape;

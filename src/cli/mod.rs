@@ -9,7 +9,11 @@ use clap::{Parser, Subcommand};
 use std::process::ExitCode;
 
 #[derive(Parser)]
-#[command(name = "surfdem", version, about = "Discrete particle model of sheet-flow bedload transport")]
+#[command(
+    name = "surfdem",
+    version,
+    about = "Discrete particle model of sheet-flow bedload transport"
+)]
 struct Cli {
     #[command(subcommand)]
     command: Command,
@@ -37,7 +41,10 @@ pub fn main() -> ExitCode {
     };
     match result {
         Ok(json) => {
-            println!("{}", serde_json::to_string_pretty(&json).expect("JSON values always serialise"));
+            println!(
+                "{}",
+                serde_json::to_string_pretty(&json).expect("JSON values always serialise")
+            );
             ExitCode::SUCCESS
         }
         Err(e) => {

@@ -68,7 +68,9 @@ impl Values {
 
 /// An out-of-range error for a constraint that depends on several parameters.
 pub fn out_of_range(param: &str, value: f64, allowed: &str) -> CliError {
-    CliError(format!("--{param} = {value} is out of range: allowed {allowed}"))
+    CliError(format!(
+        "--{param} = {value} is out of range: allowed {allowed}"
+    ))
 }
 
 fn registry() -> Vec<Formula> {
@@ -119,20 +121,29 @@ fn parse_values(f: &Formula, raw: &[String]) -> Result<Values, CliError> {
         }
         given.insert(name, value);
     }
-    let mut values = Values { numbers: BTreeMap::new(), words: BTreeMap::new() };
+    let mut values = Values {
+        numbers: BTreeMap::new(),
+        words: BTreeMap::new(),
+    };
     for p in &f.params {
         let text = match (given.get(p.name), p.default) {
             (Some(v), _) => v.as_str(),
             (None, Some(d)) => d,
-            (None, None) => return Err(CliError(format!("formula `{}` needs --{}", f.name, p.name))),
+            (None, None) => {
+                return Err(CliError(format!("formula `{}` needs --{}", f.name, p.name)))
+            }
         };
         match &p.kind {
             Kind::Number { min, max } => {
-                let x: f64 = text
-                    .parse()
-                    .map_err(|_| CliError(format!("--{} expects a number, found `{text}`", p.name)))?;
+                let x: f64 = text.parse().map_err(|_| {
+                    CliError(format!("--{} expects a number, found `{text}`", p.name))
+                })?;
                 if !(x >= *min && x <= *max) {
-                    return Err(out_of_range(p.name, x, &format!("[{min}, {max}] {}", p.unit)));
+                    return Err(out_of_range(
+                        p.name,
+                        x,
+                        &format!("[{min}, {max}] {}", p.unit),
+                    ));
                 }
                 values.numbers.insert(p.name, x);
             }
@@ -158,12 +169,17 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
     }
     let names: Vec<&str> = all.iter().map(|f| f.name).collect();
     let Some(name) = &args.name else {
-        return Err(CliError(format!("name a formula: one of {}", names.join(", "))));
+        return Err(CliError(format!(
+            "name a formula: one of {}",
+            names.join(", ")
+        )));
     };
-    let f = all
-        .iter()
-        .find(|f| f.name == name)
-        .ok_or_else(|| CliError(format!("unknown formula `{name}`: choose one of {}", names.join(", "))))?;
+    let f = all.iter().find(|f| f.name == name).ok_or_else(|| {
+        CliError(format!(
+            "unknown formula `{name}`: choose one of {}",
+            names.join(", ")
+        ))
+    })?;
     let values = parse_values(f, &args.params)?;
     let mut out = (f.eval)(&values)?;
     if let Value::Object(map) = &mut out {

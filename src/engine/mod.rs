@@ -1,0 +1,370 @@
+//! The granular engine: a [`World`] holding state and scratch, stepped by named stages
+//! (seed §§2.2.1, 3.2.1, 3.3.1, 5.3). See spec/engine.md.
+//!
+//! A step is: integrator stage(s) → `update_elements` → neighbour list (if needed) →
+//! `pair_forces` → `plane_forces` → `assemble` (fixed-order sum onto bodies). Each
+//! effect (gravity, contacts, plane, rotation) is a switch; a stage that is off is
+//! skipped and owns no memory.
+
+mod forces;
+mod steppers;
+pub mod timestep;
+
+pub use steppers::Stepper;
+pub use timestep::{DtCheck, DtPolicy, TimeStepReport};
+
+use crate::contact::list::ContactList;
+use crate::contact::neighbour::NeighbourSearch;
+use crate::contact::normal::WaltonBraun;
+use crate::contact::periodic::PeriodicBox;
+use crate::contact::tangential::TangentialSpring;
+use crate::contact::ContactError;
+use crate::particle::{Bodies, BodyKind, Elements, ParticleError, ParticleSet};
+use nalgebra::{UnitQuaternion, Vector3};
+use thiserror::Error;
+
+/// Errors building or running a world.
+#[derive(Debug, Error, PartialEq)]
+pub enum EngineError {
+    #[error(transparent)]
+    Contact(#[from] ContactError),
+    #[error(transparent)]
+    Particle(#[from] ParticleError),
+    #[error(
+        "time step dt = {dt:e} s exceeds the limit {limit:e} s = collision time {collision_time:e} s \
+         / {steps_per_collision} (smallest pair, k1); reduce dt or choose DtPolicy::Warn"
+    )]
+    TimeStepTooLarge {
+        dt: f64,
+        limit: f64,
+        collision_time: f64,
+        steps_per_collision: f64,
+    },
+    #[error("dt = {0} s must be finite and > 0")]
+    BadTimeStep(f64),
+    #[error("the world has no particles")]
+    Empty,
+}
+
+/// The two contact laws (eqs 3.7–3.10).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ContactModel {
+    pub normal: WaltonBraun,
+    pub tangential: TangentialSpring,
+}
+
+impl ContactModel {
+    /// Walton–Braun with k2 = k1/e² (eq 3.9) and kt = (2/7) k1, friction μ.
+    pub fn new(k1: f64, e: f64, mu: f64) -> Result<Self, ContactError> {
+        Ok(Self {
+            normal: WaltonBraun::from_restitution(k1, e)?,
+            tangential: TangentialSpring::default_for(k1, mu)?,
+        })
+    }
+}
+
+/// Parts of the step a scene turns on. What is off is not run.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Effects {
+    /// Gravitational acceleration (m/s²), any direction (a tilted bed, eq 4.5).
+    pub gravity: Option<Vector3<f64>>,
+    /// Grain–grain contacts (and the neighbour search).
+    pub contacts: bool,
+    /// Contacts with the smooth plane z = 0.
+    pub plane: bool,
+    /// Torques and rotation; when off, spins stay at their initial values.
+    pub rotation: bool,
+}
+
+impl Default for Effects {
+    fn default() -> Self {
+        Self {
+            gravity: Some(Vector3::new(0.0, 0.0, -crate::constants::GRAVITY)),
+            contacts: true,
+            plane: true,
+            rotation: true,
+        }
+    }
+}
+
+/// Everything a world needs besides the particles.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Config {
+    /// Time step (s).
+    pub dt: f64,
+    pub stepper: Stepper,
+    pub effects: Effects,
+    pub contact: ContactModel,
+    /// Periodic lengths in x and y (m).
+    pub box_lengths: [f64; 2],
+    /// Verlet skin (m); None gives 0.1 × the largest element diameter.
+    pub skin: Option<f64>,
+    pub dt_check: DtCheck,
+}
+
+/// Counters and extremes seen so far.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Stats {
+    pub steps: u64,
+    /// Largest overlap seen, as a fraction of the smaller diameter of the pair.
+    pub max_overlap_fraction: f64,
+}
+
+/// Per-element contact with the plane: history and results.
+#[derive(Clone, Debug, Default)]
+struct PlaneContacts {
+    a_max: Vec<f64>,
+    xi: Vec<Vector3<f64>>,
+    force: Vec<Vector3<f64>>,
+    torque: Vec<Vector3<f64>>,
+}
+
+/// State plus scratch of one simulation.
+#[derive(Clone, Debug)]
+pub struct World {
+    config: Config,
+    bx: PeriodicBox,
+    bodies: Bodies,
+    elements: Elements,
+    force: Vec<Vector3<f64>>,
+    torque: Vec<Vector3<f64>>,
+    contacts: ContactList,
+    neighbours: Option<NeighbourSearch>,
+    plane: PlaneContacts,
+    gear: Option<steppers::GearState>,
+    report: Option<TimeStepReport>,
+    stats: Stats,
+}
+
+impl World {
+    /// Builds a world: checks dt, moves positions into the periodic representation,
+    /// builds the neighbour list and computes the initial forces.
+    pub fn new(config: Config, particles: ParticleSet) -> Result<Self, EngineError> {
+        if !(config.dt.is_finite() && config.dt > 0.0) {
+            return Err(EngineError::BadTimeStep(config.dt));
+        }
+        if particles.is_empty() {
+            return Err(EngineError::Empty);
+        }
+        let bx = PeriodicBox::new(config.box_lengths[0], config.box_lengths[1])?;
+        crate::contact::check_range(
+            "dt_check.steps_per_collision",
+            config.dt_check.steps_per_collision,
+            0.0,
+            f64::MAX,
+            false,
+            "finite and > 0",
+        )?;
+        let ParticleSet {
+            mut bodies,
+            elements,
+        } = particles;
+        for p in &mut bodies.position {
+            *p = bx.to_stored(p);
+        }
+        let fx = &config.effects;
+        let report = if fx.contacts || fx.plane {
+            timestep::smallest_collision_time(&bodies, config.contact.normal.k1).map(|tc| {
+                let limit = tc / config.dt_check.steps_per_collision;
+                TimeStepReport {
+                    collision_time: tc,
+                    limit,
+                    dt: config.dt,
+                    exceeded: config.dt > limit,
+                }
+            })
+        } else {
+            None
+        };
+        if let Some(r) = report.filter(|r| r.exceeded) {
+            let err = EngineError::TimeStepTooLarge {
+                dt: r.dt,
+                limit: r.limit,
+                collision_time: r.collision_time,
+                steps_per_collision: config.dt_check.steps_per_collision,
+            };
+            match config.dt_check.policy {
+                DtPolicy::Refuse => return Err(err),
+                DtPolicy::Warn => eprintln!("surfdem warning: {err}"),
+            }
+        }
+        let neighbours = if fx.contacts {
+            let rmax = elements.radius.iter().cloned().fold(0.0, f64::max);
+            let skin = config.skin.unwrap_or(0.2 * rmax);
+            Some(NeighbourSearch::new(&bx, rmax, skin)?)
+        } else {
+            None
+        };
+        let ne = elements.radius.len();
+        let nb = bodies.mass.len();
+        let plane = if fx.plane {
+            PlaneContacts {
+                a_max: vec![0.0; ne],
+                xi: vec![Vector3::zeros(); ne],
+                force: vec![Vector3::zeros(); ne],
+                torque: vec![Vector3::zeros(); ne],
+            }
+        } else {
+            PlaneContacts::default()
+        };
+        let mut world = Self {
+            config,
+            bx,
+            bodies,
+            elements,
+            force: vec![Vector3::zeros(); nb],
+            torque: vec![Vector3::zeros(); nb],
+            contacts: ContactList::default(),
+            neighbours,
+            plane,
+            gear: None,
+            report,
+            stats: Stats::default(),
+        };
+        world.compute_forces(0.0);
+        if config.stepper == Stepper::Gear {
+            world.gear = Some(steppers::GearState::new(&world));
+        }
+        Ok(world)
+    }
+
+    /// Advances one time step.
+    pub fn step(&mut self) {
+        match self.config.stepper {
+            Stepper::VelocityVerlet => self.verlet_step(),
+            Stepper::Gear => self.gear_step(),
+        }
+        self.stats.steps += 1;
+    }
+
+    /// Advances `n` steps.
+    pub fn run(&mut self, n: u64) {
+        for _ in 0..n {
+            self.step();
+        }
+    }
+
+    /// Forces a neighbour-list rebuild at the next force evaluation (history is kept).
+    pub fn rebuild_neighbours(&mut self) {
+        if let Some(n) = self.neighbours.as_mut() {
+            n.invalidate();
+        }
+    }
+
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    pub fn stats(&self) -> Stats {
+        self.stats
+    }
+
+    /// Simulated time (s).
+    pub fn time(&self) -> f64 {
+        self.stats.steps as f64 * self.config.dt
+    }
+
+    /// The time-step check made at construction (None without contacts).
+    pub fn time_step_report(&self) -> Option<TimeStepReport> {
+        self.report
+    }
+
+    /// Number of bodies.
+    pub fn len(&self) -> usize {
+        self.bodies.mass.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// The periodic box (rounded lengths in `x.length`, `y.length`).
+    pub fn periodic_box(&self) -> &PeriodicBox {
+        &self.bx
+    }
+
+    /// Body state (positions in stored coordinates: use [`World::position`] for users).
+    pub fn bodies(&self) -> &Bodies {
+        &self.bodies
+    }
+
+    pub fn elements(&self) -> &Elements {
+        &self.elements
+    }
+
+    /// Candidate pairs and their contact history.
+    pub fn contacts(&self) -> &ContactList {
+        &self.contacts
+    }
+
+    /// CM of body `b`, x and y in [0, L) (m).
+    pub fn position(&self, b: usize) -> Vector3<f64> {
+        self.bx.to_user(&self.bodies.position[b])
+    }
+
+    /// Minimum-image separation from body a to body b (m), exact in x and y.
+    pub fn separation(&self, a: usize, b: usize) -> Vector3<f64> {
+        self.bx
+            .separation(&self.bodies.position[a], &self.bodies.position[b])
+    }
+
+    pub fn velocity(&self, b: usize) -> Vector3<f64> {
+        self.bodies.velocity[b]
+    }
+
+    /// Angular velocity, space frame (rad/s).
+    pub fn omega(&self, b: usize) -> Vector3<f64> {
+        self.bodies.omega[b]
+    }
+
+    pub fn orientation(&self, b: usize) -> UnitQuaternion<f64> {
+        self.bodies.orientation[b]
+    }
+
+    /// Total force on body b at the last force evaluation (N).
+    pub fn force(&self, b: usize) -> Vector3<f64> {
+        self.force[b]
+    }
+
+    /// Total torque about the CM of body b at the last force evaluation (N m).
+    pub fn torque(&self, b: usize) -> Vector3<f64> {
+        self.torque[b]
+    }
+
+    /// Translational + rotational kinetic energy (J).
+    pub fn kinetic_energy(&self) -> f64 {
+        let b = &self.bodies;
+        (0..self.len())
+            .filter(|&i| b.kind[i] != BodyKind::Fixed)
+            .map(|i| {
+                0.5 * (b.mass[i] * b.velocity[i].norm_squared()
+                    + b.omega[i].dot(&b.angular_momentum[i]))
+            })
+            .sum()
+    }
+
+    /// Total linear momentum of the moving bodies (kg m/s).
+    pub fn linear_momentum(&self) -> Vector3<f64> {
+        let b = &self.bodies;
+        (0..self.len())
+            .filter(|&i| b.kind[i] != BodyKind::Fixed)
+            .map(|i| b.velocity[i] * b.mass[i])
+            .sum()
+    }
+
+    /// Angular momentum (kg m²/s) of the moving bodies about the user point `point`
+    /// (minimum image in x and y), orbital plus spin.
+    pub fn angular_momentum_about(&self, point: &Vector3<f64>) -> Vector3<f64> {
+        let b = &self.bodies;
+        let p = self.bx.to_stored(point);
+        (0..self.len())
+            .filter(|&i| b.kind[i] != BodyKind::Fixed)
+            .map(|i| {
+                self.bx
+                    .separation(&p, &b.position[i])
+                    .cross(&(b.velocity[i] * b.mass[i]))
+                    + b.angular_momentum[i]
+            })
+            .sum()
+    }
+}

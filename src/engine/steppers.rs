@@ -1,0 +1,233 @@
+//! Time integration: velocity Verlet and a Gear predictor–corrector (seed §§2.2.1, 5.3.2).
+//!
+//! Velocity Verlet (kick–drift–force–kick) is second order; composites rotate by the
+//! rigid-body recipe L += τ dt/2, free rotation, forces, L += τ dt/2 (rigid_body docs).
+//! Gear: the 5-value corrector for 2nd-order ODEs on translation (Allen & Tildesley
+//! 1987, §3.2 and app. E, coefficients for velocity-dependent forces) and the 4-value
+//! corrector for 1st-order ODEs on angular velocity (space frame for spheres, body frame
+//! by Euler's equations for composites) and on the quaternion.
+
+use super::World;
+use crate::particle::BodyKind;
+use crate::rigid_body::{angular_velocity_space, euler_rhs, free_rotation_step, quaternion_rate};
+use nalgebra::{Quaternion, UnitQuaternion, Vector3};
+use std::ops::{Add, Mul};
+
+/// Which integrator a world uses.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stepper {
+    /// Velocity Verlet, second order, symplectic.
+    VelocityVerlet,
+    /// Gear predictor–corrector (5-value translation, 4-value rotation).
+    Gear,
+}
+
+/// Gear corrector, 2nd-order ODE, 5 values, velocity-dependent forces (Allen & Tildesley).
+const GEAR5: [f64; 5] = [3.0 / 16.0, 251.0 / 360.0, 1.0, 11.0 / 18.0, 1.0 / 6.0];
+/// Gear corrector, 1st-order ODE, 4 values.
+const GEAR4: [f64; 4] = [3.0 / 8.0, 1.0, 3.0 / 4.0, 1.0 / 6.0];
+
+/// Taylor (Pascal-triangle) prediction of the scaled derivatives r_k = x^(k) dt^k / k!.
+fn predict<T: Copy + Add<Output = T>>(r: &mut [T]) {
+    let n = r.len();
+    for j in 1..n {
+        for k in (j..n).rev() {
+            r[k - 1] = r[k - 1] + r[k];
+        }
+    }
+}
+
+/// Gear correction r_k += c_k Δ.
+fn correct<T: Copy + Add<Output = T> + Mul<f64, Output = T>>(r: &mut [T], delta: T, c: &[f64]) {
+    for (x, &ck) in r.iter_mut().zip(c) {
+        *x = *x + delta * ck;
+    }
+}
+
+/// Nordsieck vectors of the Gear stepper, one set per body.
+/// `trans[k][0]` is reset to 0 each step and accumulates the position *increment*, which
+/// is then added to the stored position in one operation: shifting a body by a multiple of
+/// the box grid then commutes with the step (spec/boundaries.md). `rot[k][0]` is ω (space
+/// frame for spheres, body frame for composites) and `quat[k][0]` the orientation.
+#[derive(Clone, Debug)]
+pub(super) struct GearState {
+    trans: Vec<[Vector3<f64>; 5]>,
+    rot: Vec<[Vector3<f64>; 4]>,
+    quat: Vec<[Quaternion<f64>; 4]>,
+}
+
+impl GearState {
+    /// Starts from the current state and forces; higher derivatives zero.
+    pub(super) fn new(w: &World) -> Self {
+        let dt = w.config.dt;
+        let b = &w.bodies;
+        let z = Vector3::zeros();
+        let zq = Quaternion::new(0.0, 0.0, 0.0, 0.0);
+        let n = b.mass.len();
+        let mut s = Self {
+            trans: Vec::with_capacity(n),
+            rot: Vec::with_capacity(n),
+            quat: Vec::with_capacity(n),
+        };
+        for k in 0..n {
+            let acc = w.force[k] * (b.inv_mass[k] * 0.5 * dt * dt);
+            s.trans.push([z, b.velocity[k] * dt, acc, z, z]);
+            let q = b.orientation[k];
+            let (w0, rate) = w.rotation_rate(k, &q);
+            s.rot.push([w0, rate * dt, z, z]);
+            let q_rate = quaternion_rate(&q, &w0);
+            s.quat.push([*q.quaternion(), q_rate * dt, zq, zq]);
+        }
+        s
+    }
+}
+
+impl World {
+    /// The vector Gear integrates for body k's rotation (ω in the space frame for a sphere,
+    /// in the body frame for a composite) and its rate: τ/I, or Euler's equations.
+    fn rotation_rate(&self, k: usize, q: &UnitQuaternion<f64>) -> (Vector3<f64>, Vector3<f64>) {
+        let b = &self.bodies;
+        if b.kind[k] == BodyKind::Composite {
+            let wb = q.inverse() * b.omega[k];
+            let tb = q.inverse() * self.torque[k];
+            (wb, euler_rhs(&wb, &tb, &b.inertia[k]))
+        } else {
+            (b.omega[k], self.torque[k] / b.inertia[k].x)
+        }
+    }
+
+    fn rotating(&self, k: usize) -> bool {
+        self.config.effects.rotation && self.bodies.kind[k] != BodyKind::Fixed
+    }
+
+    /// Half kick: v += F/m dt/2; L += τ dt/2 (ω follows from L).
+    fn kick(&mut self, half_dt: f64) {
+        let b = &mut self.bodies;
+        for k in 0..b.mass.len() {
+            if b.kind[k] == BodyKind::Fixed {
+                continue;
+            }
+            b.velocity[k] += self.force[k] * (b.inv_mass[k] * half_dt);
+            if !self.config.effects.rotation {
+                continue;
+            }
+            b.angular_momentum[k] += self.torque[k] * half_dt;
+            b.omega[k] = match b.kind[k] {
+                BodyKind::Composite => {
+                    angular_velocity_space(&b.orientation[k], &b.angular_momentum[k], &b.inertia[k])
+                }
+                _ => b.angular_momentum[k] / b.inertia[k].x,
+            };
+        }
+    }
+
+    /// Drift: X += v dt (wrapped); composites rotate freely under constant L.
+    fn drift(&mut self, dt: f64) {
+        let rotation = self.config.effects.rotation;
+        let b = &mut self.bodies;
+        for k in 0..b.mass.len() {
+            if b.kind[k] == BodyKind::Fixed {
+                continue;
+            }
+            b.position[k] += b.velocity[k] * dt;
+            self.bx.wrap(&mut b.position[k]);
+            if rotation && b.kind[k] == BodyKind::Composite {
+                free_rotation_step(
+                    &mut b.orientation[k],
+                    &b.angular_momentum[k],
+                    &b.inertia[k],
+                    dt,
+                );
+                b.omega[k] = angular_velocity_space(
+                    &b.orientation[k],
+                    &b.angular_momentum[k],
+                    &b.inertia[k],
+                );
+            }
+        }
+    }
+
+    pub(super) fn verlet_step(&mut self) {
+        let dt = self.config.dt;
+        self.kick(0.5 * dt);
+        self.drift(dt);
+        self.compute_forces(dt);
+        self.kick(0.5 * dt);
+    }
+
+    pub(super) fn gear_step(&mut self) {
+        let dt = self.config.dt;
+        let mut g = self
+            .gear
+            .take()
+            .expect("Gear state exists for the Gear stepper");
+        let n = self.len();
+        for k in 0..n {
+            if self.bodies.kind[k] == BodyKind::Fixed {
+                continue;
+            }
+            let t = &mut g.trans[k];
+            t[0] = Vector3::zeros();
+            predict(t);
+            self.move_by(k, t[0], t[1] * (1.0 / dt));
+            if self.rotating(k) {
+                predict(&mut g.rot[k]);
+                if self.bodies.kind[k] == BodyKind::Composite {
+                    predict(&mut g.quat[k]);
+                }
+                self.set_rotation(k, &mut g);
+            }
+        }
+        self.compute_forces(dt);
+        for k in 0..n {
+            if self.bodies.kind[k] == BodyKind::Fixed {
+                continue;
+            }
+            let t = &mut g.trans[k];
+            t[0] = Vector3::zeros();
+            let delta = self.force[k] * (self.bodies.inv_mass[k] * 0.5 * dt * dt) - t[2];
+            correct(t, delta, &GEAR5);
+            self.move_by(k, t[0], t[1] * (1.0 / dt));
+            if self.rotating(k) {
+                let q = self.bodies.orientation[k];
+                let (wb, rate) = self.rotation_rate(k, &q);
+                let r = &mut g.rot[k];
+                let delta = rate * dt - r[1];
+                correct(r, delta, &GEAR4);
+                if self.bodies.kind[k] == BodyKind::Composite {
+                    let qd = &mut g.quat[k];
+                    let delta = quaternion_rate(&q, &wb) * dt - qd[1];
+                    correct(qd, delta, &GEAR4);
+                }
+                self.set_rotation(k, &mut g);
+            }
+        }
+        self.gear = Some(g);
+    }
+
+    /// Adds the increment `dx` to body k's position (one addition, then the wrap) and sets v.
+    fn move_by(&mut self, k: usize, dx: Vector3<f64>, v: Vector3<f64>) {
+        let b = &mut self.bodies;
+        b.position[k] += dx;
+        self.bx.wrap(&mut b.position[k]);
+        b.velocity[k] = v;
+    }
+
+    /// Copies the Gear rotation values into the body state (normalising the quaternion,
+    /// and storing it back) and refreshes ω (space) and L.
+    fn set_rotation(&mut self, k: usize, g: &mut GearState) {
+        let b = &mut self.bodies;
+        let inertia = b.inertia[k];
+        let w = g.rot[k][0];
+        if b.kind[k] == BodyKind::Composite {
+            let q = UnitQuaternion::new_normalize(g.quat[k][0]);
+            g.quat[k][0] = *q.quaternion();
+            b.orientation[k] = q;
+            b.omega[k] = q * w;
+            b.angular_momentum[k] = q * w.component_mul(&inertia);
+        } else {
+            b.omega[k] = w;
+            b.angular_momentum[k] = w * inertia.x;
+        }
+    }
+}
