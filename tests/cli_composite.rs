@@ -2,27 +2,13 @@
 //! bad input gives one line on stderr and a non-zero exit (spec/shape-composite.md).
 
 use serde_json::Value;
-use std::process::{Command, Output};
-use surfdem::constants::QUARTZ_DENSITY;
-use surfdem::shape::composite::Composite;
-
-fn surfdem(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_surfdem"))
-        .arg("composite")
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
+mod cli_support;
 
 fn json(args: &[&str]) -> Value {
-    let out = surfdem(args);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is JSON")
+    cli_support::json("composite", args)
 }
+use surfdem::constants::QUARTZ_DENSITY;
+use surfdem::shape::composite::Composite;
 
 /// serde_json's default float parser may be off by one ulp (no `float_roundtrip`
 /// feature), so compare to 4 ulp rather than bit for bit.
@@ -95,16 +81,8 @@ fn composite_json_matches_library_with_given_density() {
 }
 
 fn assert_one_line_error(args: &[&str], flag: &str, range: &str) {
-    let out = surfdem(args);
-    assert!(!out.status.success());
-    assert!(out.stdout.is_empty());
-    let err = String::from_utf8_lossy(&out.stderr);
-    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    let err = cli_support::error_line("composite", args);
     assert!(err.contains(flag) && err.contains(range), "{err}");
-    assert!(
-        !err.contains("panicked") && !err.contains("backtrace"),
-        "{err}"
-    );
 }
 
 #[test]

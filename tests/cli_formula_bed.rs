@@ -1,40 +1,15 @@
 //! `surfdem formula` bed laws, run through the binary.
 
 use serde_json::Value;
-use std::process::{Command, Output};
+mod cli_support;
+use cli_support::num;
 
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_surfdem"))
-        .arg("formula")
-        .args(args)
-        .output()
-        .expect("binary runs")
-}
-
-/// JSON output of a successful run.
 fn json(args: &[&str]) -> Value {
-    let out = run(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("JSON on stdout")
+    cli_support::json("formula", args)
 }
 
-/// The single stderr line of a failed run (exit code 2).
 fn error_line(args: &[&str]) -> String {
-    let out = run(args);
-    assert_eq!(out.status.code(), Some(2), "{args:?} should fail");
-    let err = String::from_utf8(out.stderr).unwrap();
-    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
-    err
-}
-
-fn num(v: &Value, key: &str) -> f64 {
-    v[key]
-        .as_f64()
-        .unwrap_or_else(|| panic!("{key} missing in {v}"))
+    cli_support::error_line("formula", args)
 }
 
 #[test]

@@ -2,46 +2,24 @@
 //! values, and bad input exits non-zero with one line naming the parameter and its range.
 
 use serde_json::Value;
-use std::process::Command;
 use surfdem::theory::energetics::{self, Energetics};
 use surfdem::theory::wave_stats::WaveStats;
 use surfdem::theory::waveform::Waveform;
 
-fn run(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_surfdem"))
-        .arg("formula")
-        .args(args)
-        .output()
-        .expect("binary runs")
-}
+mod cli_support;
+use cli_support::num;
 
 fn json(args: &[&str]) -> Value {
-    let out = run(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("JSON output")
+    cli_support::json("formula", args)
 }
 
-fn num(v: &Value, key: &str) -> f64 {
-    v[key]
-        .as_f64()
-        .unwrap_or_else(|| panic!("{key} missing in {v}"))
+fn failure_line(args: &[&str]) -> String {
+    cli_support::error_line("formula", args)
 }
 
 /// JSON numbers round-trip f64 exactly (serde_json prints shortest round-trip form).
 fn same(a: f64, b: f64) -> bool {
     a == b || (a - b).abs() <= 1e-15 * b.abs()
-}
-
-fn failure_line(args: &[&str]) -> String {
-    let out = run(args);
-    assert!(!out.status.success(), "{args:?} should fail");
-    let err = String::from_utf8_lossy(&out.stderr).to_string();
-    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
-    err
 }
 
 #[test]

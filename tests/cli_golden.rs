@@ -2,7 +2,7 @@
 //! text: the formula registry and the one-line error messages. A change to a
 //! law's parameters, ranges or messages shows up as a reviewed diff
 //! (spec/golden.md says how to accept one).
-use std::process::Command;
+mod cli_support;
 
 fn golden() -> insta::Settings {
     let mut s = insta::Settings::clone_current();
@@ -11,18 +11,9 @@ fn golden() -> insta::Settings {
     s
 }
 
-fn surfdem(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_surfdem"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
 #[test]
 fn formula_registry_is_unchanged() {
-    let out = surfdem(&["formula", "--list"]);
-    assert!(out.status.success());
-    let list: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let list = cli_support::json("formula", &["--list"]);
     // One line per law: name, source and its parameters with units and ranges.
     let mut table = String::new();
     for f in list.as_array().unwrap() {
@@ -90,13 +81,8 @@ fn error_messages_are_unchanged() {
     ];
     let mut text = String::new();
     for args in cases {
-        let out = surfdem(args);
-        let stderr = String::from_utf8(out.stderr).unwrap();
         // Every failure: exit status 2, nothing on stdout, exactly one line, no panic or backtrace.
-        assert_eq!(out.status.code(), Some(2), "{args:?}");
-        assert!(out.stdout.is_empty(), "{args:?} printed to stdout");
-        assert_eq!(stderr.lines().count(), 1, "{args:?}: {stderr}");
-        assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
+        let stderr = cli_support::error_line(args[0], &args[1..]);
         text.push_str(&format!("$ surfdem {}\n{stderr}", args.join(" ")));
     }
     golden().bind(|| insta::assert_snapshot!("error_messages", text));

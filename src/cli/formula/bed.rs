@@ -3,7 +3,7 @@
 //! (seed chs. 3–4; `spec/critical-shields.md` and neighbours). Viscosities on the command line
 //! are dynamic (Pa s); the kinematic value is viscosity / fluid-density.
 
-use super::{out_of_range, Formula, Kind, Param, Values};
+use super::{out_of_range, Formula, Param, Values};
 use crate::cli::CliError;
 use crate::theory::bed_frame::{OutOfRange, Slope};
 use crate::theory::granular::{self, SheetFlowCriteria};
@@ -12,7 +12,7 @@ use crate::theory::shields::{self, Grain};
 use crate::theory::transport_laws::{self, BedloadLaw, FluxScale};
 use serde_json::{json, Value};
 
-/// A numeric parameter with inclusive bounds.
+/// A numeric parameter with inclusive bounds given as a (min, max) pair.
 fn num(
     name: &'static str,
     unit: &'static str,
@@ -20,16 +20,7 @@ fn num(
     default: Option<&'static str>,
     help: &'static str,
 ) -> Param {
-    Param {
-        name,
-        unit,
-        kind: Kind::Number {
-            min: range.0,
-            max: range.1,
-        },
-        default,
-        help,
-    }
+    super::number(name, unit, range.0, range.1, default, help)
 }
 
 const ANGLE: (f64, f64) = (-90.0, 90.0);

@@ -49,6 +49,24 @@ pub struct Formula {
     pub eval: fn(&Values) -> Result<Value, CliError>,
 }
 
+/// A numeric parameter with inclusive bounds [min, max].
+pub fn number(
+    name: &'static str,
+    unit: &'static str,
+    min: f64,
+    max: f64,
+    default: Option<&'static str>,
+    help: &'static str,
+) -> Param {
+    Param {
+        name,
+        unit,
+        kind: Kind::Number { min, max },
+        default,
+        help,
+    }
+}
+
 /// Parameter values after range checking.
 pub struct Values {
     numbers: BTreeMap<&'static str, f64>,

@@ -1,7 +1,7 @@
 //! `surfdem formula` laws of waves and energetics (seed eqs 2.1–2.3, 3.1–3.3, 3.14–3.19).
 //! Keys carry their units (`_m_s` = m s⁻¹, `_m3_s3` = m³ s⁻³, `_kg_m_s` = kg m⁻¹ s⁻¹, …).
 
-use super::{out_of_range, Formula, Kind, Param, Values};
+use super::{number, out_of_range, Formula, Kind, Param, Values};
 use crate::cli::CliError;
 use crate::theory::energetics::{self, Energetics};
 use crate::theory::wave_stats::WaveStats;
@@ -10,23 +10,6 @@ use serde_json::{json, Value};
 
 /// Samples per period for the statistics (exact moments for the five-harmonic series).
 const SAMPLES: usize = 4096;
-
-fn number(
-    name: &'static str,
-    unit: &'static str,
-    min: f64,
-    max: f64,
-    default: Option<&'static str>,
-    help: &'static str,
-) -> Param {
-    Param {
-        name,
-        unit,
-        kind: Kind::Number { min, max },
-        default,
-        help,
-    }
-}
 
 fn waveform_params() -> Vec<Param> {
     vec![
