@@ -10,54 +10,7 @@
 //! - β > 0: waves propagate up-slope, gravity has a component along −x (opposing onshore flow);
 //! - α > 0: gravity has a transverse component along +z′ = −y_sim (downhill is −y in surfdem).
 
-use std::fmt;
-
-/// A user input outside its allowed range. Shared by the bed-related theory
-/// modules (`bed_frame`, `shields`, `granular`, `settling`, `transport_laws`).
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{param} = {value} is out of range: allowed {allowed}")]
-pub struct OutOfRange {
-    /// Name of the offending parameter, as the function documents it.
-    pub param: &'static str,
-    /// The rejected value.
-    pub value: f64,
-    /// The allowed range, in words.
-    pub allowed: String,
-}
-
-impl OutOfRange {
-    /// An error for `param = value`, allowed range described by `allowed`.
-    pub fn new(param: &'static str, value: f64, allowed: impl fmt::Display) -> Self {
-        Self {
-            param,
-            value,
-            allowed: allowed.to_string(),
-        }
-    }
-}
-
-/// `Ok(value)` if `lo < value < hi` (open interval), else an [`OutOfRange`] error.
-pub fn require_open(param: &'static str, value: f64, lo: f64, hi: f64) -> Result<f64, OutOfRange> {
-    if value > lo && value < hi {
-        Ok(value)
-    } else {
-        Err(OutOfRange::new(param, value, format!("({lo}, {hi})")))
-    }
-}
-
-/// `Ok(value)` if `lo ≤ value < ∞`, else an [`OutOfRange`] error.
-pub fn require_at_least(param: &'static str, value: f64, lo: f64) -> Result<f64, OutOfRange> {
-    if value >= lo && value.is_finite() {
-        Ok(value)
-    } else {
-        Err(OutOfRange::new(param, value, format!("[{lo}, inf)")))
-    }
-}
-
-/// `Ok(value)` if `value` is finite, else an [`OutOfRange`] error.
-pub fn require_finite(param: &'static str, value: f64) -> Result<f64, OutOfRange> {
-    require_open(param, value, f64::NEG_INFINITY, f64::INFINITY)
-}
+use super::input::{require_open, OutOfRange};
 
 /// Orientation of the local bed: α transverse to the flow, β along it, radians (seed Fig. 4.1).
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -1,7 +1,7 @@
 //! Granular-flow numbers that delimit collision-dominated sheet flow (seed §3.2, eqs 3.4–3.6).
 //! Checks and sources: `spec/granular-numbers.md`.
 
-use super::bed_frame::{require_at_least, require_finite, require_open, OutOfRange};
+use super::input::{require_at_least, require_finite, require_open, OutOfRange};
 
 /// Bagnold's (1954) threshold above which grain–grain collisions dominate viscous effects.
 pub const BAGNOLD_COLLISIONAL: f64 = 450.0;

@@ -1,7 +1,7 @@
 //! Drag on a sphere (seed eq 3.13) and its terminal settling velocity; Ferguson & Church
 //! (2004) for comparison. Checks: `spec/settling.md`.
 
-use super::bed_frame::{require_open, OutOfRange};
+use super::input::{require_open, OutOfRange};
 
 /// Particle Reynolds number Re_s = U_rel D / ν (seed after eq 3.13). `speed` |U_rel| in m s⁻¹
 /// (sign ignored), D in m, ν in m² s⁻¹.

@@ -3,7 +3,8 @@
 //! seed §4.4.5.1) and Soulsby's (1997) flat-bed threshold. Derivations and checks:
 //! `spec/critical-shields.md`.
 
-use super::bed_frame::{require_at_least, require_finite, require_open, OutOfRange, Slope};
+use super::bed_frame::Slope;
+use super::input::{require_at_least, require_finite, require_open, OutOfRange};
 use std::f64::consts::FRAC_PI_2;
 
 /// Grain and fluid numbers that scale a bed stress into a Shields parameter (eq 4.3).

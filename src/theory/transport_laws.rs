@@ -4,7 +4,7 @@
 //! the seed reports *mass* flux q = ρs q_v in kg m⁻¹ s⁻¹ (§4.3.2.2), so Φ = q / (ρs √((s−1) g D³)).
 //! [`FluxScale`] converts both ways. Sources and checks: `spec/transport-laws.md`.
 
-use super::bed_frame::{require_at_least, require_finite, require_open, OutOfRange};
+use super::input::{require_at_least, require_finite, require_open, OutOfRange};
 
 /// Seed eq 4.2 regression constant k.
 pub const TRANSVERSE_FLUX_K: f64 = 0.5;

@@ -5,8 +5,9 @@
 
 use super::{out_of_range, Formula, Param, Values};
 use crate::cli::CliError;
-use crate::theory::bed_frame::{OutOfRange, Slope};
+use crate::theory::bed_frame::Slope;
 use crate::theory::granular::{self, SheetFlowCriteria};
+use crate::theory::input::OutOfRange;
 use crate::theory::settling::{FergusonChurchShape, Settler};
 use crate::theory::shields::{self, Grain};
 use crate::theory::transport_laws::{self, BedloadLaw, FluxScale};
