@@ -119,6 +119,14 @@ struct PlaneContacts {
     torque: Vec<Vector3<f64>>,
 }
 
+/// Per-body force and added mass supplied from outside the engine (the fluid of
+/// eq 3.12, `coupling::coupled`). Held constant over a step.
+#[derive(Clone, Debug)]
+struct External {
+    force: Vec<Vector3<f64>>,
+    added_mass: Vec<f64>,
+}
+
 /// State plus scratch of one simulation.
 #[derive(Clone, Debug)]
 pub struct World {
@@ -132,6 +140,8 @@ pub struct World {
     neighbours: Option<NeighbourSearch>,
     plane: PlaneContacts,
     gear: Option<steppers::GearState>,
+    /// Allocated only by [`World::enable_external`]; None keeps the plain engine.
+    external: Option<External>,
     report: Option<TimeStepReport>,
     stats: Stats,
 }
@@ -218,6 +228,7 @@ impl World {
             neighbours,
             plane,
             gear: None,
+            external: None,
             report,
             stats: Stats::default(),
         };
@@ -242,6 +253,28 @@ impl World {
         for _ in 0..n {
             self.step();
         }
+    }
+
+    /// Allocates the per-body external force and added mass (both zero). From then
+    /// on both steppers integrate translation as (m + m_added) dv/dt = F + F_ext,
+    /// eq 3.12 with its added-mass term moved to the left-hand side. A world that
+    /// never calls this allocates nothing and steps exactly as before.
+    pub fn enable_external(&mut self) {
+        if self.external.is_none() {
+            let n = self.len();
+            self.external = Some(External {
+                force: vec![Vector3::zeros(); n],
+                added_mass: vec![0.0; n],
+            });
+        }
+    }
+
+    /// External force (N) and added mass (kg) per body, to be set before each
+    /// step (None until [`World::enable_external`]). Entries of fixed bodies are unused.
+    pub fn external_mut(&mut self) -> Option<(&mut [Vector3<f64>], &mut [f64])> {
+        self.external
+            .as_mut()
+            .map(|x| (x.force.as_mut_slice(), x.added_mass.as_mut_slice()))
     }
 
     /// Forces a neighbour-list rebuild at the next force evaluation (history is kept).
@@ -321,7 +354,7 @@ impl World {
         self.bodies.orientation[b]
     }
 
-    /// Total force on body b at the last force evaluation (N).
+    /// Total force on body b at the last force evaluation (N), excluding the external force.
     pub fn force(&self, b: usize) -> Vector3<f64> {
         self.force[b]
     }

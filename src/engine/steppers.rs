@@ -7,7 +7,7 @@
 //! corrector for 1st-order ODEs on angular velocity (space frame for spheres, body frame
 //! by Euler's equations for composites) and on the quaternion.
 
-use super::World;
+use super::{External, World};
 use crate::particle::BodyKind;
 use crate::rigid_body::{angular_velocity_space, euler_rhs, free_rotation_step, quaternion_rate};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
@@ -26,6 +26,22 @@ pub enum Stepper {
 const GEAR5: [f64; 5] = [3.0 / 16.0, 251.0 / 360.0, 1.0, 11.0 / 18.0, 1.0 / 6.0];
 /// Gear corrector, 1st-order ODE, 4 values.
 const GEAR4: [f64; 4] = [3.0 / 8.0, 1.0, 3.0 / 4.0, 1.0 / 6.0];
+
+/// Force and inverse mass that drive body k's translation: F/m for the plain engine;
+/// (F + F_ext)/(m + m_added) with an external force (eq 3.12, added mass implicit).
+#[inline(always)]
+fn translational_drive(
+    external: Option<&External>,
+    k: usize,
+    force: Vector3<f64>,
+    mass: f64,
+    inv_mass: f64,
+) -> (Vector3<f64>, f64) {
+    match external {
+        None => (force, inv_mass),
+        Some(x) => (force + x.force[k], 1.0 / (mass + x.added_mass[k])),
+    }
+}
 
 /// Taylor (Pascal-triangle) prediction of the scaled derivatives r_k = x^(k) dt^k / k!.
 fn predict<T: Copy + Add<Output = T>>(r: &mut [T]) {
@@ -100,14 +116,17 @@ impl World {
         self.config.effects.rotation && self.bodies.kind[k] != BodyKind::Fixed
     }
 
-    /// Half kick: v += F/m dt/2; L += τ dt/2 (ω follows from L).
+    /// Half kick: v += F/m dt/2 (see `translational_drive`); L += τ dt/2 (ω follows from L).
     fn kick(&mut self, half_dt: f64) {
+        let external = self.external.as_ref();
         let b = &mut self.bodies;
         for k in 0..b.mass.len() {
             if b.kind[k] == BodyKind::Fixed {
                 continue;
             }
-            b.velocity[k] += self.force[k] * (b.inv_mass[k] * half_dt);
+            let (f, inv_m) =
+                translational_drive(external, k, self.force[k], b.mass[k], b.inv_mass[k]);
+            b.velocity[k] += f * (inv_m * half_dt);
             if !self.config.effects.rotation {
                 continue;
             }
@@ -185,7 +204,15 @@ impl World {
             }
             let t = &mut g.trans[k];
             t[0] = Vector3::zeros();
-            let delta = self.force[k] * (self.bodies.inv_mass[k] * 0.5 * dt * dt) - t[2];
+            let b = &self.bodies;
+            let (f, inv_m) = translational_drive(
+                self.external.as_ref(),
+                k,
+                self.force[k],
+                b.mass[k],
+                b.inv_mass[k],
+            );
+            let delta = f * (inv_m * 0.5 * dt * dt) - t[2];
             correct(t, delta, &GEAR5);
             self.move_by(k, t[0], t[1] * (1.0 / dt));
             if self.rotating(k) {

@@ -1,0 +1,268 @@
+//! The granular engine and the slab column stepped together through eq 3.12
+//! (seed §3.2.3). See spec/coupling.md for the step order and its time-centering.
+//!
+//! One step of [`CoupledWorld`], from t to t + dt, with a∞ = a∞(t + dt/2):
+//! (a) slab concentrations N_i = Σ V_i / (Lx Ly h) over every sphere (fixed ones too);
+//! (b) mixing-length origin z0 = top of the highest slab with N > N_z (0 if none);
+//! (c) for each mobile grain, the volume-weighted slab velocity (start of step) and
+//!     acceleration (over the previous step) give eq 3.12's explicit force and added
+//!     mass, written into the engine's external arrays;
+//! (d) the engine step (added mass implicit, external force held over the step);
+//! (e) each grain's reaction, with du_s/dt = (v_new − v_old)/dt, spread over the
+//!     slabs by the same volume weights, per unit bed area;
+//! (f) the column step under a∞.
+//! Explicit coupling: first order in dt.
+//!
+//! Only spheres so far: a composite body is refused (it needs the volume of both
+//! spheres and a representative projected area, seed §5.6.1). The slabs carry only
+//! horizontal momentum, so the vertical part of a grain's reaction has no slab to act
+//! on and is not applied (a 1-D fluid, seed §3.2.2).
+
+use super::grain_force::{fluid_force, FluidAtGrain, FluidForce, ForceTerms, GrainShape};
+use super::slab_volume::for_each_slab;
+use crate::engine::World;
+use crate::fluid::column::SlabColumn;
+use crate::particle::BodyKind;
+use nalgebra::Vector3;
+use std::f64::consts::PI;
+use thiserror::Error;
+
+/// N_z: concentration above which a slab counts as bed for the mixing-length origin
+/// (seed §3.2.2).
+pub const DEFAULT_MIXING_THRESHOLD: f64 = 0.4;
+
+/// Free-stream acceleration a∞(t) (m s⁻², x and y) of the imposed pressure gradient.
+pub type FreeStream = Box<dyn Fn(f64) -> [f64; 2]>;
+
+/// Invalid coupled set-up.
+#[derive(Debug, Error, PartialEq)]
+pub enum CouplingError {
+    #[error("body {0} is a composite: the fluid coupling handles spheres only so far")]
+    CompositeUnsupported(usize),
+    #[error("coupling.mixing_threshold = {0} is out of range: allowed (0, 1)")]
+    BadMixingThreshold(f64),
+}
+
+/// One mobile grain's share of the current step.
+struct GrainStep {
+    body: usize,
+    /// Centre height and radius at the start of the step: they fix the slab weights.
+    z: f64,
+    radius: f64,
+    /// Σ of the slab volumes (the weights' denominator, equal to V up to round-off).
+    slab_volume: f64,
+    velocity: Vector3<f64>,
+    force: FluidForce,
+    /// Force on the fluid, known once the engine has stepped.
+    reaction: Vector3<f64>,
+}
+
+/// A [`World`] and a [`SlabColumn`] exchanging the forces of eq 3.12.
+pub struct CoupledWorld {
+    world: World,
+    column: SlabColumn,
+    terms: ForceTerms,
+    mixing_threshold: f64,
+    mixing_origin: f64,
+    free_stream: FreeStream,
+    /// Per-step scratch, one entry per mobile body (capacity fixed at set-up).
+    grains: Vec<GrainStep>,
+}
+
+impl CoupledWorld {
+    /// Couples `world` (spheres and fixed spheres only) to `column` under a∞(t) =
+    /// `free_stream`, with the eq 3.12 terms `terms` and N_z = 0.4.
+    pub fn new(
+        mut world: World,
+        column: SlabColumn,
+        terms: ForceTerms,
+        free_stream: FreeStream,
+    ) -> Result<CoupledWorld, CouplingError> {
+        let kinds = &world.bodies().kind;
+        if let Some(b) = kinds.iter().position(|&k| k == BodyKind::Composite) {
+            return Err(CouplingError::CompositeUnsupported(b));
+        }
+        let mobile = kinds.iter().filter(|&&k| k != BodyKind::Fixed).count();
+        world.enable_external();
+        let mut coupled = CoupledWorld {
+            world,
+            column,
+            terms,
+            mixing_threshold: DEFAULT_MIXING_THRESHOLD,
+            mixing_origin: 0.0,
+            free_stream,
+            grains: Vec::with_capacity(mobile),
+        };
+        coupled.update_concentration();
+        Ok(coupled)
+    }
+
+    /// Replaces N_z (in (0, 1)).
+    pub fn with_mixing_threshold(mut self, n_z: f64) -> Result<CoupledWorld, CouplingError> {
+        if !(n_z > 0.0 && n_z < 1.0) {
+            return Err(CouplingError::BadMixingThreshold(n_z));
+        }
+        self.mixing_threshold = n_z;
+        self.update_concentration();
+        Ok(self)
+    }
+
+    pub fn world(&self) -> &World {
+        &self.world
+    }
+
+    pub fn column(&self) -> &SlabColumn {
+        &self.column
+    }
+
+    /// The column, e.g. to set an initial velocity profile.
+    pub fn column_mut(&mut self) -> &mut SlabColumn {
+        &mut self.column
+    }
+
+    /// Simulated time (s).
+    pub fn time(&self) -> f64 {
+        self.world.time()
+    }
+
+    /// Lx Ly (m²), the bed area the slab quantities are per.
+    pub fn bed_area(&self) -> f64 {
+        let bx = self.world.periodic_box();
+        bx.x.length * bx.y.length
+    }
+
+    /// z0 set by the last concentration update (m).
+    pub fn mixing_origin(&self) -> f64 {
+        self.mixing_origin
+    }
+
+    /// Grain plus fluid momentum along x and y (kg m s⁻¹): Σ m_s v + Lx Ly Σ ρ(1 − N_i) h u_i,
+    /// the fluid part with the concentrations of the last update.
+    pub fn horizontal_momentum(&self) -> [f64; 2] {
+        let grains = self.world.linear_momentum();
+        let fluid = self.column.momentum();
+        let area = self.bed_area();
+        [grains.x + area * fluid[0], grains.y + area * fluid[1]]
+    }
+
+    /// Steps (a) and (b): slab concentrations from the current sphere positions and
+    /// the mixing-length origin. `step` starts with it; calling it between steps
+    /// changes nothing but lets the fluid momentum be read at the step's N_i.
+    pub fn update_concentration(&mut self) {
+        let (n, h) = (self.column.len(), self.column.thickness());
+        let scale = 1.0 / (self.bed_area() * h);
+        let (bodies, elements) = (self.world.bodies(), self.world.elements());
+        let concentration = self.column.concentration_mut();
+        concentration.fill(0.0);
+        for (e, &r) in elements.radius.iter().enumerate() {
+            let z = bodies.position[elements.body[e] as usize].z;
+            for_each_slab(z, r, h, n, |i, v| concentration[i] += v);
+        }
+        concentration.iter_mut().for_each(|c| *c *= scale);
+        self.mixing_origin = concentration
+            .iter()
+            .rposition(|&c| c > self.mixing_threshold)
+            .map_or(0.0, |i| (i + 1) as f64 * h);
+        self.column.set_mixing_origin(self.mixing_origin);
+    }
+
+    /// Advances grains and fluid by one engine time step (see the module docs).
+    pub fn step(&mut self) {
+        let dt = self.world.config().dt;
+        let a_inf = (self.free_stream)(self.world.time() + 0.5 * dt);
+        self.update_concentration();
+        self.grain_forces(Vector3::new(a_inf[0], a_inf[1], 0.0));
+        let (force, added_mass) = self
+            .world
+            .external_mut()
+            .expect("CoupledWorld::new enables the external arrays");
+        for g in &self.grains {
+            force[g.body] = g.force.on_grain;
+            added_mass[g.body] = g.force.added_mass;
+        }
+        self.world.step();
+        for g in &mut self.grains {
+            let du_dt = (self.world.velocity(g.body) - g.velocity) / dt;
+            g.reaction = g.force.on_fluid(&du_dt);
+        }
+        self.spread_reactions();
+        self.column.step(dt, a_inf);
+    }
+
+    /// Advances `n` steps.
+    pub fn run(&mut self, n: u64) {
+        for _ in 0..n {
+            self.step();
+        }
+    }
+
+    /// Step (c): eq 3.12's force on every mobile grain from the volume-weighted slab
+    /// velocity and acceleration, with pressure acceleration `a_inf`.
+    fn grain_forces(&mut self, a_inf: Vector3<f64>) {
+        let (n, h) = (self.column.len(), self.column.thickness());
+        let fluid = self.column.properties();
+        let gravity = self
+            .world
+            .config()
+            .effects
+            .gravity
+            .unwrap_or_else(Vector3::zeros);
+        let (bodies, elements) = (self.world.bodies(), self.world.elements());
+        let column = &self.column;
+        let (u, a) = (
+            [column.velocity(0), column.velocity(1)],
+            [column.acceleration(0), column.acceleration(1)],
+        );
+        self.grains.clear();
+        for b in 0..bodies.kind.len() {
+            if bodies.kind[b] == BodyKind::Fixed {
+                continue;
+            }
+            let (z, r) = (
+                bodies.position[b].z,
+                elements.radius[bodies.first_element[b] as usize],
+            );
+            let (mut slab_volume, mut u_sum, mut a_sum) = (0.0, [0.0; 2], [0.0; 2]);
+            for_each_slab(z, r, h, n, |i, v| {
+                slab_volume += v;
+                u_sum = [u_sum[0] + v * u[0][i], u_sum[1] + v * u[1][i]];
+                a_sum = [a_sum[0] + v * a[0][i], a_sum[1] + v * a[1][i]];
+            });
+            let at = FluidAtGrain {
+                velocity: Vector3::new(u_sum[0], u_sum[1], 0.0) / slab_volume,
+                acceleration: Vector3::new(a_sum[0], a_sum[1], 0.0) / slab_volume,
+                pressure_acceleration: a_inf,
+            };
+            let shape = GrainShape {
+                volume: 4.0 / 3.0 * PI * r * r * r,
+                area: PI * r * r,
+                diameter: 2.0 * r,
+            };
+            let velocity = bodies.velocity[b];
+            self.grains.push(GrainStep {
+                body: b,
+                z,
+                radius: r,
+                slab_volume,
+                velocity,
+                force: fluid_force(self.terms, &fluid, &gravity, &shape, &velocity, &at),
+                reaction: Vector3::zeros(),
+            });
+        }
+    }
+
+    /// Step (e): each grain's horizontal reaction onto the slabs it occupied at the
+    /// start of the step, weight V_i / V, per unit bed area.
+    fn spread_reactions(&mut self) {
+        let (n, h) = (self.column.len(), self.column.thickness());
+        let inv_area = 1.0 / self.bed_area();
+        for c in 0..2 {
+            let slab_force = self.column.grain_force_mut(c);
+            slab_force.fill(0.0);
+            for g in &self.grains {
+                let per_volume = g.reaction[c] * inv_area / g.slab_volume;
+                for_each_slab(g.z, g.radius, h, n, |i, v| slab_force[i] += per_volume * v);
+            }
+        }
+    }
+}
