@@ -1,7 +1,7 @@
 //! Granular-flow numbers that delimit collision-dominated sheet flow (seed §3.2, eqs 3.4–3.6).
 //! Checks and sources: `spec/granular-numbers.md`.
 
-use super::input::{require_at_least, require_finite, require_open, OutOfRange};
+use super::input::{require_at_least, require_finite, require_open, OutOfRange, SubmergedGrain};
 
 /// Bagnold's (1954) threshold above which grain–grain collisions dominate viscous effects.
 pub const BAGNOLD_COLLISIONAL: f64 = 450.0;
@@ -71,11 +71,8 @@ fn mobility_scale(
     fluid_density: f64,
     gravity: f64,
 ) -> Result<f64, OutOfRange> {
-    let rho = require_open("fluid_density", fluid_density, 0.0, f64::INFINITY)?;
-    let rho_s = require_open("grain_density", grain_density, rho, f64::INFINITY)?;
-    let d = require_open("diameter", diameter, 0.0, f64::INFINITY)?;
-    let g = require_open("gravity", gravity, 0.0, f64::INFINITY)?;
-    Ok((rho_s - rho) * g * d / rho)
+    let g = SubmergedGrain::new(diameter, grain_density, fluid_density, gravity)?;
+    Ok(g.submerged_specific_gravity() * g.gravity * g.diameter)
 }
 
 /// Which of the seed's two sheet-flow criteria (§3.2) hold.

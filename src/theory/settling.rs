@@ -1,7 +1,7 @@
 //! Drag on a sphere (seed eq 3.13) and its terminal settling velocity; Ferguson & Church
 //! (2004) for comparison. Checks: `spec/settling.md`.
 
-use super::input::{require_open, OutOfRange};
+use super::input::{require_open, OutOfRange, SubmergedGrain};
 
 /// Particle Reynolds number Re_s = U_rel D / ν (seed after eq 3.13). `speed` |U_rel| in m s⁻¹
 /// (sign ignored), D in m, ν in m² s⁻¹.
@@ -72,19 +72,18 @@ impl Settler {
         kinematic_viscosity: f64,
         gravity: f64,
     ) -> Result<Self, OutOfRange> {
-        let inf = f64::INFINITY;
-        let fluid_density = require_open("fluid_density", fluid_density, 0.0, inf)?;
+        let g = SubmergedGrain::new(diameter, grain_density, fluid_density, gravity)?;
         Ok(Self {
-            diameter: require_open("diameter", diameter, 0.0, inf)?,
-            grain_density: require_open("grain_density", grain_density, fluid_density, inf)?,
-            fluid_density,
+            diameter: g.diameter,
+            grain_density: g.grain_density,
+            fluid_density: g.fluid_density,
             kinematic_viscosity: require_open(
                 "kinematic_viscosity",
                 kinematic_viscosity,
                 0.0,
-                inf,
+                f64::INFINITY,
             )?,
-            gravity: require_open("gravity", gravity, 0.0, inf)?,
+            gravity: g.gravity,
         })
     }
 

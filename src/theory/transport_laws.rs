@@ -4,7 +4,7 @@
 //! the seed reports *mass* flux q = ρs q_v in kg m⁻¹ s⁻¹ (§4.3.2.2), so Φ = q / (ρs √((s−1) g D³)).
 //! [`FluxScale`] converts both ways. Sources and checks: `spec/transport-laws.md`.
 
-use super::input::{require_at_least, require_finite, require_open, OutOfRange};
+use super::input::{require_at_least, require_finite, require_open, OutOfRange, SubmergedGrain};
 
 /// Seed eq 4.2 regression constant k.
 pub const TRANSVERSE_FLUX_K: f64 = 0.5;
@@ -45,14 +45,11 @@ impl FluxScale {
         fluid_density: f64,
         gravity: f64,
     ) -> Result<Self, OutOfRange> {
-        let inf = f64::INFINITY;
-        let rho = require_open("fluid_density", fluid_density, 0.0, inf)?;
-        let rho_s = require_open("grain_density", grain_density, rho, inf)?;
-        let d = require_open("diameter", diameter, 0.0, inf)?;
-        let g = require_open("gravity", gravity, 0.0, inf)?;
+        let g = SubmergedGrain::new(diameter, grain_density, fluid_density, gravity)?;
+        let d = g.diameter;
         Ok(Self {
-            grain_density: rho_s,
-            unit_volume_flux: ((rho_s / rho - 1.0) * g * d * d * d).sqrt(),
+            grain_density: g.grain_density,
+            unit_volume_flux: (g.submerged_specific_gravity() * g.gravity * d * d * d).sqrt(),
         })
     }
 
