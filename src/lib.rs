@@ -5,12 +5,14 @@
 //! Equations are cited by their number in the seed (e.g. eq 3.12). Every model
 //! component has a page in `spec/` naming the tests that check it.
 
+pub mod bed;
 pub mod cli;
 pub mod constants;
 pub mod contact;
 pub mod coupling;
 pub mod engine;
 pub mod fluid;
+pub mod forcing;
 pub mod observe;
 pub mod particle;
 pub mod rigid_body;

@@ -7,7 +7,7 @@
 use nalgebra::Vector3;
 
 /// Candidate pairs (from the neighbour search) and their contact state.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub struct ContactList {
     pub i: Vec<u32>,
     pub j: Vec<u32>,

@@ -14,7 +14,7 @@ use crate::particle::{BodyKind, Elements};
 use nalgebra::Vector3;
 
 /// Cell list + Verlet list with reusable buffers (no allocation once warmed up).
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct NeighbourSearch {
     /// Verlet skin (m).
     pub skin: f64,

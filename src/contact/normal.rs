@@ -3,7 +3,7 @@
 use super::{check_range, ContactError};
 
 /// Stiffnesses of the Walton–Braun law (N/m).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct WaltonBraun {
     /// Loading stiffness k1 (eq 3.7).
     pub k1: f64,

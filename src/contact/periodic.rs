@@ -12,7 +12,7 @@ use super::{check_range, ContactError};
 use nalgebra::Vector3;
 
 /// One periodic axis.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PeriodicAxis {
     /// Period L (m), a multiple of ulp(B).
     pub length: f64,
@@ -78,7 +78,7 @@ impl PeriodicAxis {
 
 /// The simulation domain: periodic in x and y, unbounded above, plane z = 0 below
 /// (the plane itself is an effect of the engine).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct PeriodicBox {
     pub x: PeriodicAxis,
     pub y: PeriodicAxis,

@@ -4,7 +4,7 @@ use super::{check_range, ContactError};
 use nalgebra::Vector3;
 
 /// Tangential stiffness (N/m) and friction coefficient.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TangentialSpring {
     pub kt: f64,
     pub mu: f64,

@@ -25,7 +25,7 @@ use nalgebra::Vector3;
 pub const ADDED_MASS_COEFFICIENT: f64 = 0.5;
 
 /// Which terms of eq 3.12 a scene enables; a disabled term is not computed.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub struct ForceTerms {
     pub buoyancy: bool,
     pub fluid_acceleration: bool,

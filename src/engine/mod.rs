@@ -47,7 +47,7 @@ pub enum EngineError {
 }
 
 /// The two contact laws (eqs 3.7–3.10).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct ContactModel {
     pub normal: WaltonBraun,
     pub tangential: TangentialSpring,
@@ -64,7 +64,7 @@ impl ContactModel {
 }
 
 /// Parts of the step a scene turns on. What is off is not run.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Effects {
     /// Gravitational acceleration (m/s²), any direction (a tilted bed, eq 4.5).
     pub gravity: Option<Vector3<f64>>,
@@ -88,7 +88,7 @@ impl Default for Effects {
 }
 
 /// Everything a world needs besides the particles.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Config {
     /// Time step (s).
     pub dt: f64,
@@ -103,7 +103,7 @@ pub struct Config {
 }
 
 /// Counters and extremes seen so far.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Stats {
     pub steps: u64,
     /// Largest overlap seen, as a fraction of the smaller diameter of the pair.
@@ -111,7 +111,7 @@ pub struct Stats {
 }
 
 /// Per-element contact with the plane: history and results.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
 struct PlaneContacts {
     a_max: Vec<f64>,
     xi: Vec<Vector3<f64>>,
@@ -121,14 +121,14 @@ struct PlaneContacts {
 
 /// Per-body force and added mass supplied from outside the engine (the fluid of
 /// eq 3.12, `coupling::coupled`). Held constant over a step.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 struct External {
     force: Vec<Vector3<f64>>,
     added_mass: Vec<f64>,
 }
 
 /// State plus scratch of one simulation.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct World {
     config: Config,
     bx: PeriodicBox,

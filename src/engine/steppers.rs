@@ -14,7 +14,7 @@ use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use std::ops::{Add, Mul};
 
 /// Which integrator a world uses.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Stepper {
     /// Velocity Verlet, second order, symplectic.
     VelocityVerlet,
@@ -65,7 +65,7 @@ fn correct<T: Copy + Add<Output = T> + Mul<f64, Output = T>>(r: &mut [T], delta:
 /// is then added to the stored position in one operation: shifting a body by a multiple of
 /// the box grid then commutes with the step (spec/boundaries.md). `rot[k][0]` is ω (space
 /// frame for spheres, body frame for composites) and `quat[k][0]` the orientation.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub(super) struct GearState {
     trans: Vec<[Vector3<f64>; 5]>,
     rot: Vec<[Vector3<f64>; 4]>,

@@ -4,7 +4,7 @@ use crate::particle::{Bodies, BodyKind};
 use std::f64::consts::PI;
 
 /// What to do when dt exceeds the limit.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum DtPolicy {
     /// `World::new` returns `EngineError::TimeStepTooLarge`.
     Refuse,
@@ -13,7 +13,7 @@ pub enum DtPolicy {
 }
 
 /// dt must not exceed t_c / `steps_per_collision`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct DtCheck {
     pub steps_per_collision: f64,
     pub policy: DtPolicy,
@@ -33,7 +33,7 @@ impl Default for DtCheck {
 }
 
 /// Result of the check, kept by the world.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct TimeStepReport {
     /// Collision time π sqrt(m_eff/k1) of the smallest pair (s).
     pub collision_time: f64,

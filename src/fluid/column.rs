@@ -24,7 +24,7 @@ use super::tridiagonal;
 pub const MIN_FLUID_FRACTION: f64 = 1e-3;
 
 /// Fluid density and kinematic viscosity.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FluidProperties {
     /// ρ, kg m⁻³.
     pub density: f64,
@@ -71,6 +71,7 @@ fn check(
 }
 
 /// The stack of fluid slabs and the scratch its implicit step needs.
+#[derive(serde::Serialize, serde::Deserialize)]
 pub struct SlabColumn {
     thickness: f64,
     props: FluidProperties,

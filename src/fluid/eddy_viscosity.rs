@@ -7,7 +7,7 @@
 //! parameter (spec/fluid.md discusses the choice and its effect on the law of the wall).
 
 /// Mixing-length model: l(z) = kappa·max(0, z − z0).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct MixingLength {
     /// Mixing-length constant κ_l (0.41 = Prandtl's l = κz; 1 = the seed read literally).
     pub kappa: f64,

@@ -11,7 +11,7 @@ use nalgebra::{UnitQuaternion, Vector3};
 use thiserror::Error;
 
 /// What a body is; decides how it moves and which pairs are built.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum BodyKind {
     /// One sphere; rotation is isotropic (scalar inertia).
     Sphere,
@@ -34,7 +34,7 @@ pub enum ParticleError {
 }
 
 /// One entry per rigid body.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub struct Bodies {
     /// Centre of mass (m).
     pub position: Vec<Vector3<f64>>,
@@ -58,7 +58,7 @@ pub struct Bodies {
 }
 
 /// One entry per contact sphere.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, serde::Serialize, serde::Deserialize)]
 pub struct Elements {
     /// Owning body.
     pub body: Vec<u32>,

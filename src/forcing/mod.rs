@@ -1,0 +1,67 @@
+//! The free stream u∞(t) that drives fluid and grains (seed §§3.2.2, 3.4; issue 4).
+//!
+//! The imposed bed-parallel pressure gradient is −ρ a∞(t) with a∞ = du∞/dt: it acts on
+//! every slab and, through eq 3.12's fluid-acceleration term, on every grain. A forcing
+//! supplies u∞ (for output and the column's initial state) and a∞ (the driving term).
+//! Waveforms (eq 2.1, eq 3.14 literal, King's half-cycle sine) act along a direction in
+//! the bed plane; a steady pressure gradient and a measured time series are also offered.
+//! See spec/forcing.md.
+
+mod time_series;
+
+pub use time_series::{TimeSeries, TimeSeriesError};
+
+use crate::theory::waveform::Waveform;
+
+/// A free-stream forcing.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Forcing {
+    /// A periodic waveform u(t) along the unit vector `direction` = (cos θ, sin θ) in x–y.
+    Wave {
+        waveform: Waveform,
+        direction: [f64; 2],
+    },
+    /// A constant pressure gradient: a∞ fixed, u∞(t) = a∞ t (the free stream of an
+    /// unbounded fluid; the slabs reach a steady state once the bed stress balances it).
+    PressureGradient { acceleration: [f64; 2] },
+    /// A piecewise-linear u∞(t) through measured samples (see [`TimeSeries`]).
+    Series(TimeSeries),
+}
+
+impl Forcing {
+    /// u∞(t), m s⁻¹, x and y.
+    pub fn velocity(&self, t: f64) -> [f64; 2] {
+        match self {
+            Forcing::Wave {
+                waveform,
+                direction,
+            } => scale(*direction, waveform.velocity(t)),
+            Forcing::PressureGradient { acceleration } => scale(*acceleration, t),
+            Forcing::Series(s) => s.velocity(t),
+        }
+    }
+
+    /// a∞(t) = du∞/dt, m s⁻², x and y.
+    pub fn acceleration(&self, t: f64) -> [f64; 2] {
+        match self {
+            Forcing::Wave {
+                waveform,
+                direction,
+            } => scale(*direction, waveform.acceleration(t)),
+            Forcing::PressureGradient { acceleration } => *acceleration,
+            Forcing::Series(s) => s.acceleration(t),
+        }
+    }
+
+    /// The wave period for per-period statistics (None for non-periodic forcing).
+    pub fn period(&self) -> Option<f64> {
+        match self {
+            Forcing::Wave { waveform, .. } => Some(waveform.period()),
+            _ => None,
+        }
+    }
+}
+
+fn scale(v: [f64; 2], s: f64) -> [f64; 2] {
+    [v[0] * s, v[1] * s]
+}
