@@ -16,5 +16,7 @@ pub mod forcing;
 pub mod observe;
 pub mod particle;
 pub mod rigid_body;
+pub mod run;
+pub mod scene;
 pub mod shape;
 pub mod theory;

@@ -4,6 +4,8 @@
 
 mod composite;
 mod formula;
+mod plot;
+mod simulate;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -25,6 +27,14 @@ enum Command {
     Composite(composite::Args),
     /// Evaluate one closed-form law of the seed or of the reference literature, as JSON.
     Formula(formula::Args),
+    /// Run a scene: flux.csv, profiles.csv, summary.json (and trace/VTK) in --out DIR.
+    Run(simulate::RunArgs),
+    /// Validate a scene; print the resolved scene and the time-step check.
+    Check(simulate::CheckArgs),
+    /// Settle a generated bed and save it as a bed file.
+    Settle(simulate::SettleArgs),
+    /// Draw flux.svg and profiles.svg from a run folder.
+    Plot(plot::Args),
 }
 
 /// A user-facing failure: printed as `surfdem: <message>` and exit code 2.
@@ -38,6 +48,10 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         Command::Composite(args) => composite::run(&args),
         Command::Formula(args) => formula::run(&args),
+        Command::Run(args) => simulate::run(&args),
+        Command::Check(args) => simulate::check(&args),
+        Command::Settle(args) => simulate::settle(&args),
+        Command::Plot(args) => plot::run(&args),
     };
     match result {
         Ok(json) => {

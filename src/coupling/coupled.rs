@@ -43,6 +43,20 @@ pub enum CouplingError {
     BadMixingThreshold(f64),
 }
 
+/// Which fluid acceleration Du_f/Dt eq 3.12's fluid-acceleration and added-mass terms use.
+///
+/// `Slabs` (the volume-weighted slab accelerations of the previous step) makes the
+/// coupling an explicit iteration whose gain on a slab of concentration N is
+/// (1 + c_m) N / (1 − N): above N = 0.4, i.e. inside any packed bed, it grows without
+/// bound (spec/coupling.md, `tests/coupling_stability.rs`). `FreeStream` uses a∞, the
+/// boundary-layer pressure acceleration −(1/ρ)∂p/∂x, which is the same at every height;
+/// the drag still carries the slab velocities. It is the default.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum FluidAcceleration {
+    FreeStream,
+    Slabs,
+}
+
 /// One mobile grain's share of the current step.
 struct GrainStep {
     body: usize,
@@ -64,6 +78,7 @@ pub struct CoupledWorld {
     terms: ForceTerms,
     mixing_threshold: f64,
     mixing_origin: f64,
+    fluid_acceleration: FluidAcceleration,
     free_stream: FreeStream,
     /// Per-step scratch, one entry per mobile body (capacity fixed at set-up).
     grains: Vec<GrainStep>,
@@ -90,6 +105,7 @@ impl CoupledWorld {
             terms,
             mixing_threshold: DEFAULT_MIXING_THRESHOLD,
             mixing_origin: 0.0,
+            fluid_acceleration: FluidAcceleration::FreeStream,
             free_stream,
             grains: Vec::with_capacity(mobile),
         };
@@ -105,6 +121,12 @@ impl CoupledWorld {
         self.mixing_threshold = n_z;
         self.update_concentration();
         Ok(self)
+    }
+
+    /// Chooses the fluid acceleration at the grains (see [`FluidAcceleration`]).
+    pub fn with_fluid_acceleration(mut self, source: FluidAcceleration) -> CoupledWorld {
+        self.fluid_acceleration = source;
+        self
     }
 
     pub fn world(&self) -> &World {
@@ -230,7 +252,10 @@ impl CoupledWorld {
             });
             let at = FluidAtGrain {
                 velocity: Vector3::new(u_sum[0], u_sum[1], 0.0) / slab_volume,
-                acceleration: Vector3::new(a_sum[0], a_sum[1], 0.0) / slab_volume,
+                acceleration: match self.fluid_acceleration {
+                    FluidAcceleration::FreeStream => a_inf,
+                    FluidAcceleration::Slabs => Vector3::new(a_sum[0], a_sum[1], 0.0) / slab_volume,
+                },
                 pressure_acceleration: a_inf,
             };
             let shape = GrainShape {
@@ -263,6 +288,54 @@ impl CoupledWorld {
                 let per_volume = g.reaction[c] * inv_area / g.slab_volume;
                 for_each_slab(g.z, g.radius, h, n, |i, v| slab_force[i] += per_volume * v);
             }
+        }
+    }
+}
+
+/// Everything a [`CoupledWorld`] carries from step to step (its per-step scratch is
+/// rebuilt each step), for checkpoints: restoring it and stepping on gives the same
+/// numbers, bit for bit, as never having stopped.
+#[derive(Clone, serde::Serialize, serde::Deserialize)]
+pub struct CoupledState {
+    world: World,
+    column: SlabColumn,
+    terms: ForceTerms,
+    mixing_threshold: f64,
+    mixing_origin: f64,
+    fluid_acceleration: FluidAcceleration,
+}
+
+impl CoupledWorld {
+    /// A copy of the state (see [`CoupledState`]).
+    pub fn state(&self) -> CoupledState {
+        CoupledState {
+            world: self.world.clone(),
+            column: self.column.clone(),
+            terms: self.terms,
+            mixing_threshold: self.mixing_threshold,
+            mixing_origin: self.mixing_origin,
+            fluid_acceleration: self.fluid_acceleration,
+        }
+    }
+
+    /// Resumes from `state` under the free stream `free_stream`.
+    pub fn from_state(state: CoupledState, free_stream: FreeStream) -> CoupledWorld {
+        let mobile = state
+            .world
+            .bodies()
+            .kind
+            .iter()
+            .filter(|&&k| k != BodyKind::Fixed)
+            .count();
+        CoupledWorld {
+            world: state.world,
+            column: state.column,
+            terms: state.terms,
+            mixing_threshold: state.mixing_threshold,
+            mixing_origin: state.mixing_origin,
+            fluid_acceleration: state.fluid_acceleration,
+            free_stream,
+            grains: Vec::with_capacity(mobile),
         }
     }
 }

@@ -71,7 +71,7 @@ fn check(
 }
 
 /// The stack of fluid slabs and the scratch its implicit step needs.
-#[derive(serde::Serialize, serde::Deserialize)]
+#[derive(Clone, serde::Serialize, serde::Deserialize)]
 pub struct SlabColumn {
     thickness: f64,
     props: FluidProperties,

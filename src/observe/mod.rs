@@ -1,3 +1,5 @@
-//! Measurements made on simulation or model output (fits, later flux and profiles).
+//! Measurements on simulations and fits to them.
 
 pub mod fit;
+pub mod measure;
+pub mod periods;

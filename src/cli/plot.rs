@@ -1,0 +1,118 @@
+//! `surfdem plot DIR`: flux.svg (u∞, a∞ and q_x against time, as seed Fig. 3.6) and
+//! profiles.svg (the last fluid-velocity and concentration profiles) from a run folder.
+
+use super::CliError;
+use plotters::prelude::*;
+use serde_json::{json, Value};
+use std::path::{Path, PathBuf};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// A folder written by `surfdem run`.
+    pub dir: PathBuf,
+}
+
+/// Columns of a CSV file, by header name.
+fn read_columns(path: &Path, names: &[&str]) -> Result<Vec<Vec<f64>>, CliError> {
+    let err = |e: String| CliError(format!("{}: {e}", path.display()));
+    let mut reader = csv::Reader::from_path(path).map_err(|e| err(e.to_string()))?;
+    let header = reader.headers().map_err(|e| err(e.to_string()))?.clone();
+    let index: Vec<usize> = names
+        .iter()
+        .map(|n| {
+            header
+                .iter()
+                .position(|h| h == *n)
+                .ok_or_else(|| err(format!("no column {n}")))
+        })
+        .collect::<Result<_, _>>()?;
+    let mut cols = vec![Vec::new(); names.len()];
+    for record in reader.records() {
+        let record = record.map_err(|e| err(e.to_string()))?;
+        for (c, &i) in index.iter().enumerate() {
+            cols[c].push(record[i].parse::<f64>().map_err(|e| err(e.to_string()))?);
+        }
+    }
+    if cols[0].is_empty() {
+        return Err(err("no data rows".into()));
+    }
+    Ok(cols)
+}
+
+fn range(v: &[f64]) -> std::ops::Range<f64> {
+    let (lo, hi) = v
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+    let pad = if hi > lo {
+        0.05 * (hi - lo)
+    } else {
+        1e-9f64.max(lo.abs() * 0.05)
+    };
+    (lo - pad)..(hi + pad)
+}
+
+type Panel<'a> = (&'a str, &'a [f64], &'a [f64]);
+
+/// Stacked line panels (label, x, y) sharing the x label.
+fn panels(path: &Path, x_label: &str, items: &[Panel<'_>]) -> Result<(), String> {
+    let root = SVGBackend::new(path, (900, 300 * items.len() as u32)).into_drawing_area();
+    root.fill(&WHITE).map_err(|e| e.to_string())?;
+    for (area, (label, x, y)) in root.split_evenly((items.len(), 1)).iter().zip(items) {
+        let mut chart = ChartBuilder::on(area)
+            .margin(12)
+            .x_label_area_size(36)
+            .y_label_area_size(70)
+            .build_cartesian_2d(range(x), range(y))
+            .map_err(|e| e.to_string())?;
+        chart
+            .configure_mesh()
+            .x_desc(x_label)
+            .y_desc(*label)
+            .draw()
+            .map_err(|e| e.to_string())?;
+        chart
+            .draw_series(LineSeries::new(
+                x.iter().cloned().zip(y.iter().cloned()),
+                &BLUE,
+            ))
+            .map_err(|e| e.to_string())?;
+    }
+    root.present().map_err(|e| e.to_string())
+}
+
+pub fn run(args: &Args) -> Result<Value, CliError> {
+    let flux = args.dir.join("flux.csv");
+    let c = read_columns(&flux, &["t_s", "u_inf_m_s", "a_inf_x_m_s2", "q_x_kg_m_s"])?;
+    let flux_svg = args.dir.join("flux.svg");
+    panels(
+        &flux_svg,
+        "t (s)",
+        &[
+            ("u_inf (m/s)", &c[0], &c[1]),
+            ("a_inf (m/s2)", &c[0], &c[2]),
+            ("q_x (kg/m/s)", &c[0], &c[3]),
+        ],
+    )
+    .map_err(|e| CliError(format!("{}: {e}", flux_svg.display())))?;
+    let mut written = vec![flux_svg.display().to_string()];
+    let profiles = args.dir.join("profiles.csv");
+    if profiles.exists() {
+        let p = read_columns(&profiles, &["t_s", "z_m", "u_fluid_m_s", "concentration"])?;
+        let last = *p[0].last().expect("read_columns refuses empty files");
+        let rows: Vec<usize> = (0..p[0].len()).filter(|&i| p[0][i] == last).collect();
+        let pick = |k: usize| rows.iter().map(|&i| p[k][i]).collect::<Vec<f64>>();
+        let (z, u, n) = (pick(1), pick(2), pick(3));
+        let svg = args.dir.join("profiles.svg");
+        panels(
+            &svg,
+            "value",
+            &[
+                ("z (m) vs u_fluid (m/s)", &u, &z),
+                ("z (m) vs concentration", &n, &z),
+            ],
+        )
+        .map_err(|e| CliError(format!("{}: {e}", svg.display())))?;
+        written.push(svg.display().to_string());
+    }
+    Ok(json!({ "written": written }))
+}

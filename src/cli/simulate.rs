@@ -1,0 +1,127 @@
+//! `surfdem run`, `surfdem check` and `surfdem settle`: scenes in, results out.
+//! Spec: spec/run.md and spec/scene.md.
+
+use super::CliError;
+use crate::bed::bed_file;
+use crate::run::{self, RunOptions};
+use crate::scene::{self, Scene};
+use serde_json::{json, Value};
+use std::path::PathBuf;
+
+#[derive(clap::Args)]
+pub struct RunArgs {
+    /// Scene file (TOML).
+    pub scene: Option<PathBuf>,
+    /// Output folder (created; must not already hold results).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Continue the checkpointed run in this folder.
+    #[arg(long, conflicts_with_all = ["scene", "out"])]
+    pub resume: Option<PathBuf>,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+    /// Write grain states to trace.csv every run.trace_interval_s.
+    #[arg(long)]
+    pub trace: bool,
+    /// Write VTK frames (vtk/, grains.pvd) every run.trace_interval_s.
+    #[arg(long)]
+    pub vtk: bool,
+    /// Stop after this many steps, leaving a checkpoint (testing resume).
+    #[arg(long, hide = true)]
+    pub stop_after: Option<u64>,
+}
+
+#[derive(clap::Args)]
+pub struct CheckArgs {
+    /// Scene file (TOML).
+    pub scene: PathBuf,
+}
+
+#[derive(clap::Args)]
+pub struct SettleArgs {
+    /// Scene file (TOML) with a generated [bed] and [bed.settle].
+    pub scene: PathBuf,
+    /// Bed file to write (CSV, for `[bed] file = ...`).
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+fn load(path: &PathBuf) -> Result<Scene, CliError> {
+    let loaded = scene::load(path).map_err(|e| CliError(e.to_string()))?;
+    Scene::new(loaded).map_err(|e| CliError(e.to_string()))
+}
+
+/// The summary without the (long) resolved scene.
+fn brief(mut summary: Value, out: &std::path::Path) -> Value {
+    if let Some(m) = summary.as_object_mut() {
+        m.remove("scene");
+        m.insert("out".into(), json!(out.display().to_string()));
+    }
+    summary
+}
+
+pub fn run(args: &RunArgs) -> Result<Value, CliError> {
+    let options = RunOptions {
+        quiet: args.quiet,
+        trace: args.trace,
+        vtk: args.vtk,
+        stop_after: args.stop_after,
+    };
+    let err = |e: run::RunError| CliError(e.to_string());
+    match (&args.resume, &args.scene, &args.out) {
+        (Some(dir), _, _) => Ok(brief(run::resume(dir, options).map_err(err)?, dir)),
+        (None, Some(scene), Some(out)) => Ok(brief(
+            run::run(&load(scene)?, out, options).map_err(err)?,
+            out,
+        )),
+        _ => Err(CliError(
+            "give SCENE.toml --out DIR, or --resume DIR".into(),
+        )),
+    }
+}
+
+pub fn check(args: &CheckArgs) -> Result<Value, CliError> {
+    let scene = load(&args.scene)?;
+    let model = scene::model::Model::new(&scene).map_err(|e| CliError(e.to_string()))?;
+    let report = model.world().and_then(|w| w.time_step_report());
+    let fx = scene.effects;
+    Ok(json!({
+        "scene_file": args.scene.display().to_string(),
+        "scene": scene.loaded.file,
+        "built": {
+            "grains": model.world().map(|w| w.len()),
+            "fluid_slabs": model.column().map(|c| c.len()),
+            "settle_phase": scene.settle.is_some(),
+            "effects": fx,
+        },
+        "time_step": {
+            "dt_s": scene.dt,
+            "collision_time_s": report.map(|r| r.collision_time),
+            "limit_s": report.map(|r| r.limit),
+            "steps_per_collision": scene.dt_check.steps_per_collision,
+            "within_limit": report.map(|r| !r.exceeded),
+            "steps": (scene.duration / scene.dt).round() as u64,
+        },
+    }))
+}
+
+pub fn settle(args: &SettleArgs) -> Result<Value, CliError> {
+    let scene = load(&args.scene)?;
+    let spec = scene.settle.clone().ok_or_else(|| {
+        CliError(format!(
+            "{}: the scene has no generated bed with [bed.settle]",
+            args.scene.display()
+        ))
+    })?;
+    let (bed, report) = run::settle::settle(&scene, &spec).map_err(|e| CliError(e.to_string()))?;
+    let tmp = args.out.with_extension("csv.part");
+    let io = |e: std::io::Error| CliError(format!("{}: {e}", args.out.display()));
+    let mut file = std::io::BufWriter::new(std::fs::File::create(&tmp).map_err(io)?);
+    bed_file::write(&mut file, &bed).map_err(io)?;
+    std::io::Write::flush(&mut file).map_err(io)?;
+    std::fs::rename(&tmp, &args.out).map_err(io)?;
+    Ok(
+        json!({ "bed_file": args.out.display().to_string(), "spheres": bed.len(), "settle": report }),
+    )
+}

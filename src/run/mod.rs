@@ -1,0 +1,176 @@
+//! `surfdem run`: a scene in, results out (issue 5). See spec/run.md.
+//!
+//! A run (1) settles a generated bed if the scene asks for it, (2) steps the model for
+//! `run.duration_s`, writing at integer step cadences flux.csv, profiles.csv and,
+//! on request, trace.csv and VTK frames, (3) writes summary.json. Outputs are written
+//! as `NAME.part` and renamed only when the run completes, so a folder never holds a
+//! half-written result under its final name. Checkpoints (`checkpoint.bin`) store the
+//! model state, the step, the statistics samples and the length of every partial
+//! output; `--resume` truncates the partial outputs to those lengths and continues, so
+//! a resumed run writes the same bytes as an uninterrupted one.
+
+pub mod checkpoint;
+mod outputs;
+pub mod settle;
+pub mod summary;
+mod vtk;
+
+use crate::scene::model::Model;
+use crate::scene::{Scene, SceneError};
+use checkpoint::Checkpoint;
+use outputs::Outputs;
+use std::io::IsTerminal;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// What can stop a run.
+#[derive(Debug, thiserror::Error)]
+pub enum RunError {
+    #[error(transparent)]
+    Scene(#[from] SceneError),
+    #[error("{path}: {reason}")]
+    Io { path: PathBuf, reason: String },
+}
+
+impl RunError {
+    pub fn io(path: &Path, e: impl std::fmt::Display) -> RunError {
+        RunError::Io {
+            path: path.to_path_buf(),
+            reason: e.to_string(),
+        }
+    }
+}
+
+/// Run options from the command line.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct RunOptions {
+    pub quiet: bool,
+    pub trace: bool,
+    pub vtk: bool,
+    /// Stop (as if killed) after this many steps, leaving the checkpoint: for tests.
+    pub stop_after: Option<u64>,
+}
+
+/// Integer step cadences.
+#[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
+pub struct Steps {
+    pub total: u64,
+    pub output: u64,
+    pub profile: u64,
+    pub trace: u64,
+    pub checkpoint: Option<u64>,
+}
+
+impl Steps {
+    fn of(scene: &Scene) -> Steps {
+        let every = |s: f64| ((s / scene.dt).round() as u64).max(1);
+        Steps {
+            total: (scene.duration / scene.dt).round() as u64,
+            output: every(scene.cadence.output),
+            profile: every(scene.cadence.profile),
+            trace: every(scene.cadence.trace),
+            checkpoint: scene.cadence.checkpoint.map(every),
+        }
+    }
+}
+
+/// Runs `scene` into `out` (a new run) and returns the summary JSON.
+pub fn run(scene: &Scene, out: &Path, options: RunOptions) -> Result<serde_json::Value, RunError> {
+    outputs::prepare_folder(out)?;
+    let (scene, settle) = match &scene.settle {
+        Some(spec) => {
+            let (bed, report) = settle::settle(scene, spec)?;
+            (settle::with_bed(scene, &bed), Some(report))
+        }
+        None => (scene.clone(), None),
+    };
+    let model = Model::new(&scene)?;
+    let outputs = Outputs::create(out, &scene, &model, options)?;
+    std::fs::write(out.join("scene.toml"), &scene.loaded.text).map_err(|e| RunError::io(out, e))?;
+    let start = Checkpoint::start(&scene, settle, options);
+    drive(&scene, model, start, outputs, out, options, false)
+}
+
+/// Continues the run checkpointed in `out`.
+/// The trace/VTK choices are those of the original run.
+pub fn resume(out: &Path, options: RunOptions) -> Result<serde_json::Value, RunError> {
+    let cp = Checkpoint::read(out)?;
+    let scene = cp.scene()?;
+    let state = cp
+        .model
+        .clone()
+        .ok_or_else(|| RunError::io(out, "the checkpoint holds no model state"))?;
+    let model = Model::from_state(state, &scene);
+    let options = RunOptions {
+        trace: cp.trace,
+        vtk: cp.vtk,
+        ..options
+    };
+    let outputs = Outputs::reopen(out, &scene, &model, &cp)?;
+    drive(&scene, model, cp, outputs, out, options, true)
+}
+
+fn drive(
+    scene: &Scene,
+    mut model: Model,
+    mut cp: Checkpoint,
+    mut outputs: Outputs,
+    out: &Path,
+    options: RunOptions,
+    resumed: bool,
+) -> Result<serde_json::Value, RunError> {
+    let steps = Steps::of(scene);
+    let bar = if options.quiet || !std::io::stderr().is_terminal() {
+        indicatif::ProgressBar::hidden()
+    } else {
+        let style = indicatif::ProgressStyle::with_template(
+            "{bar:40} t = {msg} s  {per_sec} steps/s  ETA {eta}",
+        )
+        .expect("the progress template is valid");
+        indicatif::ProgressBar::new(steps.total).with_style(style)
+    };
+    bar.set_position(cp.step);
+    let clock = Instant::now();
+    let forcing = scene.forcing.as_ref();
+    let first = cp.step;
+    loop {
+        let step = model.steps();
+        // A checkpoint is taken after its step's outputs were written.
+        if !(resumed && step == first) {
+            outputs.record(step, &steps, &model, forcing, &mut cp.samples)?;
+        }
+        if step >= steps.total {
+            break;
+        }
+        if step > first && steps.checkpoint.is_some_and(|c| step % c == 0) {
+            cp.save(
+                out,
+                step,
+                &model,
+                &mut outputs,
+                clock.elapsed().as_secs_f64(),
+            )?;
+        }
+        if options.stop_after.is_some_and(|n| step >= first + n) {
+            cp.save(
+                out,
+                step,
+                &model,
+                &mut outputs,
+                clock.elapsed().as_secs_f64(),
+            )?;
+            return Ok(serde_json::json!({ "stopped_at_step": step }));
+        }
+        model.step(forcing);
+        if step % 1000 == 0 {
+            bar.set_position(step);
+            bar.set_message(format!("{:.4}", model.time()));
+        }
+    }
+    bar.finish_and_clear();
+    let wall = cp.wall_time_s + clock.elapsed().as_secs_f64();
+    let summary = summary::summary(scene, &model, &cp, wall, steps.output);
+    outputs.finish(&summary)?;
+    checkpoint::remove(out);
+    Ok(summary)
+}

@@ -1,0 +1,324 @@
+//! The files a run writes, as `.part` files until the run completes (see `run`).
+
+use super::checkpoint::Checkpoint;
+use super::{RunError, RunOptions, Steps};
+use crate::forcing::Forcing;
+use crate::observe::measure::{bedload_flux, grain_velocity_profile, sheet_thickness};
+use crate::observe::periods::Sample;
+use crate::scene::model::Model;
+use crate::scene::Scene;
+use std::fs::{File, OpenOptions};
+use std::io::{BufWriter, Seek, SeekFrom, Write};
+use std::path::{Path, PathBuf};
+
+const FLUX_HEADER: &str = "t_s,u_inf_m_s,v_inf_m_s,a_inf_x_m_s2,a_inf_y_m_s2,q_x_kg_m_s,q_y_kg_m_s,bed_level_m,sheet_thickness_m,max_overlap_fraction";
+const PROFILE_HEADER: &str =
+    "t_s,z_m,u_fluid_m_s,v_fluid_m_s,concentration,grain_u_m_s,grain_v_m_s,eddy_viscosity_m2_s";
+const TRACE_HEADER: &str =
+    "t_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s,qw,qx,qy,qz";
+/// Final names a run may leave in its folder; a folder holding any of them is not reused.
+const RESULTS: [&str; 5] = [
+    "flux.csv",
+    "profiles.csv",
+    "trace.csv",
+    "summary.json",
+    "grains.pvd",
+];
+
+/// A partial output file.
+struct Part {
+    name: &'static str,
+    path: PathBuf,
+    writer: BufWriter<File>,
+}
+
+impl Part {
+    fn create(dir: &Path, name: &'static str, header: &str) -> Result<Part, RunError> {
+        let path = dir.join(format!("{name}.part"));
+        let file = File::create(&path).map_err(|e| RunError::io(&path, e))?;
+        let mut part = Part {
+            name,
+            path,
+            writer: BufWriter::new(file),
+        };
+        writeln!(part.writer, "{header}").map_err(|e| RunError::io(&part.path, e))?;
+        Ok(part)
+    }
+
+    /// Reopens a partial output truncated to the checkpoint length.
+    fn reopen(dir: &Path, name: &'static str, cp: &Checkpoint) -> Result<Part, RunError> {
+        let path = dir.join(format!("{name}.part"));
+        let len = cp
+            .lengths
+            .iter()
+            .find(|(n, _)| n == name)
+            .map(|l| l.1)
+            .ok_or_else(|| RunError::io(&path, "the checkpoint does not know this output"))?;
+        let mut file = OpenOptions::new()
+            .write(true)
+            .open(&path)
+            .map_err(|e| RunError::io(&path, format!("cannot resume: {e}")))?;
+        file.set_len(len).map_err(|e| RunError::io(&path, e))?;
+        file.seek(SeekFrom::End(0))
+            .map_err(|e| RunError::io(&path, e))?;
+        Ok(Part {
+            name,
+            path,
+            writer: BufWriter::new(file),
+        })
+    }
+
+    fn len(&mut self) -> Result<u64, RunError> {
+        self.writer
+            .flush()
+            .map_err(|e| RunError::io(&self.path, e))?;
+        self.writer
+            .get_mut()
+            .stream_position()
+            .map_err(|e| RunError::io(&self.path, e))
+    }
+
+    fn finish(mut self, dir: &Path) -> Result<(), RunError> {
+        self.writer
+            .flush()
+            .map_err(|e| RunError::io(&self.path, e))?;
+        std::fs::rename(&self.path, dir.join(self.name)).map_err(|e| RunError::io(&self.path, e))
+    }
+}
+
+/// Creates `out` if needed and refuses a folder that already holds results.
+pub fn prepare_folder(out: &Path) -> Result<(), RunError> {
+    std::fs::create_dir_all(out).map_err(|e| RunError::io(out, e))?;
+    if let Some(name) = RESULTS.iter().find(|n| out.join(n).exists()) {
+        return Err(RunError::io(out, format!("already holds results ({name}): choose another --out or remove them (nothing was written)")));
+    }
+    Ok(())
+}
+
+/// All outputs of a run.
+pub struct Outputs {
+    dir: PathBuf,
+    flux: Part,
+    profiles: Option<Part>,
+    trace: Option<Part>,
+    vtk: Option<Vec<(f64, String)>>,
+    grain_velocity: Vec<[f64; 2]>,
+    grain_volume: Vec<f64>,
+}
+
+macro_rules! w {
+    ($part:expr, $($arg:tt)*) => {
+        writeln!($part.writer, $($arg)*).map_err(|e| RunError::io(&$part.path, e))
+    };
+}
+
+impl Outputs {
+    fn new(
+        dir: &Path,
+        model: &Model,
+        parts: [Option<Part>; 3],
+        vtk: Option<Vec<(f64, String)>>,
+    ) -> Outputs {
+        let n = model.column().map_or(0, |c| c.len());
+        let [flux, profiles, trace] = parts;
+        Outputs {
+            dir: dir.to_path_buf(),
+            flux: flux.expect("flux.csv is always written"),
+            profiles,
+            trace,
+            vtk,
+            grain_velocity: vec![[0.0; 2]; n],
+            grain_volume: vec![0.0; n],
+        }
+    }
+
+    pub fn create(
+        dir: &Path,
+        _scene: &Scene,
+        model: &Model,
+        options: RunOptions,
+    ) -> Result<Outputs, RunError> {
+        let grains = model.world().is_some();
+        let parts = [
+            Some(Part::create(dir, "flux.csv", FLUX_HEADER)?),
+            model
+                .column()
+                .map(|_| Part::create(dir, "profiles.csv", PROFILE_HEADER))
+                .transpose()?,
+            (options.trace && grains)
+                .then(|| Part::create(dir, "trace.csv", TRACE_HEADER))
+                .transpose()?,
+        ];
+        let vtk = (options.vtk && grains).then(Vec::new);
+        if vtk.is_some() {
+            std::fs::create_dir_all(dir.join("vtk")).map_err(|e| RunError::io(dir, e))?;
+        }
+        Ok(Outputs::new(dir, model, parts, vtk))
+    }
+
+    pub fn reopen(
+        dir: &Path,
+        _scene: &Scene,
+        model: &Model,
+        cp: &Checkpoint,
+    ) -> Result<Outputs, RunError> {
+        let grains = model.world().is_some();
+        let parts = [
+            Some(Part::reopen(dir, "flux.csv", cp)?),
+            model
+                .column()
+                .map(|_| Part::reopen(dir, "profiles.csv", cp))
+                .transpose()?,
+            (cp.trace && grains)
+                .then(|| Part::reopen(dir, "trace.csv", cp))
+                .transpose()?,
+        ];
+        let vtk = (cp.vtk && grains).then(|| cp.vtk_frames.clone());
+        Ok(Outputs::new(dir, model, parts, vtk))
+    }
+
+    /// Byte lengths of the partial outputs (flushed).
+    pub fn lengths(&mut self) -> Result<Vec<(String, u64)>, RunError> {
+        let mut out = vec![(self.flux.name.to_string(), self.flux.len()?)];
+        for p in [self.profiles.as_mut(), self.trace.as_mut()]
+            .into_iter()
+            .flatten()
+        {
+            out.push((p.name.to_string(), p.len()?));
+        }
+        Ok(out)
+    }
+
+    pub fn vtk_frames(&self) -> Vec<(f64, String)> {
+        self.vtk.clone().unwrap_or_default()
+    }
+
+    /// Writes whatever is due at `step`.
+    pub fn record(
+        &mut self,
+        step: u64,
+        steps: &Steps,
+        model: &Model,
+        forcing: Option<&Forcing>,
+        samples: &mut Vec<Sample>,
+    ) -> Result<(), RunError> {
+        let t = model.time();
+        if step % steps.output == 0 {
+            let (u, a) =
+                forcing.map_or(([0.0; 2], [0.0; 2]), |f| (f.velocity(t), f.acceleration(t)));
+            let q = model.world().map_or([0.0; 2], bedload_flux);
+            let z0 = model.bed_level().unwrap_or(0.0);
+            let thickness = match (model.column(), model.world()) {
+                (Some(c), Some(_)) => sheet_thickness(c.concentration(), c.thickness(), z0),
+                _ => 0.0,
+            };
+            let overlap = model
+                .world()
+                .map_or(0.0, |w| w.stats().max_overlap_fraction);
+            w!(
+                self.flux,
+                "{t},{},{},{},{},{},{},{z0},{thickness},{overlap}",
+                u[0],
+                u[1],
+                a[0],
+                a[1],
+                q[0],
+                q[1]
+            )?;
+            samples.push(Sample {
+                t,
+                u: u[0],
+                a: a[0],
+                q: q[0],
+            });
+        }
+        if let (Some(part), Some(column)) = (self.profiles.as_mut(), model.column()) {
+            if step % steps.profile == 0 {
+                let (n, h) = (column.len(), column.thickness());
+                if let Some(world) = model.world() {
+                    grain_velocity_profile(
+                        world,
+                        h,
+                        n,
+                        &mut self.grain_velocity,
+                        &mut self.grain_volume,
+                    );
+                }
+                let (u, v, c, nu) = (
+                    column.velocity(0),
+                    column.velocity(1),
+                    column.concentration(),
+                    column.effective_viscosity(),
+                );
+                for i in 0..n {
+                    let g = self.grain_velocity[i];
+                    w!(
+                        part,
+                        "{t},{},{},{},{},{},{},{}",
+                        column.z_centre(i),
+                        u[i],
+                        v[i],
+                        c[i],
+                        g[0],
+                        g[1],
+                        nu[i]
+                    )?;
+                }
+            }
+        }
+        if let (Some(world), true) = (model.world(), step % steps.trace == 0) {
+            if let Some(part) = self.trace.as_mut() {
+                for b in 0..world.len() {
+                    let (p, v, om, q) = (
+                        world.position(b),
+                        world.velocity(b),
+                        world.omega(b),
+                        world.orientation(b),
+                    );
+                    let q = q.quaternion();
+                    w!(
+                        part,
+                        "{t},{b},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                        p.x,
+                        p.y,
+                        p.z,
+                        v.x,
+                        v.y,
+                        v.z,
+                        om.x,
+                        om.y,
+                        om.z,
+                        q.w,
+                        q.i,
+                        q.j,
+                        q.k
+                    )?;
+                }
+            }
+            if let Some(frames) = self.vtk.as_mut() {
+                let name = format!("vtk/grains_{step:010}.vtk");
+                super::vtk::write_grains(&self.dir.join(&name), world)
+                    .map_err(|e| RunError::io(&self.dir.join(&name), e))?;
+                frames.push((t, name));
+            }
+        }
+        Ok(())
+    }
+
+    /// Renames the partial outputs, writes summary.json and the VTK index.
+    pub fn finish(self, summary: &serde_json::Value) -> Result<(), RunError> {
+        let dir = self.dir.clone();
+        if let Some(frames) = &self.vtk {
+            super::vtk::write_index(&dir.join("grains.pvd"), frames)
+                .map_err(|e| RunError::io(&dir.join("grains.pvd"), e))?;
+        }
+        self.flux.finish(&dir)?;
+        for p in [self.profiles, self.trace].into_iter().flatten() {
+            p.finish(&dir)?;
+        }
+        let text = serde_json::to_string_pretty(summary).expect("JSON values always serialise");
+        let tmp = dir.join("summary.json.part");
+        std::fs::write(&tmp, text + "\n").map_err(|e| RunError::io(&tmp, e))?;
+        std::fs::rename(&tmp, dir.join("summary.json")).map_err(|e| RunError::io(&tmp, e))
+    }
+}

@@ -1,0 +1,125 @@
+//! The settle phase of a generated bed (seed §3.3.1): the lattice falls under gravity
+//! (with the scene's fluid at rest, if any) until the rms grain speed falls below a
+//! threshold, checked at a fixed cadence, or a time limit passes. The settled spheres
+//! become the run's initial bed, at rest, and can be saved (`surfdem settle`).
+
+use crate::bed::bed_file::BedSphere;
+use crate::forcing::Forcing;
+use crate::particle::BodyKind;
+use crate::scene::build::{BodySpec, Scene};
+use crate::scene::file::SettleSection;
+use crate::scene::model::Model;
+use crate::scene::SceneError;
+use nalgebra::Vector3;
+
+/// How the settle phase ended.
+#[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct SettleReport {
+    pub time_s: f64,
+    pub rms_speed_m_s: f64,
+    pub converged: bool,
+}
+
+/// rms speed of the mobile bodies (m/s).
+fn rms_speed(model: &Model) -> f64 {
+    let Some(w) = model.world() else { return 0.0 };
+    let b = w.bodies();
+    let (sum, n) = (0..w.len())
+        .filter(|&i| b.kind[i] != BodyKind::Fixed)
+        .fold((0.0, 0usize), |(s, n), i| {
+            (s + b.velocity[i].norm_squared(), n + 1)
+        });
+    if n == 0 {
+        0.0
+    } else {
+        (sum / n as f64).sqrt()
+    }
+}
+
+/// Settles `scene`'s bodies under `settle` and returns the resting bed.
+pub fn settle(
+    scene: &Scene,
+    settle: &SettleSection,
+) -> Result<(Vec<BedSphere>, SettleReport), SceneError> {
+    let s = &scene.loaded;
+    for (field, v) in [
+        ("bed.settle.rms_speed_m_s", settle.rms_speed_m_s),
+        ("bed.settle.max_time_s", settle.max_time_s),
+        ("bed.settle.check_interval_s", settle.check_interval_s),
+    ] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(s.error(
+                field,
+                format!("{field} = {v} is out of range: allowed finite and > 0"),
+            ));
+        }
+    }
+    if scene
+        .bodies
+        .iter()
+        .any(|b| matches!(b, BodySpec::Composite { .. }))
+    {
+        return Err(s.error("bed.settle", "bed.settle handles sphere beds only (explicit composite grains cannot be saved to a bed file)"));
+    }
+    let mut still = scene.clone();
+    still.forcing = scene.forcing.as_ref().map(|_| Forcing::PressureGradient {
+        acceleration: [0.0; 2],
+    });
+    let mut model = Model::new(&still)?;
+    if let Some(c) = model_column_mut(&mut model) {
+        for k in 0..2 {
+            c.velocity_mut(k).fill(0.0);
+        }
+    }
+    let check_every = ((settle.check_interval_s / scene.dt).round() as u64).max(1);
+    let max_steps = (settle.max_time_s / scene.dt).ceil() as u64;
+    let mut rms = rms_speed(&model);
+    while model.steps() < max_steps {
+        for _ in 0..check_every {
+            model.step(still.forcing.as_ref());
+        }
+        rms = rms_speed(&model);
+        if rms < settle.rms_speed_m_s {
+            break;
+        }
+    }
+    let report = SettleReport {
+        time_s: model.time(),
+        rms_speed_m_s: rms,
+        converged: rms < settle.rms_speed_m_s,
+    };
+    let w = model.world().expect("a settle phase has grains");
+    let (b, e) = (w.bodies(), w.elements());
+    let bed = (0..w.len())
+        .map(|i| BedSphere {
+            fixed: b.kind[i] == BodyKind::Fixed,
+            diameter: 2.0 * e.radius[b.first_element[i] as usize],
+            centre: w.position(i),
+        })
+        .collect();
+    Ok((bed, report))
+}
+
+fn model_column_mut(model: &mut Model) -> Option<&mut crate::fluid::column::SlabColumn> {
+    match model {
+        Model::Coupled(c) => Some(c.column_mut()),
+        _ => None,
+    }
+}
+
+/// `scene` with its bodies replaced by the settled bed (at rest).
+pub fn with_bed(scene: &Scene, bed: &[BedSphere]) -> Scene {
+    let mut out = scene.clone();
+    out.bodies = bed
+        .iter()
+        .map(|b| BodySpec::Sphere {
+            fixed: b.fixed,
+            diameter: b.diameter,
+            position: b.centre,
+            velocity: Vector3::zeros(),
+            omega: Vector3::zeros(),
+        })
+        .collect();
+    out.settle = None;
+    out
+}

@@ -1,0 +1,93 @@
+//! summary.json: the resolved scene, provenance, cost, and the transport statistics
+//! (per wave period and over the whole run), plus a hash of the final state that
+//! golden snapshots and the resume test compare.
+
+use super::checkpoint::Checkpoint;
+use crate::observe::periods::period_stats;
+use crate::particle::BodyKind;
+use crate::scene::model::Model;
+use crate::scene::Scene;
+use serde_json::json;
+
+/// FNV-1a over the bits of the final positions, velocities, spins and slab velocities:
+/// equal hashes mean bitwise-equal states.
+pub fn state_hash(model: &Model) -> String {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    let mut eat = |x: f64| {
+        for byte in x.to_bits().to_le_bytes() {
+            h = (h ^ byte as u64).wrapping_mul(0x0100_0000_01b3);
+        }
+    };
+    if let Some(w) = model.world() {
+        let b = w.bodies();
+        for v in b.position.iter().chain(&b.velocity).chain(&b.omega) {
+            v.iter().for_each(|&c| eat(c));
+        }
+    }
+    if let Some(c) = model.column() {
+        c.velocity(0)
+            .iter()
+            .chain(c.velocity(1))
+            .for_each(|&u| eat(u));
+    }
+    format!("{h:016x}")
+}
+
+/// The summary of a finished run.
+pub fn summary(
+    scene: &Scene,
+    model: &Model,
+    cp: &Checkpoint,
+    wall_s: f64,
+    output_every: u64,
+) -> serde_json::Value {
+    let (grains, fixed) = model.world().map_or((0, 0), |w| {
+        let fixed = w
+            .bodies()
+            .kind
+            .iter()
+            .filter(|&&k| k == BodyKind::Fixed)
+            .count();
+        (w.len() - fixed, fixed)
+    });
+    let steps = model.steps();
+    let dt_out = output_every as f64 * scene.dt;
+    let q: Vec<f64> = cp.samples.iter().map(|s| s.q).collect();
+    let mean = |x: &[f64]| {
+        if x.is_empty() {
+            0.0
+        } else {
+            x.iter().sum::<f64>() / x.len() as f64
+        }
+    };
+    let peak = q
+        .iter()
+        .cloned()
+        .fold(0.0, |m: f64, x| if x.abs() > m.abs() { x } else { m });
+    let periods = scene
+        .forcing
+        .as_ref()
+        .and_then(|f| f.period())
+        .map(|p| period_stats(&cp.samples, dt_out, p));
+    json!({
+        "surfdem_version": env!("CARGO_PKG_VERSION"),
+        "scene_file": scene.loaded.path.display().to_string(),
+        "scene": scene.loaded.file,
+        "seed": scene.loaded.file.run.seed,
+        "dt_s": scene.dt,
+        "steps": steps,
+        "simulated_time_s": model.time(),
+        "mobile_grains": grains,
+        "fixed_spheres": fixed,
+        "settle": cp.settle,
+        "wall_time_s": wall_s,
+        "particle_steps_per_s": if wall_s > 0.0 { grains as f64 * steps as f64 / wall_s } else { 0.0 },
+        "run": {
+            "mean_q_x_kg_m_s": mean(&q),
+            "peak_q_x_kg_m_s": peak,
+            "max_overlap_fraction": model.world().map_or(0.0, |w| w.stats().max_overlap_fraction),
+        },
+        "periods": periods,
+        "final_state_hash": state_hash(model),
+    })
+}

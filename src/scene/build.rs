@@ -1,0 +1,701 @@
+//! A parsed scene → a validated [`Scene`]: every range checked with the field named,
+//! the bodies listed (explicit `[[grains]]`, a generated lattice bed or a saved bed),
+//! the time step fixed. [`Scene::model`] then builds only what the effects ask for.
+
+use super::file::*;
+use super::load::{LoadedScene, SceneError};
+use crate::bed::distribution::SizeDistribution;
+use crate::bed::lattice::{fixed_centres, lattice_centres, FixedLayer, Lattice};
+use crate::bed::{bed_file, BedError};
+use crate::coupling::grain_force::ForceTerms;
+use crate::engine::{timestep, Config, ContactModel, DtCheck, DtPolicy, Effects, Stepper};
+use crate::fluid::column::FluidProperties;
+use crate::fluid::eddy_viscosity::MixingLength;
+use crate::forcing::{Forcing, TimeSeries};
+use crate::particle::ParticleSet;
+use crate::shape::composite::Composite;
+use crate::theory::bed_frame::Slope;
+use crate::theory::waveform::Waveform;
+use nalgebra::{UnitQuaternion, Vector3};
+use rand::SeedableRng;
+use rand_pcg::Pcg64;
+
+/// One body of the initial state.
+#[derive(Debug, Clone, PartialEq)]
+pub enum BodySpec {
+    Sphere {
+        fixed: bool,
+        diameter: f64,
+        position: Vector3<f64>,
+        velocity: Vector3<f64>,
+        omega: Vector3<f64>,
+    },
+    Composite {
+        shape: Composite,
+        position: Vector3<f64>,
+        velocity: Vector3<f64>,
+        omega: Vector3<f64>,
+        orientation: UnitQuaternion<f64>,
+    },
+}
+
+/// The slab column to build.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ColumnSpec {
+    pub slabs: usize,
+    pub thickness: f64,
+    pub properties: FluidProperties,
+    pub mixing: Option<MixingLength>,
+    pub theta: f64,
+    pub mixing_threshold: f64,
+}
+
+/// Output and checkpoint cadences (s).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Cadence {
+    pub output: f64,
+    pub profile: f64,
+    pub checkpoint: Option<f64>,
+    pub trace: f64,
+}
+
+/// A validated scene.
+#[derive(Debug, Clone)]
+pub struct Scene {
+    pub loaded: LoadedScene,
+    pub effects: EffectsSection,
+    /// Grain density (kg/m³) and contact laws; None without grains.
+    pub material: Option<(f64, ContactModel)>,
+    pub bodies: Vec<BodySpec>,
+    pub box_lengths: [f64; 2],
+    pub gravity: Vector3<f64>,
+    pub column: Option<ColumnSpec>,
+    pub terms: ForceTerms,
+    pub forcing: Option<Forcing>,
+    pub dt: f64,
+    pub stepper: Stepper,
+    pub dt_check: DtCheck,
+    pub duration: f64,
+    pub cadence: Cadence,
+    /// Settle phase of a generated bed, before the run.
+    pub settle: Option<SettleSection>,
+}
+
+/// Range check helper: `Err` names the field and the allowed range.
+fn check(
+    scene: &LoadedScene,
+    field: &str,
+    value: f64,
+    ok: bool,
+    allowed: &str,
+) -> Result<f64, SceneError> {
+    if ok && value.is_finite() {
+        Ok(value)
+    } else {
+        Err(scene.error(
+            field,
+            format!("{field} = {value} is out of range: allowed {allowed}"),
+        ))
+    }
+}
+
+fn positive(scene: &LoadedScene, field: &str, value: f64) -> Result<f64, SceneError> {
+    check(scene, field, value, value > 0.0, "finite and > 0")
+}
+
+fn bed_error(scene: &LoadedScene, e: BedError) -> SceneError {
+    let field = e.field.clone();
+    scene.error(&field, e.to_string())
+}
+
+impl Scene {
+    /// Validates a loaded scene.
+    pub fn new(loaded: LoadedScene) -> Result<Scene, SceneError> {
+        let f = loaded.file.clone();
+        let s = &loaded;
+        let fx = f.effects;
+        let lx = positive(s, "domain.lx_m", f.domain.lx_m)?;
+        let ly = positive(s, "domain.ly_m", f.domain.ly_m)?;
+        let slope = Slope::from_degrees(f.domain.alpha_deg, f.domain.beta_deg)
+            .map_err(|e| s.error("domain.beta_deg", format!("domain: {e}")))?;
+        let g = slope.gravity_sim_frame(crate::constants::GRAVITY);
+        let gravity = Vector3::new(g[0], g[1], g[2]);
+        let fluid_terms = [
+            ("eddy_viscosity", fx.eddy_viscosity),
+            ("buoyancy", fx.buoyancy),
+            ("fluid_acceleration", fx.fluid_acceleration),
+            ("added_mass", fx.added_mass),
+            ("drag", fx.drag),
+        ];
+        if !fx.fluid {
+            if let Some((name, _)) = fluid_terms.iter().find(|t| t.1) {
+                return Err(s.error(
+                    &format!("effects.{name}"),
+                    format!("effects.{name} = true needs effects.fluid = true"),
+                ));
+            }
+            for (table, present) in [
+                ("fluid", f.fluid.is_some()),
+                ("forcing", f.forcing.is_some()),
+            ] {
+                if present {
+                    return Err(s.error(&format!("{table}.x"), format!("[{table}] is given but effects.fluid = false: remove it or enable the fluid")));
+                }
+            }
+        }
+        let column = match (fx.fluid, &f.fluid) {
+            (true, None) => {
+                return Err(s.error(
+                    "effects.fluid",
+                    "effects.fluid = true needs a [fluid] table",
+                ))
+            }
+            (true, Some(fl)) => Some(column_spec(s, fl, fx.eddy_viscosity)?),
+            _ => None,
+        };
+        let forcing = match (fx.fluid, &f.forcing) {
+            (true, None) => {
+                return Err(s.error(
+                    "effects.fluid",
+                    "effects.fluid = true needs a [forcing.<kind>] table",
+                ))
+            }
+            (true, Some(fs)) => Some(forcing(s, fs)?),
+            _ => None,
+        };
+        let duration = positive(s, "run.duration_s", f.run.duration_s)?;
+        if let Some(Forcing::Series(ts)) = &forcing {
+            let (t0, t1) = ts.span();
+            if t0 > 0.0 || t1 < duration {
+                return Err(s.error("forcing.time_series.path", format!(
+                    "the forcing time series spans [{t0}, {t1}] s: it must cover the run [0, {duration}] s")));
+            }
+        }
+        let (bodies, settle) = bodies(s, &f, [lx, ly])?;
+        let material = match (&f.material, bodies.is_empty()) {
+            (_, true) => None,
+            (None, false) => return Err(s.error("material", "grains need a [material] table")),
+            (Some(m), false) => Some(material(s, m)?),
+        };
+        if let (Some((density, _)), false) = (&material, f.grains.is_empty()) {
+            check_explicit_overlaps(s, &particle_set(s, &bodies, *density)?)?;
+        }
+        let dt_check = DtCheck {
+            steps_per_collision: positive(s, "run.steps_per_collision", f.run.steps_per_collision)?,
+            policy: match f.run.dt_policy {
+                DtPolicyName::Refuse => DtPolicy::Refuse,
+                DtPolicyName::Warn => DtPolicy::Warn,
+            },
+        };
+        let contacts = fx.contacts || fx.plane;
+        let limit = match (&material, contacts) {
+            (Some((density, model)), true) => {
+                let set = particle_set(s, &bodies, *density)?;
+                timestep::smallest_collision_time(&set.bodies, model.normal.k1)
+                    .map(|tc| (tc, tc / dt_check.steps_per_collision))
+            }
+            _ => None,
+        };
+        let dt = match (f.run.dt_s, limit) {
+            (Some(dt), Some((tc, max))) => {
+                let dt = positive(s, "run.dt_s", dt)?;
+                if dt > max && dt_check.policy == DtPolicy::Refuse {
+                    return Err(s.error("run.dt_s", format!(
+                        "run.dt_s = {dt:e} is out of range: allowed <= {max:e} s = collision time {tc:e} s / steps_per_collision {} (or set run.dt_policy = \"warn\")",
+                        dt_check.steps_per_collision)));
+                }
+                dt
+            }
+            (Some(dt), None) => positive(s, "run.dt_s", dt)?,
+            (None, Some((_, max))) => max,
+            (None, None) => {
+                return Err(s.error(
+                    "run.dt_s",
+                    "run.dt_s is required when there are no contacts to set it",
+                ))
+            }
+        };
+        let interval = |field: &str, v: Option<f64>, default: f64| -> Result<f64, SceneError> {
+            let v = v.unwrap_or(default);
+            check(s, field, v, v >= dt, &format!(">= dt = {dt:e} s"))
+        };
+        let output = interval("run.output_interval_s", Some(f.run.output_interval_s), 0.0)?;
+        let cadence = Cadence {
+            output,
+            profile: interval("run.profile_interval_s", f.run.profile_interval_s, output)?,
+            checkpoint: f
+                .run
+                .checkpoint_interval_s
+                .map(|c| interval("run.checkpoint_interval_s", Some(c), c))
+                .transpose()?,
+            trace: interval("run.trace_interval_s", f.run.trace_interval_s, output)?,
+        };
+        Ok(Scene {
+            effects: fx,
+            material,
+            bodies,
+            box_lengths: [lx, ly],
+            gravity,
+            column,
+            terms: ForceTerms {
+                buoyancy: fx.buoyancy,
+                fluid_acceleration: fx.fluid_acceleration,
+                added_mass: fx.added_mass,
+                drag: fx.drag,
+            },
+            forcing,
+            dt,
+            stepper: match f.run.stepper {
+                StepperName::VelocityVerlet => Stepper::VelocityVerlet,
+                StepperName::Gear => Stepper::Gear,
+            },
+            dt_check,
+            duration,
+            cadence,
+            settle,
+            loaded,
+        })
+    }
+
+    /// The engine configuration (None without grains).
+    pub fn config(&self) -> Option<Config> {
+        let (_, contact) = self.material?;
+        let fx = self.effects;
+        Some(Config {
+            dt: self.dt,
+            stepper: self.stepper,
+            effects: Effects {
+                gravity: fx.gravity.then_some(self.gravity),
+                contacts: fx.contacts,
+                plane: fx.plane,
+                rotation: fx.rotation,
+            },
+            contact,
+            box_lengths: self.box_lengths,
+            skin: None,
+            dt_check: DtCheck {
+                policy: DtPolicy::Warn,
+                ..self.dt_check
+            },
+        })
+    }
+
+    /// The bodies as an engine particle set.
+    pub fn particle_set(&self) -> Result<ParticleSet, SceneError> {
+        let density = self
+            .material
+            .map_or(crate::constants::QUARTZ_DENSITY, |m| m.0);
+        particle_set(&self.loaded, &self.bodies, density)
+    }
+}
+
+fn column_spec(s: &LoadedScene, f: &FluidSection, eddy: bool) -> Result<ColumnSpec, SceneError> {
+    let slabs = f.slabs;
+    check(s, "fluid.slabs", slabs as f64, slabs >= 2, ">= 2 slabs")?;
+    Ok(ColumnSpec {
+        slabs,
+        thickness: positive(s, "fluid.slab_thickness_m", f.slab_thickness_m)?,
+        properties: FluidProperties {
+            density: positive(s, "fluid.density_kg_m3", f.density_kg_m3)?,
+            kinematic_viscosity: positive(
+                s,
+                "fluid.kinematic_viscosity_m2_s",
+                f.kinematic_viscosity_m2_s,
+            )?,
+        },
+        mixing: if eddy {
+            let k = f.mixing_length_constant;
+            Some(MixingLength {
+                kappa: check(
+                    s,
+                    "fluid.mixing_length_constant",
+                    k,
+                    k > 0.0,
+                    "finite and > 0",
+                )?,
+                z0: 0.0,
+            })
+        } else {
+            None
+        },
+        theta: check(
+            s,
+            "fluid.theta",
+            f.theta,
+            (0.5..=1.0).contains(&f.theta),
+            "[0.5, 1]",
+        )?,
+        mixing_threshold: check(
+            s,
+            "fluid.mixing_threshold",
+            f.mixing_threshold,
+            f.mixing_threshold > 0.0 && f.mixing_threshold < 1.0,
+            "(0, 1)",
+        )?,
+    })
+}
+
+fn direction(deg: f64) -> [f64; 2] {
+    let a = deg.to_radians();
+    [a.cos(), a.sin()]
+}
+
+fn forcing(s: &LoadedScene, f: &ForcingSection) -> Result<Forcing, SceneError> {
+    let wave =
+        |table: &str, w: Result<Waveform, crate::theory::waveform::WaveformError>, dir: f64| {
+            let field = format!("forcing.{table}.direction_deg");
+            check(s, &field, dir, true, "a finite angle")?;
+            w.map(|waveform| Forcing::Wave {
+                waveform,
+                direction: direction(dir),
+            })
+            .map_err(|e| {
+                s.error(
+                    &format!("forcing.{table}.period_s"),
+                    format!("forcing.{table}: {e}"),
+                )
+            })
+        };
+    match f {
+        ForcingSection::Eq21(w) => wave(
+            "eq_2_1",
+            Waveform::eq_2_1(w.period_s, w.phi_deg.to_radians(), w.u_max_m_s),
+            w.direction_deg,
+        ),
+        ForcingSection::Eq314Literal(w) => wave(
+            "eq_3_14_literal",
+            Waveform::eq_3_14_literal(w.period_s, w.phi_deg.to_radians(), w.u_max_m_s),
+            w.direction_deg,
+        ),
+        ForcingSection::KingHalfSine(w) => wave(
+            "king_half_sine",
+            Waveform::king_half_sine(w.period_s, w.u_max_m_s),
+            w.direction_deg,
+        ),
+        ForcingSection::SteadyPressureGradient(p) => Ok(Forcing::PressureGradient {
+            acceleration: [
+                check(
+                    s,
+                    "forcing.steady_pressure_gradient.a_x_m_s2",
+                    p.a_x_m_s2,
+                    true,
+                    "finite",
+                )?,
+                check(
+                    s,
+                    "forcing.steady_pressure_gradient.a_y_m_s2",
+                    p.a_y_m_s2,
+                    true,
+                    "finite",
+                )?,
+            ],
+        }),
+        ForcingSection::TimeSeries(ts) => TimeSeries::read(&s.resolve(&ts.path))
+            .map(Forcing::Series)
+            .map_err(|e| s.error("forcing.time_series.path", e.to_string())),
+    }
+}
+
+fn material(s: &LoadedScene, m: &MaterialSection) -> Result<(f64, ContactModel), SceneError> {
+    let density = positive(s, "material.density_kg_m3", m.density_kg_m3)?;
+    let k1 = positive(s, "material.k1_n_m", m.k1_n_m)?;
+    let e = check(
+        s,
+        "material.restitution",
+        m.restitution,
+        m.restitution > 0.0 && m.restitution <= 1.0,
+        "(0, 1]",
+    )?;
+    let mu = check(
+        s,
+        "material.friction",
+        m.friction,
+        m.friction >= 0.0,
+        "finite and >= 0",
+    )?;
+    let mut model = ContactModel::new(k1, e, mu)
+        .map_err(|err| s.error("material.k1_n_m", format!("material: {err}")))?;
+    if let Some(k3) = m.k3_n_m {
+        let k3 = positive(s, "material.k3_n_m", k3)?;
+        model.normal = crate::contact::normal::WaltonBraun::new(k1, model.normal.k2, k3)
+            .map_err(|err| s.error("material.k3_n_m", format!("material: {err}")))?;
+    }
+    if let Some(kt) = m.kt_n_m {
+        model.tangential = crate::contact::tangential::TangentialSpring::new(
+            positive(s, "material.kt_n_m", kt)?,
+            mu,
+        )
+        .map_err(|err| s.error("material.kt_n_m", format!("material: {err}")))?;
+    }
+    Ok((density, model))
+}
+
+/// Explicit grains plus the bed; the settle phase if the bed is generated.
+fn bodies(
+    s: &LoadedScene,
+    f: &SceneFile,
+    box_lengths: [f64; 2],
+) -> Result<(Vec<BodySpec>, Option<SettleSection>), SceneError> {
+    let mut out = Vec::new();
+    let mut settle = None;
+    if let Some(bed) = &f.bed {
+        if let Some(file) = &bed.file {
+            if bed.grains.is_some()
+                || bed.distribution.is_some()
+                || bed.fixed.is_some()
+                || bed.settle.is_some()
+            {
+                return Err(s.error("bed.file", "bed.file excludes bed.grains, bed.distribution, bed.fixed and bed.settle (a saved bed is already settled)"));
+            }
+            let spheres =
+                bed_file::read(&s.resolve(file)).map_err(|e| s.error("bed.file", e.to_string()))?;
+            out.extend(spheres.into_iter().map(|b| BodySpec::Sphere {
+                fixed: b.fixed,
+                diameter: b.diameter,
+                position: b.centre,
+                velocity: Vector3::zeros(),
+                omega: Vector3::zeros(),
+            }));
+        } else {
+            out.extend(generated_bed(s, bed, box_lengths, f.run.seed)?);
+            settle = bed.settle.clone();
+        }
+    }
+    for (k, g) in f.grains.iter().enumerate() {
+        let field = |name: &str| format!("grains[{k}].{name}");
+        let vec3 = |name: &str, v: [f64; 3]| -> Result<Vector3<f64>, SceneError> {
+            let ok = v.iter().all(|c| c.is_finite());
+            if ok {
+                Ok(Vector3::from(v))
+            } else {
+                Err(s.error(
+                    &field(name),
+                    format!("{} = {v:?} must be finite", field(name)),
+                ))
+            }
+        };
+        let position = vec3("position_m", g.position_m)?;
+        let velocity = vec3("velocity_m_s", g.velocity_m_s)?;
+        let omega = vec3("omega_rad_s", g.omega_rad_s)?;
+        out.push(match (g.diameter_m, &g.composite) {
+            (Some(d), None) => BodySpec::Sphere {
+                fixed: g.fixed,
+                diameter: positive(s, &field("diameter_m"), d)?,
+                position,
+                velocity,
+                omega,
+            },
+            (None, Some(c)) => {
+                if g.fixed {
+                    return Err(s.error(
+                        &field("fixed"),
+                        format!("{}: a fixed body must be a sphere", field("fixed")),
+                    ));
+                }
+                let shape = Composite::new(c.r1_m, c.ratio, c.gamma2_rad).map_err(|e| {
+                    s.error(&field("composite"), format!("{}: {e}", field("composite")))
+                })?;
+                let axis = vec3("axis", g.axis.unwrap_or([0.0, 0.0, 1.0]))?;
+                let axis = nalgebra::Unit::try_new(axis, 1e-12).ok_or_else(|| {
+                    s.error(
+                        &field("axis"),
+                        format!("{} must be a non-zero vector", field("axis")),
+                    )
+                })?;
+                let orientation = UnitQuaternion::rotation_between_axis(&Vector3::z_axis(), &axis)
+                    .unwrap_or_else(|| {
+                        UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
+                    });
+                BodySpec::Composite {
+                    shape,
+                    position,
+                    velocity,
+                    omega,
+                    orientation,
+                }
+            }
+            _ => {
+                return Err(s.error(
+                    &field("diameter_m"),
+                    format!("grains[{k}] needs exactly one of diameter_m (a sphere) or composite"),
+                ))
+            }
+        });
+    }
+    Ok((out, settle))
+}
+
+fn generated_bed(
+    s: &LoadedScene,
+    bed: &BedSection,
+    [lx, ly]: [f64; 2],
+    seed: u64,
+) -> Result<Vec<BodySpec>, SceneError> {
+    let n = bed.grains.ok_or_else(|| {
+        s.error(
+            "bed.grains",
+            "a generated bed needs bed.grains (or bed.file)",
+        )
+    })?;
+    check(s, "bed.grains", n as f64, n >= 1, ">= 1")?;
+    let dist = match bed
+        .distribution
+        .clone()
+        .unwrap_or(DistributionSection::King1991 {})
+    {
+        DistributionSection::Identical { diameter_m } => SizeDistribution::Identical {
+            diameter: diameter_m,
+        },
+        DistributionSection::Uniform { min_m, max_m } => SizeDistribution::Uniform {
+            min: min_m,
+            max: max_m,
+        },
+        DistributionSection::Lognormal {
+            median_m,
+            sigma_ln,
+            min_m,
+            max_m,
+        } => SizeDistribution::Lognormal {
+            median: median_m,
+            sigma_ln,
+            min: min_m,
+            max: max_m,
+        },
+        DistributionSection::King1991 {} => SizeDistribution::king_1991(),
+        DistributionSection::Table {
+            diameters_m,
+            mass_fractions,
+        } => SizeDistribution::Table {
+            diameters: diameters_m,
+            mass_fractions,
+        },
+    };
+    let kind = match &bed.distribution {
+        Some(DistributionSection::Identical { .. }) => "identical",
+        Some(DistributionSection::Uniform { .. }) => "uniform",
+        Some(DistributionSection::Lognormal { .. }) => "lognormal",
+        Some(DistributionSection::Table { .. }) => "table",
+        _ => "king_1991",
+    };
+    dist.validate(&format!("bed.distribution.{kind}"))
+        .map_err(|e| bed_error(s, e))?;
+    let mut rng = Pcg64::seed_from_u64(seed);
+    let mut out = Vec::new();
+    let mut z_base = 0.0;
+    if let Some(fx) = &bed.fixed {
+        let layer = FixedLayer {
+            diameter: fx.diameter_m,
+            spacing: [fx.spacing_x_m, fx.spacing_y_m],
+        };
+        for c in fixed_centres(&layer, lx, ly).map_err(|e| bed_error(s, e))? {
+            out.push(BodySpec::Sphere {
+                fixed: true,
+                diameter: fx.diameter_m,
+                position: c,
+                velocity: Vector3::zeros(),
+                omega: Vector3::zeros(),
+            });
+        }
+        z_base = fx.diameter_m;
+    }
+    let lattice = Lattice {
+        d_max: dist.max_diameter(),
+        gap: bed.lattice_gap,
+        jitter: bed.lattice_jitter,
+    };
+    let centres =
+        lattice_centres(&lattice, n, [lx, ly], z_base, &mut rng).map_err(|e| bed_error(s, e))?;
+    for c in centres {
+        let diameter = dist.sample(&mut rng);
+        out.push(BodySpec::Sphere {
+            fixed: false,
+            diameter,
+            position: c,
+            velocity: Vector3::zeros(),
+            omega: Vector3::zeros(),
+        });
+    }
+    Ok(out)
+}
+
+/// Builds the particle set.
+fn particle_set(
+    s: &LoadedScene,
+    bodies: &[BodySpec],
+    density: f64,
+) -> Result<ParticleSet, SceneError> {
+    let mut set = ParticleSet::new();
+    for b in bodies {
+        let added = match b {
+            BodySpec::Sphere {
+                fixed: true,
+                diameter,
+                position,
+                ..
+            } => set.add_fixed_sphere(*position, 0.5 * diameter, density),
+            BodySpec::Sphere {
+                fixed: false,
+                diameter,
+                position,
+                velocity,
+                omega,
+            } => set.add_sphere(*position, *velocity, *omega, 0.5 * diameter, density),
+            BodySpec::Composite {
+                shape,
+                position,
+                velocity,
+                omega,
+                orientation,
+            } => {
+                set.add_composite_shape(shape, density, *position, *velocity, *omega, *orientation)
+            }
+        };
+        added.map_err(|e| s.error("grains", format!("grains: {e}")))?;
+    }
+    Ok(set)
+}
+
+/// Refuses explicit bodies (the last `[[grains]]` entries of `set`) that overlap each
+/// other, a bed sphere or (their lowest point) the plane z = 0.
+fn check_explicit_overlaps(s: &LoadedScene, set: &ParticleSet) -> Result<(), SceneError> {
+    let n_explicit = s.file.grains.len();
+    let first_explicit = set.bodies.mass.len() - n_explicit;
+    let e = &set.elements;
+    let [lx, ly] = [s.file.domain.lx_m, s.file.domain.ly_m];
+    let wrap = |d: f64, l: f64| d - l * (d / l).round();
+    for a in 0..e.radius.len() {
+        let body_a = e.body[a] as usize;
+        if body_a < first_explicit {
+            continue;
+        }
+        let k = body_a - first_explicit;
+        if e.position[a].z < e.radius[a] * (1.0 - 1e-9) {
+            return Err(s.error(
+                &format!("grains[{k}].position_m"),
+                format!("grains[{k}] reaches below the bottom plane z = 0"),
+            ));
+        }
+        for b in 0..e.radius.len() {
+            if e.body[b] as usize == body_a || (e.body[b] as usize >= first_explicit && b > a) {
+                continue;
+            }
+            let d = e.position[a] - e.position[b];
+            let dist = Vector3::new(wrap(d.x, lx), wrap(d.y, ly), d.z).norm();
+            if dist < e.radius[a] + e.radius[b] {
+                let other = e.body[b] as usize;
+                let who = if other >= first_explicit {
+                    format!("grains[{}]", other - first_explicit)
+                } else {
+                    format!("bed sphere {other}")
+                };
+                return Err(s.error(
+                    &format!("grains[{k}].position_m"),
+                    format!(
+                        "grains[{k}] overlaps {who} (centre distance {dist:e} m < sum of radii)"
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(())
+}

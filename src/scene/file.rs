@@ -1,0 +1,353 @@
+//! The TOML scene format, as parsed (serde, `deny_unknown_fields` everywhere). Every
+//! quantity is SI with its unit in the key (`_m`, `_s`, `_kg_m3`, …). Ranges are
+//! checked afterwards by `build`, which names the field. spec/scene.md documents each
+//! key with an annotated example.
+
+use serde::{Deserialize, Serialize};
+
+/// A whole scene file.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SceneFile {
+    pub run: RunSection,
+    pub domain: DomainSection,
+    pub effects: EffectsSection,
+    pub material: Option<MaterialSection>,
+    pub fluid: Option<FluidSection>,
+    pub forcing: Option<ForcingSection>,
+    pub bed: Option<BedSection>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub grains: Vec<GrainEntry>,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StepperName {
+    VelocityVerlet,
+    Gear,
+}
+
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DtPolicyName {
+    Refuse,
+    Warn,
+}
+
+/// `[run]`: time stepping, duration and output cadences.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunSection {
+    /// Simulated time after the settle phase (s).
+    pub duration_s: f64,
+    /// Time step (s); default: collision time / steps_per_collision (required without contacts).
+    pub dt_s: Option<f64>,
+    #[serde(default = "default_stepper")]
+    pub stepper: StepperName,
+    #[serde(default = "default_steps_per_collision")]
+    pub steps_per_collision: f64,
+    #[serde(default = "default_dt_policy")]
+    pub dt_policy: DtPolicyName,
+    /// Cadence of flux.csv rows (s).
+    pub output_interval_s: f64,
+    /// Cadence of profiles.csv blocks (s); default: output_interval_s.
+    pub profile_interval_s: Option<f64>,
+    /// Cadence of checkpoints (s); default: none.
+    pub checkpoint_interval_s: Option<f64>,
+    /// Cadence of trace.csv and VTK frames with --trace / --vtk (s); default: output_interval_s.
+    pub trace_interval_s: Option<f64>,
+    /// Seeds the bed generator (lattice jitter, grain sizes).
+    #[serde(default)]
+    pub seed: u64,
+}
+
+fn default_stepper() -> StepperName {
+    StepperName::VelocityVerlet
+}
+fn default_steps_per_collision() -> f64 {
+    crate::engine::DtCheck::default().steps_per_collision
+}
+fn default_dt_policy() -> DtPolicyName {
+    DtPolicyName::Refuse
+}
+
+/// `[domain]`: the periodic box and the bed angles of eq 4.4.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DomainSection {
+    pub lx_m: f64,
+    pub ly_m: f64,
+    /// Transverse ("alongshore", y) bed angle α of eq 4.4, degrees.
+    #[serde(default)]
+    pub alpha_deg: f64,
+    /// Along-flow ("cross-shore", x) bed angle β of eq 4.4, degrees; > 0: waves run up-slope.
+    #[serde(default)]
+    pub beta_deg: f64,
+}
+
+/// `[effects]`: what is simulated. Everything defaults to off; only what is on is built.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EffectsSection {
+    #[serde(default)]
+    pub gravity: bool,
+    #[serde(default)]
+    pub contacts: bool,
+    #[serde(default)]
+    pub plane: bool,
+    #[serde(default)]
+    pub rotation: bool,
+    #[serde(default)]
+    pub fluid: bool,
+    #[serde(default)]
+    pub eddy_viscosity: bool,
+    #[serde(default)]
+    pub buoyancy: bool,
+    #[serde(default)]
+    pub fluid_acceleration: bool,
+    #[serde(default)]
+    pub added_mass: bool,
+    #[serde(default)]
+    pub drag: bool,
+}
+
+/// `[material]`: grain density and contact laws (eqs 3.7–3.10). Seed baseline:
+/// k1 = 1e5 N/m, e = 0.6, μ = 1 (§3.3.2).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MaterialSection {
+    #[serde(default = "default_grain_density")]
+    pub density_kg_m3: f64,
+    #[serde(default = "default_k1")]
+    pub k1_n_m: f64,
+    /// e; k2 = k1/e² (eq 3.9).
+    #[serde(default = "default_restitution")]
+    pub restitution: f64,
+    /// k3 of eq 3.8 (N/m); default: none (unloading on the k2 line only).
+    pub k3_n_m: Option<f64>,
+    /// Tangential stiffness (N/m); default (2/7) k1.
+    pub kt_n_m: Option<f64>,
+    #[serde(default = "default_friction")]
+    pub friction: f64,
+}
+
+fn default_grain_density() -> f64 {
+    crate::constants::QUARTZ_DENSITY
+}
+fn default_k1() -> f64 {
+    1e5
+}
+fn default_restitution() -> f64 {
+    0.6
+}
+fn default_friction() -> f64 {
+    1.0
+}
+
+/// `[fluid]`: the slab column (seed §3.2.2) and eq 3.11's mixing length.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FluidSection {
+    #[serde(default = "default_fluid_density")]
+    pub density_kg_m3: f64,
+    #[serde(default = "default_viscosity")]
+    pub kinematic_viscosity_m2_s: f64,
+    #[serde(default = "default_slabs")]
+    pub slabs: usize,
+    #[serde(default = "default_slab_thickness")]
+    pub slab_thickness_m: f64,
+    /// N_z (§3.3.3.3).
+    #[serde(default = "default_mixing_threshold")]
+    pub mixing_threshold: f64,
+    /// κ_l in l = κ_l (z − z0) (spec/fluid.md).
+    #[serde(default = "default_mixing_constant")]
+    pub mixing_length_constant: f64,
+    /// θ of the implicit slab step (½ Crank–Nicolson … 1 backward Euler).
+    #[serde(default = "default_theta")]
+    pub theta: f64,
+}
+
+fn default_fluid_density() -> f64 {
+    crate::constants::SEAWATER_DENSITY
+}
+fn default_viscosity() -> f64 {
+    crate::constants::SEAWATER_KINEMATIC_VISCOSITY
+}
+fn default_slabs() -> usize {
+    40
+}
+fn default_slab_thickness() -> f64 {
+    1e-3
+}
+fn default_mixing_threshold() -> f64 {
+    crate::coupling::coupled::DEFAULT_MIXING_THRESHOLD
+}
+fn default_mixing_constant() -> f64 {
+    crate::constants::VON_KARMAN
+}
+fn default_theta() -> f64 {
+    1.0
+}
+
+/// `[forcing.<kind>]`: exactly one free-stream kind (keyed by its table name).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub enum ForcingSection {
+    /// Eq 2.1 (canonical five-harmonic waveform).
+    #[serde(rename = "eq_2_1")]
+    Eq21(SeriesWave),
+    /// Eq 3.14 taken literally (spec/waveforms.md).
+    #[serde(rename = "eq_3_14_literal")]
+    Eq314Literal(SeriesWave),
+    /// King (1991) half-cycle sine pulses.
+    #[serde(rename = "king_half_sine")]
+    KingHalfSine(HalfSineWave),
+    /// Constant a∞ (a steady current builds up until the bed stress balances it).
+    #[serde(rename = "steady_pressure_gradient")]
+    SteadyPressureGradient(SteadyGradient),
+    /// u∞(t) from a CSV file (time_s, u_m_s[, v_m_s]), path relative to the scene file.
+    #[serde(rename = "time_series")]
+    TimeSeries(SeriesFile),
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SeriesWave {
+    pub period_s: f64,
+    /// φ of eq 2.1, degrees (0 sinusoid-like … 90 sawtooth).
+    pub phi_deg: f64,
+    pub u_max_m_s: f64,
+    /// Wave direction in the x–y plane, degrees from x.
+    #[serde(default)]
+    pub direction_deg: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct HalfSineWave {
+    pub period_s: f64,
+    pub u_max_m_s: f64,
+    #[serde(default)]
+    pub direction_deg: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SteadyGradient {
+    pub a_x_m_s2: f64,
+    #[serde(default)]
+    pub a_y_m_s2: f64,
+}
+
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SeriesFile {
+    pub path: String,
+}
+
+/// `[bed]`: a generated bed (seed §3.3.1) or a saved one (`file`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BedSection {
+    /// A bed saved by `surfdem settle` (path relative to the scene); excludes the keys below.
+    pub file: Option<String>,
+    /// Number of mobile grains to generate.
+    pub grains: Option<usize>,
+    pub distribution: Option<DistributionSection>,
+    pub fixed: Option<FixedSection>,
+    #[serde(default = "default_gap")]
+    pub lattice_gap: f64,
+    #[serde(default = "default_jitter")]
+    pub lattice_jitter: f64,
+    pub settle: Option<SettleSection>,
+}
+
+fn default_gap() -> f64 {
+    0.1
+}
+fn default_jitter() -> f64 {
+    0.5
+}
+
+/// `[bed.distribution.<kind>]`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, rename_all = "snake_case")]
+pub enum DistributionSection {
+    Identical {
+        diameter_m: f64,
+    },
+    Uniform {
+        min_m: f64,
+        max_m: f64,
+    },
+    Lognormal {
+        median_m: f64,
+        sigma_ln: f64,
+        min_m: f64,
+        max_m: f64,
+    },
+    #[serde(rename = "king_1991")]
+    King1991 {},
+    Table {
+        diameters_m: Vec<f64>,
+        mass_fractions: Vec<f64>,
+    },
+}
+
+/// `[bed.fixed]`: fixed spheres on the bottom plane.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FixedSection {
+    pub diameter_m: f64,
+    pub spacing_x_m: f64,
+    pub spacing_y_m: f64,
+}
+
+/// `[bed.settle]`: the settle phase ends when the rms grain speed falls below
+/// `rms_speed_m_s` (checked every `check_interval_s`) or at `max_time_s`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SettleSection {
+    #[serde(default = "default_settle_speed")]
+    pub rms_speed_m_s: f64,
+    #[serde(default = "default_settle_time")]
+    pub max_time_s: f64,
+    #[serde(default = "default_settle_check")]
+    pub check_interval_s: f64,
+}
+
+fn default_settle_speed() -> f64 {
+    5e-3
+}
+fn default_settle_time() -> f64 {
+    0.5
+}
+fn default_settle_check() -> f64 {
+    2e-3
+}
+
+/// `[[grains]]`: one explicit body, a sphere (`diameter_m`) or a composite (`composite`).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GrainEntry {
+    pub diameter_m: Option<f64>,
+    pub composite: Option<CompositeShape>,
+    pub position_m: [f64; 3],
+    #[serde(default)]
+    pub velocity_m_s: [f64; 3],
+    #[serde(default)]
+    pub omega_rad_s: [f64; 3],
+    /// Body axis of a composite (space frame, normalised); default z.
+    pub axis: Option<[f64; 3]>,
+    #[serde(default)]
+    pub fixed: bool,
+}
+
+/// Composite of seed §5.2: R1, R2/R1 and γ2.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CompositeShape {
+    pub r1_m: f64,
+    pub ratio: f64,
+    pub gamma2_rad: f64,
+}

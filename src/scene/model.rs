@@ -1,0 +1,168 @@
+//! The simulation a scene asks for, and nothing more: grains alone (no fluid is
+//! allocated), grains coupled to the slab column (eq 3.12), or the column alone (no
+//! grains). [`Model::step`] advances any of them by one time step; [`ModelState`] is
+//! what a checkpoint stores.
+
+use super::build::Scene;
+use super::load::SceneError;
+use crate::coupling::coupled::{CoupledState, CoupledWorld, FreeStream};
+use crate::engine::World;
+use crate::fluid::column::SlabColumn;
+use crate::forcing::Forcing;
+use serde::{Deserialize, Serialize};
+
+/// The column stepped on its own: a fluid-only scene.
+#[derive(Clone, Serialize, Deserialize)]
+pub struct FluidOnly {
+    pub column: SlabColumn,
+    pub steps: u64,
+    pub dt: f64,
+}
+
+/// One of the three kinds of simulation.
+pub enum Model {
+    Grains(World),
+    Coupled(CoupledWorld),
+    Fluid(FluidOnly),
+}
+
+/// A model's state, for checkpoints.
+#[derive(Clone, Serialize, Deserialize)]
+pub enum ModelState {
+    Grains(World),
+    Coupled(CoupledState),
+    Fluid(FluidOnly),
+}
+
+fn free_stream(forcing: &Forcing) -> FreeStream {
+    let f = forcing.clone();
+    Box::new(move |t| f.acceleration(t))
+}
+
+impl Model {
+    /// Builds the model of `scene` from its bodies, fluid at u∞(0) in every slab.
+    pub fn new(scene: &Scene) -> Result<Model, SceneError> {
+        let engine_error = |e: &dyn std::fmt::Display| {
+            scene
+                .loaded
+                .error("grains", format!("cannot build the grains: {e}"))
+        };
+        let world = match scene.config() {
+            Some(config) if !scene.bodies.is_empty() => {
+                Some(World::new(config, scene.particle_set()?).map_err(|e| engine_error(&e))?)
+            }
+            _ => None,
+        };
+        let column = match (&scene.column, &scene.forcing) {
+            (Some(c), Some(forcing)) => {
+                let mut column =
+                    SlabColumn::new(c.slabs, c.thickness, c.properties, c.mixing, c.theta)
+                        .map_err(|e| scene.loaded.error("fluid", e.to_string()))?;
+                let u0 = forcing.velocity(0.0);
+                for (k, u) in u0.iter().enumerate() {
+                    column.velocity_mut(k).fill(*u);
+                }
+                Some((column, c.mixing_threshold, forcing))
+            }
+            _ => None,
+        };
+        Ok(match (world, column) {
+            (Some(w), None) => Model::Grains(w),
+            (Some(w), Some((column, n_z, forcing))) => Model::Coupled(
+                CoupledWorld::new(w, column, scene.terms, free_stream(forcing))
+                    .and_then(|c| c.with_mixing_threshold(n_z))
+                    .map_err(|e| engine_error(&e))?,
+            ),
+            (None, Some((column, _, _))) => Model::Fluid(FluidOnly {
+                column,
+                steps: 0,
+                dt: scene.dt,
+            }),
+            (None, None) => {
+                return Err(scene.loaded.error(
+                    "effects",
+                    "the scene has neither grains nor a fluid: nothing to simulate",
+                ))
+            }
+        })
+    }
+
+    /// Resumes from a checkpointed state (the scene supplies the forcing).
+    pub fn from_state(state: ModelState, scene: &Scene) -> Model {
+        match state {
+            ModelState::Grains(w) => Model::Grains(w),
+            ModelState::Coupled(c) => {
+                let forcing = scene
+                    .forcing
+                    .as_ref()
+                    .expect("a coupled scene has a forcing");
+                Model::Coupled(CoupledWorld::from_state(c, free_stream(forcing)))
+            }
+            ModelState::Fluid(f) => Model::Fluid(f),
+        }
+    }
+
+    pub fn state(&self) -> ModelState {
+        match self {
+            Model::Grains(w) => ModelState::Grains(w.clone()),
+            Model::Coupled(c) => ModelState::Coupled(c.state()),
+            Model::Fluid(f) => ModelState::Fluid(f.clone()),
+        }
+    }
+
+    /// Advances one time step under `forcing` (fluid-only models use it directly).
+    pub fn step(&mut self, forcing: Option<&Forcing>) {
+        match self {
+            Model::Grains(w) => w.step(),
+            Model::Coupled(c) => c.step(),
+            Model::Fluid(f) => {
+                let t = f.steps as f64 * f.dt;
+                let a = forcing.map_or([0.0; 2], |fo| fo.acceleration(t + 0.5 * f.dt));
+                f.column.step(f.dt, a);
+                f.steps += 1;
+            }
+        }
+    }
+
+    /// Simulated time (s).
+    pub fn time(&self) -> f64 {
+        match self {
+            Model::Grains(w) => w.time(),
+            Model::Coupled(c) => c.time(),
+            Model::Fluid(f) => f.steps as f64 * f.dt,
+        }
+    }
+
+    /// Steps taken.
+    pub fn steps(&self) -> u64 {
+        match self {
+            Model::Grains(w) => w.stats().steps,
+            Model::Coupled(c) => c.world().stats().steps,
+            Model::Fluid(f) => f.steps,
+        }
+    }
+
+    pub fn world(&self) -> Option<&World> {
+        match self {
+            Model::Grains(w) => Some(w),
+            Model::Coupled(c) => Some(c.world()),
+            Model::Fluid(_) => None,
+        }
+    }
+
+    pub fn column(&self) -> Option<&SlabColumn> {
+        match self {
+            Model::Grains(_) => None,
+            Model::Coupled(c) => Some(c.column()),
+            Model::Fluid(f) => Some(&f.column),
+        }
+    }
+
+    /// z0, the mixing-length origin (m); None without grains in a fluid.
+    pub fn bed_level(&self) -> Option<f64> {
+        match self {
+            Model::Coupled(c) => Some(c.mixing_origin()),
+            _ => None,
+        }
+    }
+}
