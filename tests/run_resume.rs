@@ -1,0 +1,123 @@
+//! `surfdem run` end to end: outputs, resume bit for bit, effects that are off.
+
+mod scene_support;
+use scene_support::*;
+
+fn read(path: &std::path::Path) -> String {
+    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// A run killed after a checkpoint and resumed writes the same bytes and ends in the
+/// same state (hash of every position, velocity and slab velocity bit) as one that
+/// never stopped; the folder of the stopped run holds no final outputs.
+#[test]
+fn resume_equals_uninterrupted_bit_for_bit() {
+    let dir = scratch("resume");
+    std::fs::write(dir.join("s.toml"), coupled_scene(40, 0.004, 90.0, 0.0)).unwrap();
+    let whole = ok(
+        &dir,
+        &["run", "s.toml", "--out", "whole", "--quiet", "--trace"],
+    );
+    let stopped = ok(
+        &dir,
+        &[
+            "run",
+            "s.toml",
+            "--out",
+            "part",
+            "--quiet",
+            "--trace",
+            "--stop-after",
+            "2500",
+        ],
+    );
+    assert!(stopped["stopped_at_step"].as_u64().is_some());
+    assert!(
+        !dir.join("part/flux.csv").exists(),
+        "a stopped run leaves only .part files"
+    );
+    assert!(dir.join("part/checkpoint.bin").exists());
+    let resumed = ok(&dir, &["run", "--resume", "part", "--quiet"]);
+    assert_eq!(whole["final_state_hash"], resumed["final_state_hash"]);
+    assert_eq!(whole["steps"], resumed["steps"]);
+    for f in ["flux.csv", "profiles.csv", "trace.csv"] {
+        assert_eq!(
+            read(&dir.join("whole").join(f)),
+            read(&dir.join("part").join(f)),
+            "{f}"
+        );
+    }
+    assert!(
+        !dir.join("part/checkpoint.bin").exists(),
+        "a finished run removes its checkpoint"
+    );
+    // flux.csv: one row per output interval from t = 0 to the end, inclusive.
+    let dt = whole["dt_s"].as_f64().unwrap();
+    let every = (2e-4 / dt).round() as u64;
+    let rows = read(&dir.join("whole/flux.csv")).lines().count() - 1;
+    assert_eq!(rows as u64, whole["steps"].as_u64().unwrap() / every + 1);
+}
+
+/// Turning the fluid on with every eq 3.12 force off changes no grain trajectory: the
+/// trace equals that of the same scene in vacuum, value for value.
+#[test]
+fn fluid_with_every_force_off_changes_nothing() {
+    let dir = scratch("effects_off");
+    let coupled = coupled_scene(30, 0.002, 0.0, 0.0);
+    let inert = coupled
+        .replace("buoyancy = true", "buoyancy = false")
+        .replace("drag = true", "drag = false")
+        .replace("added_mass = true", "added_mass = false")
+        .replace("fluid_acceleration = true", "fluid_acceleration = false");
+    let vacuum = inert
+        .replace("fluid = true", "fluid = false")
+        .replace("eddy_viscosity = true", "eddy_viscosity = false")
+        .split("[fluid]")
+        .next()
+        .unwrap()
+        .to_string()
+        + &coupled[coupled.find("[bed]").unwrap()..];
+    std::fs::write(dir.join("inert.toml"), inert).unwrap();
+    std::fs::write(dir.join("vacuum.toml"), &vacuum).unwrap();
+    let built = ok(&dir, &["check", "vacuum.toml"]);
+    assert!(
+        built["built"]["fluid_slabs"].is_null(),
+        "a fluid-free scene builds no fluid"
+    );
+    ok(
+        &dir,
+        &["run", "inert.toml", "--out", "a", "--quiet", "--trace"],
+    );
+    ok(
+        &dir,
+        &["run", "vacuum.toml", "--out", "b", "--quiet", "--trace"],
+    );
+    let parse = |p: &str| -> Vec<f64> {
+        read(&dir.join(p))
+            .lines()
+            .skip(1)
+            .flat_map(|l| {
+                l.split(',')
+                    .map(|x| x.parse::<f64>().unwrap())
+                    .collect::<Vec<_>>()
+            })
+            .collect()
+    };
+    let (a, b) = (parse("a/trace.csv"), parse("b/trace.csv"));
+    assert_eq!(a.len(), b.len());
+    // == treats −0.0 and 0.0 as equal: the inert coupling may add +0.0 to a −0.0 force.
+    assert!(a.iter().zip(&b).all(|(x, y)| x == y), "trajectories differ");
+    assert!(
+        !dir.join("b/profiles.csv").exists(),
+        "no fluid, no profiles"
+    );
+}
+
+/// A fluid-only scene builds no grains; `check` reports the column.
+#[test]
+fn fluid_only_scene_builds_no_grains() {
+    let root = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes");
+    let v = ok(std::path::Path::new(root), &["check", "stokes-layer.toml"]);
+    assert!(v["built"]["grains"].is_null());
+    assert_eq!(v["built"]["fluid_slabs"], 40);
+}
