@@ -3,14 +3,13 @@
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 use surfdem::constants::{GRAVITY, QUARTZ_DENSITY};
-use surfdem::coupling::coupled::{CoupledWorld, CouplingError, FreeStream};
+use surfdem::coupling::coupled::{CoupledWorld, FreeStream};
 use surfdem::coupling::grain_force::{ForceTerms, ADDED_MASS_COEFFICIENT};
 use surfdem::coupling::slab_volume::for_each_slab;
 use surfdem::engine::{Config, ContactModel, DtCheck, DtPolicy, Effects, Stepper, World};
 use surfdem::fluid::column::{FluidProperties, SlabColumn};
 use surfdem::fluid::eddy_viscosity::MixingLength;
 use surfdem::particle::ParticleSet;
-use surfdem::shape::composite::Composite;
 
 const FRESH: FluidProperties = FluidProperties {
     density: 998.2,
@@ -340,30 +339,6 @@ fn mixing_origin_is_the_top_of_the_highest_slab_above_n_z() {
     let c = make().with_mixing_threshold(0.6).unwrap();
     assert_eq!(c.mixing_origin(), 0.0);
     assert!(make().with_mixing_threshold(1.0).is_err());
-}
-
-#[test]
-fn composites_are_refused() {
-    let shape = Composite::new(0.5e-3, 0.5, 5.0 * PI / 8.0).unwrap();
-    let mut p = ParticleSet::new();
-    p.add_composite_shape(
-        &shape,
-        QUARTZ_DENSITY,
-        Vector3::new(0.005, 0.005, 0.01),
-        Vector3::zeros(),
-        Vector3::zeros(),
-        nalgebra::UnitQuaternion::identity(),
-    )
-    .unwrap();
-    let world = World::new(config(1e-4, down(), 0.01), p).unwrap();
-    let err = CoupledWorld::new(
-        world,
-        column(10, 1e-3, None),
-        ForceTerms::ALL,
-        constant([0.0; 2]),
-    )
-    .err();
-    assert_eq!(err, Some(CouplingError::CompositeUnsupported(0)));
 }
 
 #[test]

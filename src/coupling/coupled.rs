@@ -2,7 +2,8 @@
 //! (seed §3.2.3). See spec/coupling.md for the step order and its time-centering.
 //!
 //! One step of [`CoupledWorld`], from t to t + dt, with a∞ = a∞(t + dt/2):
-//! (a) slab concentrations N_i = Σ V_i / (Lx Ly h) over every sphere (fixed ones too);
+//! (a) slab concentrations N_i = Σ V_i / (Lx Ly h) over every body (fixed ones too),
+//!     V_i the body's volume in slab i (a composite's union volume: lens counted once);
 //! (b) mixing-length origin z0 = top of the highest slab with N > N_z (0 if none);
 //! (c) for each mobile grain, the volume-weighted slab velocity (start of step) and
 //!     acceleration (over the previous step) give eq 3.12's explicit force and added
@@ -13,18 +14,21 @@
 //! (f) the column step under a∞.
 //! Explicit coupling: first order in dt.
 //!
-//! Only spheres so far: a composite body is refused (it needs the volume of both
-//! spheres and a representative projected area, seed §5.6.1). The slabs carry only
-//! horizontal momentum, so the vertical part of a grain's reaction has no slab to act
-//! on and is not applied (a 1-D fluid, seed §3.2.2).
+//! Composite bodies (seed §5.6.1) take V = the union of their two balls, A = A_min +
+//! w (A_max − A_min) (w = [`DEFAULT_AREA_WEIGHT`] unless set by
+//! [`CoupledWorld::with_area_weight`]) and D = the equal-volume diameter
+//! ([`GrainShape::ball_pair`]); the fluid force acts at the CM and exerts no torque
+//! (seed §3.2.3: no rotational drag). The slabs carry only horizontal momentum, so the
+//! vertical part of a grain's reaction has no slab to act on and is not applied (a 1-D
+//! fluid, seed §3.2.2).
 
+pub use super::grain_force::DEFAULT_AREA_WEIGHT;
 use super::grain_force::{fluid_force, FluidAtGrain, FluidForce, ForceTerms, GrainShape};
-use super::slab_volume::for_each_slab;
+use super::slab_volume::{for_each_body_slab, BallPair, SlabBody};
 use crate::engine::World;
 use crate::fluid::column::SlabColumn;
-use crate::particle::BodyKind;
+use crate::particle::{Bodies, BodyKind, Elements};
 use nalgebra::Vector3;
-use std::f64::consts::PI;
 use thiserror::Error;
 
 /// N_z: concentration above which a slab counts as bed for the mixing-length origin
@@ -37,8 +41,8 @@ pub type FreeStream = Box<dyn Fn(f64) -> [f64; 2]>;
 /// Invalid coupled set-up.
 #[derive(Debug, Error, PartialEq)]
 pub enum CouplingError {
-    #[error("body {0} is a composite: the fluid coupling handles spheres only so far")]
-    CompositeUnsupported(usize),
+    #[error("coupling.area_weight = {0} is out of range: allowed [0, 1]")]
+    BadAreaWeight(f64),
     #[error("coupling.mixing_threshold = {0} is out of range: allowed (0, 1)")]
     BadMixingThreshold(f64),
 }
@@ -46,9 +50,6 @@ pub enum CouplingError {
 /// One mobile grain's share of the current step.
 struct GrainStep {
     body: usize,
-    /// Centre height and radius at the start of the step: they fix the slab weights.
-    z: f64,
-    radius: f64,
     /// Σ of the slab volumes (the weights' denominator, equal to V up to round-off).
     slab_volume: f64,
     velocity: Vector3<f64>,
@@ -65,13 +66,53 @@ pub struct CoupledWorld {
     mixing_threshold: f64,
     mixing_origin: f64,
     free_stream: FreeStream,
+    /// w of a composite's drag area (seed §5.6.1).
+    area_weight: f64,
+    /// V, A, D of every body (eq 3.12), fixed by its elements and `area_weight`.
+    shapes: Vec<GrainShape>,
+    /// (slab, V_i) of every body at the last concentration update, body b's entries
+    /// at `slab_weights[weight_start[b]..weight_start[b + 1]]`: the concentrations and
+    /// the weights of step (c) and (e) come from the same numbers.
+    slab_weights: Vec<(usize, f64)>,
+    weight_start: Vec<usize>,
     /// Per-step scratch, one entry per mobile body (capacity fixed at set-up).
     grains: Vec<GrainStep>,
 }
 
+/// The body as the slabs see it at its current position and orientation: a ball
+/// (sphere, fixed sphere) or the union of a composite's two balls, centres CM + arm.
+fn slab_body(bodies: &Bodies, elements: &Elements, b: usize) -> SlabBody {
+    let e = bodies.first_element[b] as usize;
+    let z = bodies.position[b].z;
+    if bodies.kind[b] == BodyKind::Composite {
+        let centre = |k: usize| elements.arm[k] + Vector3::new(0.0, 0.0, z);
+        let r = [elements.radius[e], elements.radius[e + 1]];
+        SlabBody::Pair(BallPair::from_centres(&centre(e), &centre(e + 1), r))
+    } else {
+        SlabBody::Sphere {
+            z,
+            r: elements.radius[e],
+        }
+    }
+}
+
+/// V, A, D of body `b` (eq 3.12): [`GrainShape::sphere`] of its radius, or for a
+/// composite [`GrainShape::ball_pair`] of its two radii and the (body-frame, constant)
+/// distance between their centres.
+fn grain_shape(bodies: &Bodies, elements: &Elements, b: usize, area_weight: f64) -> GrainShape {
+    let e = bodies.first_element[b] as usize;
+    if bodies.kind[b] == BodyKind::Composite {
+        let d = (elements.offset_body[e + 1] - elements.offset_body[e]).norm();
+        GrainShape::ball_pair(elements.radius[e], elements.radius[e + 1], d, area_weight)
+    } else {
+        GrainShape::sphere(elements.radius[e])
+    }
+}
+
 impl CoupledWorld {
-    /// Couples `world` (spheres and fixed spheres only) to `column` under a∞(t) =
-    /// `free_stream`, with the eq 3.12 terms `terms` and N_z = 0.4.
+    /// Couples `world` (spheres, composites, fixed spheres) to `column` under a∞(t) =
+    /// `free_stream`, with the eq 3.12 terms `terms`, N_z = 0.4 and composite drag area
+    /// weight w = [`DEFAULT_AREA_WEIGHT`].
     pub fn new(
         mut world: World,
         column: SlabColumn,
@@ -79,10 +120,8 @@ impl CoupledWorld {
         free_stream: FreeStream,
     ) -> Result<CoupledWorld, CouplingError> {
         let kinds = &world.bodies().kind;
-        if let Some(b) = kinds.iter().position(|&k| k == BodyKind::Composite) {
-            return Err(CouplingError::CompositeUnsupported(b));
-        }
         let mobile = kinds.iter().filter(|&&k| k != BodyKind::Fixed).count();
+        let n_bodies = kinds.len();
         world.enable_external();
         let mut coupled = CoupledWorld {
             world,
@@ -91,10 +130,38 @@ impl CoupledWorld {
             mixing_threshold: DEFAULT_MIXING_THRESHOLD,
             mixing_origin: 0.0,
             free_stream,
+            area_weight: DEFAULT_AREA_WEIGHT,
+            shapes: Vec::with_capacity(n_bodies),
+            slab_weights: Vec::new(),
+            weight_start: Vec::with_capacity(n_bodies + 1),
             grains: Vec::with_capacity(mobile),
         };
+        coupled.update_shapes();
         coupled.update_concentration();
         Ok(coupled)
+    }
+
+    /// Replaces w in a composite's drag area A = A_min + w (A_max − A_min) (w in [0, 1];
+    /// seed §5.6.1). Spheres are unaffected.
+    pub fn with_area_weight(mut self, w: f64) -> Result<CoupledWorld, CouplingError> {
+        if !(0.0..=1.0).contains(&w) {
+            return Err(CouplingError::BadAreaWeight(w));
+        }
+        self.area_weight = w;
+        self.update_shapes();
+        Ok(self)
+    }
+
+    /// V, A, D of body `b` as eq 3.12 uses them.
+    pub fn grain_shape(&self, b: usize) -> GrainShape {
+        self.shapes[b]
+    }
+
+    fn update_shapes(&mut self) {
+        let (bodies, elements) = (self.world.bodies(), self.world.elements());
+        self.shapes = (0..bodies.kind.len())
+            .map(|b| grain_shape(bodies, elements, b, self.area_weight))
+            .collect();
     }
 
     /// Replaces N_z (in (0, 1)).
@@ -145,18 +212,27 @@ impl CoupledWorld {
         [grains.x + area * fluid[0], grains.y + area * fluid[1]]
     }
 
-    /// Steps (a) and (b): slab concentrations from the current sphere positions and
-    /// the mixing-length origin. `step` starts with it; calling it between steps
-    /// changes nothing but lets the fluid momentum be read at the step's N_i.
+    /// Steps (a) and (b): every body's volume per slab (union volume for a composite)
+    /// at its current position and orientation, the slab concentrations and the
+    /// mixing-length origin. `step` starts with it; calling it between steps changes
+    /// nothing but lets the fluid momentum be read at the step's N_i.
     pub fn update_concentration(&mut self) {
         let (n, h) = (self.column.len(), self.column.thickness());
         let scale = 1.0 / (self.bed_area() * h);
         let (bodies, elements) = (self.world.bodies(), self.world.elements());
+        let (weights, start) = (&mut self.slab_weights, &mut self.weight_start);
+        weights.clear();
+        start.clear();
+        for b in 0..bodies.kind.len() {
+            start.push(weights.len());
+            let body = slab_body(bodies, elements, b);
+            for_each_body_slab(&body, h, n, |i, v| weights.push((i, v)));
+        }
+        start.push(weights.len());
         let concentration = self.column.concentration_mut();
         concentration.fill(0.0);
-        for (e, &r) in elements.radius.iter().enumerate() {
-            let z = bodies.position[elements.body[e] as usize].z;
-            for_each_slab(z, r, h, n, |i, v| concentration[i] += v);
+        for &(i, v) in weights.iter() {
+            concentration[i] += v;
         }
         concentration.iter_mut().for_each(|c| *c *= scale);
         self.mixing_origin = concentration
@@ -197,9 +273,9 @@ impl CoupledWorld {
     }
 
     /// Step (c): eq 3.12's force on every mobile grain from the volume-weighted slab
-    /// velocity and acceleration, with pressure acceleration `a_inf`.
+    /// velocity and acceleration (weights of the concentration update that starts the
+    /// step), with pressure acceleration `a_inf`.
     fn grain_forces(&mut self, a_inf: Vector3<f64>) {
-        let (n, h) = (self.column.len(), self.column.thickness());
         let fluid = self.column.properties();
         let gravity = self
             .world
@@ -207,7 +283,7 @@ impl CoupledWorld {
             .effects
             .gravity
             .unwrap_or_else(Vector3::zeros);
-        let (bodies, elements) = (self.world.bodies(), self.world.elements());
+        let bodies = self.world.bodies();
         let column = &self.column;
         let (u, a) = (
             [column.velocity(0), column.velocity(1)],
@@ -218,31 +294,21 @@ impl CoupledWorld {
             if bodies.kind[b] == BodyKind::Fixed {
                 continue;
             }
-            let (z, r) = (
-                bodies.position[b].z,
-                elements.radius[bodies.first_element[b] as usize],
-            );
             let (mut slab_volume, mut u_sum, mut a_sum) = (0.0, [0.0; 2], [0.0; 2]);
-            for_each_slab(z, r, h, n, |i, v| {
+            for &(i, v) in &self.slab_weights[self.weight_start[b]..self.weight_start[b + 1]] {
                 slab_volume += v;
                 u_sum = [u_sum[0] + v * u[0][i], u_sum[1] + v * u[1][i]];
                 a_sum = [a_sum[0] + v * a[0][i], a_sum[1] + v * a[1][i]];
-            });
+            }
             let at = FluidAtGrain {
                 velocity: Vector3::new(u_sum[0], u_sum[1], 0.0) / slab_volume,
                 acceleration: Vector3::new(a_sum[0], a_sum[1], 0.0) / slab_volume,
                 pressure_acceleration: a_inf,
             };
-            let shape = GrainShape {
-                volume: 4.0 / 3.0 * PI * r * r * r,
-                area: PI * r * r,
-                diameter: 2.0 * r,
-            };
+            let shape = self.shapes[b];
             let velocity = bodies.velocity[b];
             self.grains.push(GrainStep {
                 body: b,
-                z,
-                radius: r,
                 slab_volume,
                 velocity,
                 force: fluid_force(self.terms, &fluid, &gravity, &shape, &velocity, &at),
@@ -254,14 +320,17 @@ impl CoupledWorld {
     /// Step (e): each grain's horizontal reaction onto the slabs it occupied at the
     /// start of the step, weight V_i / V, per unit bed area.
     fn spread_reactions(&mut self) {
-        let (n, h) = (self.column.len(), self.column.thickness());
         let inv_area = 1.0 / self.bed_area();
         for c in 0..2 {
             let slab_force = self.column.grain_force_mut(c);
             slab_force.fill(0.0);
             for g in &self.grains {
                 let per_volume = g.reaction[c] * inv_area / g.slab_volume;
-                for_each_slab(g.z, g.radius, h, n, |i, v| slab_force[i] += per_volume * v);
+                let weights =
+                    &self.slab_weights[self.weight_start[g.body]..self.weight_start[g.body + 1]];
+                for &(i, v) in weights {
+                    slab_force[i] += per_volume * v;
+                }
             }
         }
     }

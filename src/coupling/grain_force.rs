@@ -18,11 +18,18 @@
 //! balances the fluid's weight along a tilted bed acts on the grain's volume too
 //! (spec/coupling.md; cf. Maurin, Chauchat & Frey 2017).
 
+use super::slab_volume::{ball_pair_volume, disc_overlap_area};
 use crate::fluid::column::FluidProperties;
 use nalgebra::Vector3;
+use std::f64::consts::PI;
 
 /// c_m for a sphere (Batchelor 1967; seed §3.2.3).
 pub const ADDED_MASS_COEFFICIENT: f64 = 0.5;
+
+/// w in A = A_min + w (A_max − A_min) for a composite's drag area (seed §5.6.1: "some
+/// representative constant value between the maximum and minimum projected area"; the
+/// seed gives no value, the midpoint is the neutral choice, spec/coupling.md).
+pub const DEFAULT_AREA_WEIGHT: f64 = 0.5;
 
 /// Which terms of eq 3.12 a scene enables; a disabled term is not computed.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -52,6 +59,45 @@ pub struct GrainShape {
     pub area: f64,
     /// D for the particle Reynolds number of eq 3.13, m.
     pub diameter: f64,
+}
+
+impl GrainShape {
+    /// A sphere of radius `r` (m): V = 4πr³/3, A = πr², D = 2r (eqs 3.12–3.13).
+    pub fn sphere(r: f64) -> GrainShape {
+        GrainShape {
+            volume: 4.0 / 3.0 * PI * r * r * r,
+            area: PI * r * r,
+            diameter: 2.0 * r,
+        }
+    }
+
+    /// A composite (seed §5.2) from what the engine knows of it, its two element radii
+    /// `r1`, `r2` (m) and the distance `d` (m) between their centres:
+    /// V = V1 + V2 − lens (eq 5.2's V), A = A_min + w (A_max − A_min) with the projected
+    /// areas of [`ball_pair_projected_areas`] and w = `area_weight` in [0, 1] (seed
+    /// §5.6.1), and D = (6V/π)^{1/3}, the equal-volume (nominal) diameter, for the
+    /// Reynolds number of eq 3.13 (spec/coupling.md).
+    pub fn ball_pair(r1: f64, r2: f64, d: f64, area_weight: f64) -> GrainShape {
+        let volume = ball_pair_volume(d, r1, r2);
+        let [min, max] = ball_pair_projected_areas(d, r1, r2);
+        GrainShape {
+            volume,
+            area: min + area_weight * (max - min),
+            diameter: (6.0 * volume / PI).cbrt(),
+        }
+    }
+}
+
+/// [A_min, A_max] (m²) of the union of two balls of radii `r1`, `r2` whose centres are
+/// `d` apart (seed §5.6.1; `Composite::projected_area_min/max`): seen along the axis the
+/// silhouette is the larger disc, π max(r1, r2)²; seen across it, the union of the two
+/// discs d apart, π r1² + π r2² − lens.
+pub fn ball_pair_projected_areas(d: f64, r1: f64, r2: f64) -> [f64; 2] {
+    let big = r1.max(r2);
+    [
+        PI * big * big,
+        PI * (r1 * r1 + r2 * r2) - disc_overlap_area(d, r1, r2),
+    ]
 }
 
 /// The fluid at the grain: volume-weighted slab velocity and acceleration, and

@@ -180,7 +180,10 @@ impl BallPair {
     /// Whether the discs at height `z` cross (neither disjoint nor nested): the only
     /// regime where A(z) is not a quadratic polynomial in z.
     fn discs_cross(&self, z: f64) -> bool {
-        let (p1, p2) = (self.disc_radius_squared(0, z), self.disc_radius_squared(1, z));
+        let (p1, p2) = (
+            self.disc_radius_squared(0, z),
+            self.disc_radius_squared(1, z),
+        );
         if p1 <= 0.0 || p2 <= 0.0 {
             return false;
         }
@@ -227,8 +230,8 @@ impl BallPair {
     /// below 0 in slab 0 and above the top in the top slab, as [`for_each_slab`]).
     ///
     /// Each slab's volume is ∫ A(z) dz over the slab, split at the kinks of A(z)
-    /// ([`BallPair::kinks`]) so that each piece has one formula; see
-    /// [`BallPair::pieces`] for the rule used on each.
+    /// (`BallPair::kinks`) so that each piece has one formula; `BallPair::pieces`
+    /// gives the rule used on each (spec/coupling.md).
     pub fn for_each_slab(&self, h: f64, n_slabs: usize, mut visit: impl FnMut(usize, f64)) {
         let (pieces, n_pieces) = self.pieces();
         let pieces = &pieces[..n_pieces];
@@ -412,7 +415,10 @@ const MAX_PIECES: usize = 5 + 2 * GRADING_LEVELS + 1;
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum SlabBody {
     /// Centre height `z` and radius `r` (m).
-    Sphere { z: f64, r: f64 },
+    Sphere {
+        z: f64,
+        r: f64,
+    },
     Pair(BallPair),
 }
 
@@ -420,12 +426,7 @@ pub enum SlabBody {
 /// order: the spherical-cap fast path [`for_each_slab`] for a sphere, the union
 /// quadrature [`BallPair::for_each_slab`] for a composite (the lens counted once).
 #[inline]
-pub fn for_each_body_slab(
-    body: &SlabBody,
-    h: f64,
-    n_slabs: usize,
-    visit: impl FnMut(usize, f64),
-) {
+pub fn for_each_body_slab(body: &SlabBody, h: f64, n_slabs: usize, visit: impl FnMut(usize, f64)) {
     match body {
         SlabBody::Sphere { z, r } => for_each_slab(*z, *r, h, n_slabs, visit),
         SlabBody::Pair(pair) => pair.for_each_slab(h, n_slabs, visit),
