@@ -8,6 +8,12 @@
 //! acceleration "at the grain" are the slab values weighted by the grain's
 //! volume in each slab (`slab_volume`).
 //!
+//! V, A and D come from [`GrainShape`]: πD²/4 and D = 2r for a sphere; for a composite
+//! (seed §5.6.1) the union volume of its two balls, a constant A between the minimum
+//! and maximum projected areas (weight w, [`DEFAULT_AREA_WEIGHT`]) and the
+//! equal-volume diameter. c_m = 0.5 for both (the seed gives no other value). The
+//! force acts at the CM: no fluid torque (seed §3.2.3, no rotational drag).
+//!
 //! Added mass is implicit: its du_s/dt term moves to the left-hand side, so the
 //! grain is integrated with mass ρs V + c_m ρ V (`FluidForce::added_mass`) and an
 //! explicit force; this stays stable however light the grain (an explicit
