@@ -3,7 +3,7 @@
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 use surfdem::constants::{GRAVITY, QUARTZ_DENSITY};
-use surfdem::coupling::coupled::{CoupledWorld, FreeStream};
+use surfdem::coupling::coupled::{CoupledWorld, FluidAcceleration, FreeStream};
 use surfdem::coupling::grain_force::{ForceTerms, ADDED_MASS_COEFFICIENT};
 use surfdem::coupling::slab_volume::for_each_slab;
 use surfdem::engine::{Config, ContactModel, DtCheck, DtPolicy, Effects, Stepper, World};
@@ -258,7 +258,9 @@ fn grain_at_rest_in_uniformly_accelerating_fluid_takes_the_added_mass_ratio() {
         drag: false,
         ..ForceTerms::ALL
     };
-    let mut c = CoupledWorld::new(world, column(n, h, None), terms, constant([a, 0.0])).unwrap();
+    let mut c = CoupledWorld::new(world, column(n, h, None), terms, constant([a, 0.0]))
+        .unwrap()
+        .with_fluid_acceleration(FluidAcceleration::Slabs);
     let (rho, rho_s, cm) = (FRESH.density, QUARTZ_DENSITY, ADDED_MASS_COEFFICIENT);
     let ratio = (1.0 + cm) * rho / (rho_s + cm * rho);
     for s in 0..50 {

@@ -372,6 +372,7 @@ pub struct CoupledState {
     mixing_threshold: f64,
     mixing_origin: f64,
     fluid_acceleration: FluidAcceleration,
+    area_weight: f64,
 }
 
 impl CoupledWorld {
@@ -384,19 +385,16 @@ impl CoupledWorld {
             mixing_threshold: self.mixing_threshold,
             mixing_origin: self.mixing_origin,
             fluid_acceleration: self.fluid_acceleration,
+            area_weight: self.area_weight,
         }
     }
 
     /// Resumes from `state` under the free stream `free_stream`.
     pub fn from_state(state: CoupledState, free_stream: FreeStream) -> CoupledWorld {
-        let mobile = state
-            .world
-            .bodies()
-            .kind
-            .iter()
-            .filter(|&&k| k != BodyKind::Fixed)
-            .count();
-        CoupledWorld {
+        let kinds = &state.world.bodies().kind;
+        let mobile = kinds.iter().filter(|&&k| k != BodyKind::Fixed).count();
+        let n_bodies = kinds.len();
+        let mut coupled = CoupledWorld {
             world: state.world,
             column: state.column,
             terms: state.terms,
@@ -404,7 +402,16 @@ impl CoupledWorld {
             mixing_origin: state.mixing_origin,
             fluid_acceleration: state.fluid_acceleration,
             free_stream,
+            area_weight: state.area_weight,
+            shapes: Vec::with_capacity(n_bodies),
+            slab_weights: Vec::new(),
+            weight_start: Vec::with_capacity(n_bodies + 1),
             grains: Vec::with_capacity(mobile),
-        }
+        };
+        // The next step starts by recomputing the concentrations from the positions;
+        // doing it here gives the same numbers.
+        coupled.update_shapes();
+        coupled.update_concentration();
+        coupled
     }
 }

@@ -142,7 +142,7 @@ fn drive(
         if step >= steps.total {
             break;
         }
-        if step > first && steps.checkpoint.is_some_and(|c| step % c == 0) {
+        if step > first && steps.checkpoint.is_some_and(|c| step.is_multiple_of(c)) {
             cp.save(
                 out,
                 step,
@@ -162,7 +162,7 @@ fn drive(
             return Ok(serde_json::json!({ "stopped_at_step": step }));
         }
         model.step(forcing);
-        if step % 1000 == 0 {
+        if step.is_multiple_of(1000) {
             bar.set_position(step);
             bar.set_message(format!("{:.4}", model.time()));
         }

@@ -203,7 +203,7 @@ impl Outputs {
         samples: &mut Vec<Sample>,
     ) -> Result<(), RunError> {
         let t = model.time();
-        if step % steps.output == 0 {
+        if step.is_multiple_of(steps.output) {
             let (u, a) =
                 forcing.map_or(([0.0; 2], [0.0; 2]), |f| (f.velocity(t), f.acceleration(t)));
             let q = model.world().map_or([0.0; 2], bedload_flux);
@@ -233,7 +233,7 @@ impl Outputs {
             });
         }
         if let (Some(part), Some(column)) = (self.profiles.as_mut(), model.column()) {
-            if step % steps.profile == 0 {
+            if step.is_multiple_of(steps.profile) {
                 let (n, h) = (column.len(), column.thickness());
                 if let Some(world) = model.world() {
                     grain_velocity_profile(
@@ -266,7 +266,7 @@ impl Outputs {
                 }
             }
         }
-        if let (Some(world), true) = (model.world(), step % steps.trace == 0) {
+        if let (Some(world), true) = (model.world(), step.is_multiple_of(steps.trace)) {
             if let Some(part) = self.trace.as_mut() {
                 for b in 0..world.len() {
                     let (p, v, om, q) = (

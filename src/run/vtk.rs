@@ -28,7 +28,7 @@ pub fn write_grains(path: &Path, world: &World) -> std::io::Result<()> {
     for r in &e.radius {
         s.push_str(&format!("{r}\n"));
     }
-    s.push_str(&format!("SCALARS body int 1\nLOOKUP_TABLE default\n"));
+    s.push_str("SCALARS body int 1\nLOOKUP_TABLE default\n");
     for b in &e.body {
         s.push_str(&format!("{b}\n"));
     }

@@ -48,6 +48,8 @@ pub struct ColumnSpec {
     pub mixing: Option<MixingLength>,
     pub theta: f64,
     pub mixing_threshold: f64,
+    pub area_weight: f64,
+    pub fluid_acceleration: crate::coupling::coupled::FluidAcceleration,
 }
 
 /// Output and checkpoint cadences (s).
@@ -332,6 +334,19 @@ fn column_spec(s: &LoadedScene, f: &FluidSection, eddy: bool) -> Result<ColumnSp
             f.mixing_threshold > 0.0 && f.mixing_threshold < 1.0,
             "(0, 1)",
         )?,
+        area_weight: check(
+            s,
+            "fluid.area_weight",
+            f.area_weight,
+            (0.0..=1.0).contains(&f.area_weight),
+            "[0, 1]",
+        )?,
+        fluid_acceleration: match f.fluid_acceleration_at_grains {
+            AccelerationSource::FreeStream => {
+                crate::coupling::coupled::FluidAcceleration::FreeStream
+            }
+            AccelerationSource::Slabs => crate::coupling::coupled::FluidAcceleration::Slabs,
+        },
     })
 }
 

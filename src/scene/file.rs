@@ -165,6 +165,27 @@ pub struct FluidSection {
     /// θ of the implicit slab step (½ Crank–Nicolson … 1 backward Euler).
     #[serde(default = "default_theta")]
     pub theta: f64,
+    /// w in a composite's drag area A_min + w (A_max − A_min) (seed §5.6.1).
+    #[serde(default = "default_area_weight")]
+    pub area_weight: f64,
+    /// Du_f/Dt in eq 3.12's fluid-acceleration and added-mass terms (spec/coupling.md).
+    #[serde(default = "default_acceleration_source")]
+    pub fluid_acceleration_at_grains: AccelerationSource,
+}
+
+/// Which fluid acceleration the grains feel (`coupling::coupled::FluidAcceleration`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AccelerationSource {
+    FreeStream,
+    Slabs,
+}
+
+fn default_area_weight() -> f64 {
+    crate::coupling::grain_force::DEFAULT_AREA_WEIGHT
+}
+fn default_acceleration_source() -> AccelerationSource {
+    AccelerationSource::FreeStream
 }
 
 fn default_fluid_density() -> f64 {

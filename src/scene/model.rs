@@ -20,6 +20,8 @@ pub struct FluidOnly {
 }
 
 /// One of the three kinds of simulation.
+// One value per run: the size difference between variants costs nothing.
+#[allow(clippy::large_enum_variant)]
 pub enum Model {
     Grains(World),
     Coupled(CoupledWorld),
@@ -28,6 +30,7 @@ pub enum Model {
 
 /// A model's state, for checkpoints.
 #[derive(Clone, Serialize, Deserialize)]
+#[allow(clippy::large_enum_variant)]
 pub enum ModelState {
     Grains(World),
     Coupled(CoupledState),
@@ -62,15 +65,17 @@ impl Model {
                 for (k, u) in u0.iter().enumerate() {
                     column.velocity_mut(k).fill(*u);
                 }
-                Some((column, c.mixing_threshold, forcing))
+                Some((column, *c, forcing))
             }
             _ => None,
         };
         Ok(match (world, column) {
             (Some(w), None) => Model::Grains(w),
-            (Some(w), Some((column, n_z, forcing))) => Model::Coupled(
+            (Some(w), Some((column, spec, forcing))) => Model::Coupled(
                 CoupledWorld::new(w, column, scene.terms, free_stream(forcing))
-                    .and_then(|c| c.with_mixing_threshold(n_z))
+                    .and_then(|c| c.with_mixing_threshold(spec.mixing_threshold))
+                    .and_then(|c| c.with_area_weight(spec.area_weight))
+                    .map(|c| c.with_fluid_acceleration(spec.fluid_acceleration))
                     .map_err(|e| engine_error(&e))?,
             ),
             (None, Some((column, _, _))) => Model::Fluid(FluidOnly {
