@@ -119,5 +119,5 @@ fn fluid_only_scene_builds_no_grains() {
     let root = concat!(env!("CARGO_MANIFEST_DIR"), "/scenes");
     let v = ok(std::path::Path::new(root), &["check", "stokes-layer.toml"]);
     assert!(v["built"]["grains"].is_null());
-    assert_eq!(v["built"]["fluid_slabs"], 40);
+    assert_eq!(v["built"]["fluid_slabs"], 80);
 }
