@@ -121,3 +121,38 @@ fn fluid_only_scene_builds_no_grains() {
     assert!(v["built"]["grains"].is_null());
     assert_eq!(v["built"]["fluid_slabs"], 80);
 }
+
+/// `--vtk` writes one legacy PolyData frame per trace interval and a `.pvd` index that
+/// lists them with their times; `surfdem plot` draws SVG figures from the folder.
+#[test]
+fn vtk_frames_index_and_plots_are_written() {
+    let dir = scratch("vtk_plot");
+    std::fs::write(dir.join("s.toml"), coupled_scene(12, 0.002, 45.0, 0.0)).unwrap();
+    let s = ok(&dir, &["run", "s.toml", "--out", "o", "--quiet", "--vtk"]);
+    let pvd = read(&dir.join("o/grains.pvd"));
+    let frames: Vec<&str> = pvd.lines().filter(|l| l.contains("<DataSet")).collect();
+    let dt = s["dt_s"].as_f64().unwrap();
+    let every = (1e-3 / dt).round() as u64;
+    assert_eq!(
+        frames.len() as u64,
+        s["steps"].as_u64().unwrap() / every + 1
+    );
+    let bodies = s["mobile_grains"].as_u64().unwrap() + s["fixed_spheres"].as_u64().unwrap();
+    for f in &frames {
+        let name = f
+            .split("file=\"")
+            .nth(1)
+            .unwrap()
+            .split('"')
+            .next()
+            .unwrap();
+        let vtk = read(&dir.join("o").join(name));
+        assert!(vtk.starts_with("# vtk DataFile Version 3.0"));
+        assert!(vtk.contains(&format!("POINTS {bodies} double")), "{name}");
+    }
+    let plotted = ok(&dir, &["plot", "o"]);
+    assert_eq!(plotted["written"].as_array().unwrap().len(), 2);
+    for f in ["flux.svg", "profiles.svg"] {
+        assert!(read(&dir.join("o").join(f)).contains("<svg"), "{f}");
+    }
+}

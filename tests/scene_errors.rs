@@ -82,6 +82,11 @@ fn bad_scenes_give_one_clear_line_each() {
             base.replace("slabs = 20", "slabs = 1"),
             None,
         ),
+        (
+            "box narrower than two neighbour cells",
+            base.replace("ly_m = 0.005", "ly_m = 0.003"),
+            None,
+        ),
     ];
     let mut lines = Vec::new();
     for (label, text, csv) in cases {

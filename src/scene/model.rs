@@ -5,8 +5,9 @@
 
 use super::build::Scene;
 use super::load::SceneError;
+use crate::contact::ContactError;
 use crate::coupling::coupled::{CoupledState, CoupledWorld, FreeStream};
-use crate::engine::World;
+use crate::engine::{EngineError, World};
 use crate::fluid::column::SlabColumn;
 use crate::forcing::Forcing;
 use serde::{Deserialize, Serialize};
@@ -51,9 +52,17 @@ impl Model {
                 .error("grains", format!("cannot build the grains: {e}"))
         };
         let world = match scene.config() {
-            Some(config) if !scene.bodies.is_empty() => {
-                Some(World::new(config, scene.particle_set()?).map_err(|e| engine_error(&e))?)
-            }
+            Some(config) if !scene.bodies.is_empty() => Some(
+                World::new(config, scene.particle_set()?).map_err(|e| match e {
+                    EngineError::Contact(ContactError::BoxTooSmall { axis, .. }) => {
+                        scene.loaded.error(
+                            &format!("domain.l{axis}_m"),
+                            format!("domain.l{axis}_m: {e}"),
+                        )
+                    }
+                    e => engine_error(&e),
+                })?,
+            ),
             _ => None,
         };
         let column = match (&scene.column, &scene.forcing) {
