@@ -134,27 +134,17 @@ impl CoupledWorld {
         terms: ForceTerms,
         free_stream: FreeStream,
     ) -> Result<CoupledWorld, CouplingError> {
-        let kinds = &world.bodies().kind;
-        let mobile = kinds.iter().filter(|&&k| k != BodyKind::Fixed).count();
-        let n_bodies = kinds.len();
         world.enable_external();
-        let mut coupled = CoupledWorld {
+        let state = CoupledState {
             world,
             column,
             terms,
             mixing_threshold: DEFAULT_MIXING_THRESHOLD,
             mixing_origin: 0.0,
             fluid_acceleration: FluidAcceleration::FreeStream,
-            free_stream,
             area_weight: DEFAULT_AREA_WEIGHT,
-            shapes: Vec::with_capacity(n_bodies),
-            slab_weights: Vec::new(),
-            weight_start: Vec::with_capacity(n_bodies + 1),
-            grains: Vec::with_capacity(mobile),
         };
-        coupled.update_shapes();
-        coupled.update_concentration();
-        Ok(coupled)
+        Ok(CoupledWorld::from_state(state, free_stream))
     }
 
     /// Replaces w in a composite's drag area A = A_min + w (A_max − A_min) (w in [0, 1];
@@ -389,7 +379,8 @@ impl CoupledWorld {
         }
     }
 
-    /// Resumes from `state` under the free stream `free_stream`.
+    /// Resumes from `state` under the free stream `free_stream` (the world's external
+    /// arrays already enabled).
     pub fn from_state(state: CoupledState, free_stream: FreeStream) -> CoupledWorld {
         let kinds = &state.world.bodies().kind;
         let mobile = kinds.iter().filter(|&&k| k != BodyKind::Fixed).count();

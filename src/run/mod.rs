@@ -142,23 +142,12 @@ fn drive(
         if step >= steps.total {
             break;
         }
-        if step > first && steps.checkpoint.is_some_and(|c| step.is_multiple_of(c)) {
-            cp.save(
-                out,
-                step,
-                &model,
-                &mut outputs,
-                clock.elapsed().as_secs_f64(),
-            )?;
+        let stop = options.stop_after.is_some_and(|n| step >= first + n);
+        if stop || (step > first && steps.checkpoint.is_some_and(|c| step.is_multiple_of(c))) {
+            let wall = clock.elapsed().as_secs_f64();
+            cp.save(out, step, &model, &mut outputs, wall)?;
         }
-        if options.stop_after.is_some_and(|n| step >= first + n) {
-            cp.save(
-                out,
-                step,
-                &model,
-                &mut outputs,
-                clock.elapsed().as_secs_f64(),
-            )?;
+        if stop {
             return Ok(serde_json::json!({ "stopped_at_step": step }));
         }
         model.step(forcing);
