@@ -156,3 +156,57 @@ fn vtk_frames_index_and_plots_are_written() {
         assert!(read(&dir.join("o").join(f)).contains("<svg"), "{f}");
     }
 }
+
+/// The same with the Gear stepper (its predictor history is part of the checkpoint) and
+/// an explicit composite grain (quaternion state, union slab volumes) in the fluid.
+#[test]
+fn resume_with_gear_and_a_composite_equals_uninterrupted() {
+    let dir = scratch("resume_gear");
+    let text = coupled_scene(20, 0.002, 45.0, 0.0).replace("seed = 7", "seed = 7\nstepper = \"gear\"")
+        + "\n[[grains]]\ncomposite = { r1_m = 0.0005, ratio = 0.5, gamma2_rad = 1.9635 }\nposition_m = [0.003, 0.0025, 0.03]\nvelocity_m_s = [0.0, 0.0, -0.1]\nomega_rad_s = [20.0, 5.0, 0.0]\naxis = [1.0, 0.0, 1.0]\n";
+    std::fs::write(dir.join("s.toml"), text).unwrap();
+    let whole = ok(
+        &dir,
+        &["run", "s.toml", "--out", "whole", "--quiet", "--trace"],
+    );
+    ok(
+        &dir,
+        &[
+            "run",
+            "s.toml",
+            "--out",
+            "part",
+            "--quiet",
+            "--trace",
+            "--stop-after",
+            "1700",
+        ],
+    );
+    let resumed = ok(&dir, &["run", "--resume", "part", "--quiet"]);
+    assert_eq!(whole["final_state_hash"], resumed["final_state_hash"]);
+    for f in ["flux.csv", "trace.csv"] {
+        assert_eq!(
+            read(&dir.join("whole").join(f)),
+            read(&dir.join("part").join(f)),
+            "{f}"
+        );
+    }
+    // The composite (the last body) turned: its orientation quaternion changed.
+    let trace = read(&dir.join("whole/trace.csv"));
+    let id = trace
+        .lines()
+        .last()
+        .unwrap()
+        .split(',')
+        .nth(1)
+        .unwrap()
+        .to_string();
+    let q: Vec<Vec<f64>> = trace
+        .lines()
+        .skip(1)
+        .filter(|l| l.split(',').nth(1) == Some(id.as_str()))
+        .map(|l| l.split(',').skip(11).map(|x| x.parse().unwrap()).collect())
+        .collect();
+    let turned: f64 = (0..4).map(|k| (q[0][k] - q[q.len() - 1][k]).abs()).sum();
+    assert!(turned > 1e-3, "orientation change {turned}");
+}
