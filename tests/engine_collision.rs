@@ -109,9 +109,13 @@ proptest! {
     #[test]
     fn eq_3_10_oblique_friction_conserves_momentum_and_angular_momentum(
         ra in 0.4e-3f64..0.7e-3, rb in 0.4e-3f64..0.7e-3, b in -0.6f64..0.6,
-        vx in 0.05f64..0.5, vy in -0.2f64..0.2, w1 in -300.0f64..300.0, w2 in -300.0f64..300.0,
+        vx in 0.05f64..0.5, vy_frac in -0.4f64..0.4, w1 in -300.0f64..300.0, w2 in -300.0f64..300.0,
         mu in 0.1f64..1.0,
     ) {
+        // Lateral speed at most 0.4 vx, i.e. 0.2 of the approach speed 2 vx: over the
+        // ≤ 1.01 d of approach the impact parameter (≤ 0.63 d) grows by ≤ 0.2 d, so the
+        // spheres always meet (a free vy let some cases miss: seen in CI).
+        let vy = vy_frac * vx;
         let mut w = oblique([ra, rb, b, vx, vy, w1, w2, mu]);
         let p0 = w.linear_momentum();
         // Common CM (user coordinates) moves with constant velocity p0/M: use the CM at
