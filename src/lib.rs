@@ -15,6 +15,7 @@ pub mod fluid;
 pub mod forcing;
 pub mod observe;
 pub mod particle;
+pub mod repose;
 pub mod rigid_body;
 pub mod shape;
 pub mod theory;

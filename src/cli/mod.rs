@@ -4,6 +4,7 @@
 
 mod composite;
 mod formula;
+mod repose;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -25,6 +26,8 @@ enum Command {
     Composite(composite::Args),
     /// Evaluate one closed-form law of the seed or of the reference literature, as JSON.
     Formula(formula::Args),
+    /// Angle of repose of a bed tilted by rotating gravity (seed §5.5); writes CSV + JSON to --out.
+    Repose(repose::Args),
 }
 
 /// A user-facing failure: printed as `surfdem: <message>` and exit code 2.
@@ -38,6 +41,7 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         Command::Composite(args) => composite::run(&args),
         Command::Formula(args) => formula::run(&args),
+        Command::Repose(args) => repose::run(&args),
     };
     match result {
         Ok(json) => {

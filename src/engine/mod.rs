@@ -277,6 +277,19 @@ impl World {
             .map(|x| (x.force.as_mut_slice(), x.added_mass.as_mut_slice()))
     }
 
+    /// Changes the gravity vector between steps (a bed tilted by rotating gravity,
+    /// eq 4.5; seed §5.5). The force already evaluated for the coming half kick is
+    /// corrected by m Δg, so with velocity Verlet the change takes effect exactly at
+    /// this step boundary (the Gear stepper's stored derivatives keep the old value).
+    pub fn set_gravity(&mut self, gravity: Option<Vector3<f64>>) {
+        let old = self.config.effects.gravity.unwrap_or_else(Vector3::zeros);
+        let dg = gravity.unwrap_or_else(Vector3::zeros) - old;
+        for (f, &m) in self.force.iter_mut().zip(&self.bodies.mass) {
+            *f += dg * m;
+        }
+        self.config.effects.gravity = gravity;
+    }
+
     /// Forces a neighbour-list rebuild at the next force evaluation (history is kept).
     pub fn rebuild_neighbours(&mut self) {
         if let Some(n) = self.neighbours.as_mut() {

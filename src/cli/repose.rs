@@ -1,0 +1,357 @@
+//! `surfdem repose SCENE.toml --out DIR [--repeats N] [--threads T]`: angle of repose
+//! by tilting gravity (seed §5.5, Fig. 5.4). Spec: `spec/repose.md`.
+//!
+//! Writes `DIR/repose.csv` (one row per run), `DIR/holds.csv` (every hold of every run)
+//! and `DIR/summary.json` (mean and sd per shape), each through a temporary file renamed
+//! into place. Run k of a shape uses RNG seed `seed + k`; with several threads the runs
+//! are distributed dynamically but each is deterministic in its seed, and rows are written
+//! in (shape, seed) order, so the files do not depend on the thread count (apart from the
+//! wall times).
+
+use super::CliError;
+use crate::repose::{self, GrainShape, ReposeResult, ReposeSetup, Tilt};
+use serde::Deserialize;
+use serde_json::{json, Value};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Scene file (TOML; see scenes/repose-*.toml and spec/repose.md).
+    pub scene: PathBuf,
+    /// Output directory (created if missing).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Independent runs per shape (seeds seed, seed+1, ...); overrides the scene's `repeats`.
+    #[arg(long)]
+    pub repeats: Option<usize>,
+    /// Worker threads (runs in parallel); 1 to 64.
+    #[arg(long, default_value_t = 1)]
+    pub threads: usize,
+}
+
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum OneOrMany {
+    One(f64),
+    Many(Vec<f64>),
+}
+
+#[derive(Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase", deny_unknown_fields)]
+enum ShapeSpec {
+    Sphere,
+    Composite { ratio: f64, gamma2_rad: OneOrMany },
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Material {
+    k1_n_m: f64,
+    restitution: f64,
+    friction: f64,
+    #[serde(default = "quartz")]
+    density_kg_m3: f64,
+}
+
+fn quartz() -> f64 {
+    crate::constants::QUARTZ_DENSITY
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct TiltSpec {
+    start_deg: f64,
+    step_deg: f64,
+    hold_s: f64,
+    max_deg: f64,
+    #[serde(default)]
+    ramp_s: f64,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct SettleSpec {
+    ke: f64,
+    max_s: f64,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Failure {
+    thresholds_d: Vec<f64>,
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct Scene {
+    grains: usize,
+    radius_m: f64,
+    seed: u64,
+    #[serde(default = "one")]
+    repeats: usize,
+    steps_per_collision: f64,
+    box_d: [f64; 2],
+    stopper_d: f64,
+    lattice_gap: f64,
+    lattice_jitter: f64,
+    shape: ShapeSpec,
+    material: Material,
+    settle: SettleSpec,
+    tilt: TiltSpec,
+    failure: Failure,
+}
+
+fn one() -> usize {
+    1
+}
+
+/// 1-based line of a byte offset.
+fn line_of(text: &str, offset: usize) -> usize {
+    text[..offset.min(text.len())].matches('\n').count() + 1
+}
+
+/// Parses and validates a scene into one setup per shape (seed = the first seed).
+fn load(path: &Path) -> Result<(Vec<ReposeSetup>, usize), CliError> {
+    let name = path.display();
+    let text =
+        std::fs::read_to_string(path).map_err(|e| CliError(format!("{name}: cannot read: {e}")))?;
+    let scene: Scene = toml::from_str(&text).map_err(|e| {
+        let at = e
+            .span()
+            .map(|s| format!(" (line {})", line_of(&text, s.start)))
+            .unwrap_or_default();
+        CliError(format!("{name}{at}: {}", e.message().replace('\n', " ")))
+    })?;
+    let shapes: Vec<GrainShape> = match scene.shape {
+        ShapeSpec::Sphere => vec![GrainShape::Sphere],
+        ShapeSpec::Composite { ratio, gamma2_rad } => {
+            let list = match gamma2_rad {
+                OneOrMany::One(g) => vec![g],
+                OneOrMany::Many(v) => v,
+            };
+            if list.is_empty() {
+                return Err(CliError(format!(
+                    "{name}: shape.gamma2_rad is empty: allowed a number or a non-empty list in [0, π] rad"
+                )));
+            }
+            list.into_iter()
+                .map(|gamma2| GrainShape::Composite { ratio, gamma2 })
+                .collect()
+        }
+    };
+    if !(1..=10_000).contains(&scene.repeats) {
+        return Err(CliError(format!(
+            "{name}: repeats = {} is out of range: allowed [1, 10000]",
+            scene.repeats
+        )));
+    }
+    let setups: Vec<ReposeSetup> = shapes
+        .into_iter()
+        .map(|shape| ReposeSetup {
+            grains: scene.grains,
+            radius: scene.radius_m,
+            density: scene.material.density_kg_m3,
+            shape,
+            k1: scene.material.k1_n_m,
+            restitution: scene.material.restitution,
+            friction: scene.material.friction,
+            box_d: scene.box_d,
+            stopper_d: scene.stopper_d,
+            lattice_gap: scene.lattice_gap,
+            lattice_jitter: scene.lattice_jitter,
+            steps_per_collision: scene.steps_per_collision,
+            settle_ke: scene.settle.ke,
+            settle_max_s: scene.settle.max_s,
+            tilt: Tilt {
+                start_deg: scene.tilt.start_deg,
+                step_deg: scene.tilt.step_deg,
+                hold_s: scene.tilt.hold_s,
+                max_deg: scene.tilt.max_deg,
+                ramp_s: scene.tilt.ramp_s,
+            },
+            thresholds_d: scene.failure.thresholds_d.clone(),
+            seed: scene.seed,
+        })
+        .collect();
+    for s in &setups {
+        repose::validate(s).map_err(|e| CliError(format!("{name}: {}", field_names(e))))?;
+        // Builds the bed once so lattice and box problems are reported before any run.
+        repose::build(s).map_err(|e| CliError(format!("{name}: {}", field_names(e))))?;
+    }
+    Ok((setups, scene.repeats))
+}
+
+/// Library messages use the library's names; map the composite's to the scene's keys.
+fn field_names(e: repose::ReposeError) -> String {
+    e.to_string()
+        .replace("gamma2 =", "shape.gamma2_rad =")
+        .replace("ratio =", "shape.ratio =")
+        .replace("r1 =", "radius_m =")
+}
+
+fn shape_cols(s: &GrainShape) -> (&'static str, f64, f64) {
+    match *s {
+        GrainShape::Sphere => ("sphere", 1.0, 0.0),
+        GrainShape::Composite { ratio, gamma2 } => ("composite", ratio, gamma2),
+    }
+}
+
+fn write_atomic(path: &Path, text: &str) -> Result<(), CliError> {
+    let tmp = path.with_extension("tmp");
+    std::fs::write(&tmp, text)
+        .and_then(|_| std::fs::rename(&tmp, path))
+        .map_err(|e| CliError(format!("{}: cannot write: {e}", path.display())))
+}
+
+fn fmt_angle(a: Option<f64>) -> String {
+    a.map_or(String::new(), |v| format!("{v:.4}"))
+}
+
+fn mean_sd(v: &[f64]) -> (Option<f64>, Option<f64>) {
+    let n = v.len() as f64;
+    if v.is_empty() {
+        return (None, None);
+    }
+    let m = v.iter().sum::<f64>() / n;
+    let sd =
+        (v.len() > 1).then(|| (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / (n - 1.0)).sqrt());
+    (Some(m), sd)
+}
+
+pub fn run(args: &Args) -> Result<Value, CliError> {
+    let (setups, scene_repeats) = load(&args.scene)?;
+    let repeats = args.repeats.unwrap_or(scene_repeats);
+    if !(1..=10_000).contains(&repeats) {
+        return Err(CliError(format!(
+            "--repeats {repeats} is out of range: allowed [1, 10000]"
+        )));
+    }
+    if !(1..=64).contains(&args.threads) {
+        return Err(CliError(format!(
+            "--threads {} is out of range: allowed [1, 64]",
+            args.threads
+        )));
+    }
+    std::fs::create_dir_all(&args.out)
+        .map_err(|e| CliError(format!("{}: cannot create: {e}", args.out.display())))?;
+    let jobs: Vec<ReposeSetup> = setups
+        .iter()
+        .flat_map(|s| {
+            (0..repeats as u64).map(move |k| ReposeSetup {
+                seed: s.seed + k,
+                ..s.clone()
+            })
+        })
+        .collect();
+    let next = AtomicUsize::new(0);
+    let results: Mutex<Vec<Option<Result<ReposeResult, String>>>> =
+        Mutex::new(vec![None; jobs.len()]);
+    std::thread::scope(|scope| {
+        for _ in 0..args.threads.min(jobs.len()) {
+            scope.spawn(|| loop {
+                let k = next.fetch_add(1, Ordering::Relaxed);
+                let Some(job) = jobs.get(k) else { break };
+                let r = repose::run(job).map_err(|e| e.to_string());
+                if let Ok(r) = &r {
+                    let (kind, ratio, g2) = shape_cols(&job.shape);
+                    eprintln!(
+                        "surfdem repose: {kind} ratio {ratio} gamma2 {g2:.4} seed {}: angle {} deg, {:.1} s wall",
+                        job.seed,
+                        fmt_angle(r.critical_angle_deg),
+                        r.wall_s
+                    );
+                }
+                results.lock().expect("no worker panics")[k] = Some(r);
+            });
+        }
+    });
+    let results: Vec<ReposeResult> = results
+        .into_inner()
+        .expect("no worker panics")
+        .into_iter()
+        .map(|r| r.expect("every job ran").map_err(CliError))
+        .collect::<Result<_, _>>()?;
+
+    let thresholds = &setups[0].thresholds_d;
+    let mut csv = String::from(
+        "shape,ratio,gamma2_rad,sphericity,seed,critical_angle_deg,settled,settle_s,bed_height_d,steps,simulated_s,wall_s",
+    );
+    for t in thresholds {
+        csv.push_str(&format!(",angle_at_{t}d"));
+    }
+    csv.push('\n');
+    let mut holds =
+        String::from("shape,ratio,gamma2_rad,seed,angle_deg,mean_downslope_d,peak_ke_mgd\n");
+    for (job, r) in jobs.iter().zip(&results) {
+        let (kind, ratio, g2) = shape_cols(&job.shape);
+        csv.push_str(&format!(
+            "{kind},{ratio},{g2},{:.6},{},{},{},{:.4},{:.4},{},{:.4},{:.2}",
+            r.sphericity,
+            job.seed,
+            fmt_angle(r.critical_angle_deg),
+            r.settled,
+            r.settle_s,
+            r.bed_height_d,
+            r.steps,
+            r.simulated_s,
+            r.wall_s
+        ));
+        for a in &r.angles_by_threshold {
+            csv.push(',');
+            csv.push_str(&fmt_angle(*a));
+        }
+        csv.push('\n');
+        for h in &r.holds {
+            holds.push_str(&format!(
+                "{kind},{ratio},{g2},{},{:.4},{:.6e},{:.6e}\n",
+                job.seed, h.angle_deg, h.mean_downslope_d, h.peak_ke
+            ));
+        }
+    }
+    let mut per_shape = Vec::new();
+    for (i, s) in setups.iter().enumerate() {
+        let rs = &results[i * repeats..(i + 1) * repeats];
+        let (kind, ratio, g2) = shape_cols(&s.shape);
+        let by_threshold: Vec<Value> = thresholds
+            .iter()
+            .enumerate()
+            .map(|(k, t)| {
+                let v: Vec<f64> = rs.iter().filter_map(|r| r.angles_by_threshold[k]).collect();
+                let (m, sd) = mean_sd(&v);
+                json!({"threshold_d": t, "runs_failed": v.len(), "mean_deg": m, "sd_deg": sd})
+            })
+            .collect();
+        let v: Vec<f64> = rs.iter().filter_map(|r| r.critical_angle_deg).collect();
+        let (m, sd) = mean_sd(&v);
+        per_shape.push(json!({
+            "shape": kind,
+            "ratio": ratio,
+            "gamma2_rad": g2,
+            "sphericity": rs[0].sphericity,
+            "runs": rs.len(),
+            "runs_failed": v.len(),
+            "runs_settled": rs.iter().filter(|r| r.settled).count(),
+            "mean_deg": m,
+            "sd_deg": sd,
+            "by_threshold": by_threshold,
+            "mean_wall_s": rs.iter().map(|r| r.wall_s).sum::<f64>() / rs.len() as f64,
+            "mean_simulated_s": rs.iter().map(|r| r.simulated_s).sum::<f64>() / rs.len() as f64,
+        }));
+    }
+    let summary = json!({
+        "scene": args.scene.display().to_string(),
+        "repeats": repeats,
+        "first_seed": setups[0].seed,
+        "setup": setups[0],
+        "shapes": per_shape,
+    });
+    write_atomic(&args.out.join("repose.csv"), &csv)?;
+    write_atomic(&args.out.join("holds.csv"), &holds)?;
+    write_atomic(
+        &args.out.join("summary.json"),
+        &serde_json::to_string_pretty(&summary).expect("JSON values always serialise"),
+    )?;
+    Ok(summary)
+}

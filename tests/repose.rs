@@ -1,0 +1,166 @@
+//! Angle of repose (seed §5.5, spec/repose.md): a small, fast version of the protocol
+//! that still separates spheres from dumbbell-like composites, determinism, and the
+//! CLI's error handling.
+
+use std::f64::consts::PI;
+use std::process::Command;
+use surfdem::repose::{run, GrainShape, ReposeSetup, Tilt};
+
+/// A 60-grain bed in a 4 d × 3 d box (bed ≈ 4 d thick, as the 250-grain 10 d × 5 d bed),
+/// k1 = 1e4 N/m and 15 steps per collision (a 10× cheaper step count than the seed's
+/// k1 = 1e5 at 30 steps; the cost table in VALIDATION.md shows what k1 and dt change),
+/// tilt 1° per 0.3 s from 15°. Thresholds as the bundled scenes.
+fn small(shape: GrainShape, seed: u64) -> ReposeSetup {
+    ReposeSetup {
+        grains: 60,
+        shape,
+        k1: 1e4,
+        box_d: [4.0, 3.0],
+        steps_per_collision: 15.0,
+        tilt: Tilt {
+            start_deg: 15.0,
+            step_deg: 1.0,
+            hold_s: 0.3,
+            max_deg: 55.0,
+            ramp_s: 0.3,
+        },
+        thresholds_d: vec![1.0, 0.5, 2.0],
+        seed,
+        ..ReposeSetup::seed_spheres()
+    }
+}
+
+const DUMBBELL: GrainShape = GrainShape::Composite {
+    ratio: 0.5,
+    gamma2: PI,
+};
+
+#[test]
+fn small_beds_of_dumbbells_stand_steeper_than_beds_of_spheres() {
+    let mut spheres = Vec::new();
+    let mut dumbbells = Vec::new();
+    for seed in [1, 2] {
+        let s = run(&small(GrainShape::Sphere, seed)).unwrap();
+        let c = run(&small(DUMBBELL, seed)).unwrap();
+        eprintln!(
+            "seed {seed}: spheres {:?} ({} steps, {:.1} s), dumbbells {:?} ({} steps, {:.1} s)",
+            s.angles_by_threshold, s.steps, s.wall_s, c.angles_by_threshold, c.steps, c.wall_s
+        );
+        assert!(s.settled && c.settled, "both beds settle before tilting");
+        spheres.push(s.critical_angle_deg.expect("spheres fail below 55°"));
+        dumbbells.push(c.critical_angle_deg.expect("dumbbells fail below 55°"));
+    }
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    let (ms, mc) = (mean(&spheres), mean(&dumbbells));
+    eprintln!("mean spheres {ms}°, dumbbells {mc}°");
+    // Spheres: the seed's 26° with a wide band. Two 60-grain runs at 1° resolution scatter
+    // by a few degrees (VALIDATION.md: sd ≈ 2° per 250-grain run) and the critical hold
+    // is ≥ the true angle by up to 1°, so ±6° around 26° cannot reject a working engine but
+    // does reject a bed that slides at once (≤ 15°) or never fails.
+    assert!(
+        (20.0..=32.0).contains(&ms),
+        "spheres {ms}° not in [20, 32]°"
+    );
+    // The seed's Fig. 5.4 rises by ≈ 10° from spheres to the dumbbell end (S ≈ 0.63); we
+    // ask for only 4°, about twice the combined scatter of two 2-run means.
+    assert!(
+        mc > ms + 4.0,
+        "dumbbells {mc}° not ≥ 4° steeper than spheres {ms}°"
+    );
+}
+
+#[test]
+fn the_same_seed_gives_the_same_angle_and_history() {
+    let mut a = small(GrainShape::Sphere, 7);
+    a.tilt.start_deg = 20.0;
+    let r1 = run(&a).unwrap();
+    let r2 = run(&a).unwrap();
+    assert_eq!(r1.steps, r2.steps);
+    assert_eq!(r1.angles_by_threshold, r2.angles_by_threshold);
+    // Bit-identical hold records: every displacement and KE of the run.
+    assert_eq!(r1.holds, r2.holds);
+    // A different seed moves the lattice jitter, so the history differs.
+    a.seed = 8;
+    let r3 = run(&a).unwrap();
+    assert_ne!(r1.holds, r3.holds);
+}
+
+fn scene_text(extra: &str) -> String {
+    let base = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenes/repose-spheres.toml"
+    ))
+    .unwrap();
+    format!("{base}\n{extra}")
+}
+
+/// Runs the binary on a scene text; returns (exit code, stderr).
+fn cli(name: &str, text: &str) -> (Option<i32>, String) {
+    let dir =
+        std::env::temp_dir().join(format!("surfdem-repose-test-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene = dir.join("scene.toml");
+    std::fs::write(&scene, text).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_surfdem"))
+        .arg("repose")
+        .arg(&scene)
+        .arg("--out")
+        .arg(dir.join("out"))
+        .output()
+        .unwrap();
+    (out.status.code(), String::from_utf8(out.stderr).unwrap())
+}
+
+#[test]
+fn cli_rejects_an_unknown_key_with_file_and_key_on_one_line() {
+    let text = scene_text("").replace("[tilt]\n", "[tilt]\nhold_time = 2.0\n");
+    let (code, err) = cli("unknown", &text);
+    assert_eq!(code, Some(2), "stderr: {err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
+    assert!(err.contains("scene.toml"), "{err}");
+    assert!(err.contains("hold_time"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+#[test]
+fn cli_rejects_out_of_range_values_naming_field_and_range() {
+    for (name, from, to, field, range) in [
+        (
+            "restitution",
+            "restitution = 0.6",
+            "restitution = 1.5",
+            "material.restitution",
+            "(0, 1]",
+        ),
+        (
+            "step",
+            "step_deg = 0.5",
+            "step_deg = 0.0",
+            "tilt.step_deg",
+            "(0, 10]",
+        ),
+        (
+            "grains",
+            "grains = 250",
+            "grains = 0",
+            "grains",
+            "[1, 100000]",
+        ),
+    ] {
+        let text = scene_text("").replace(from, to);
+        assert_ne!(text, scene_text(""), "{from} is in the bundled scene");
+        let (code, err) = cli(name, &text);
+        assert_eq!(code, Some(2), "stderr: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
+        assert!(err.contains("scene.toml"), "{err}");
+        assert!(err.contains(field) && err.contains(range), "{err}");
+    }
+    // A composite with γ2 outside [0, π] names the scene's key.
+    let text = scene_text("").replace(
+        "kind = \"sphere\"",
+        "kind = \"composite\"\nratio = 0.5\ngamma2_rad = [0.5, 4.0]",
+    );
+    let (code, err) = cli("gamma", &text);
+    assert_eq!(code, Some(2), "stderr: {err}");
+    assert!(err.contains("shape.gamma2_rad = 4"), "{err}");
+}
