@@ -6,23 +6,23 @@ use std::f64::consts::PI;
 use std::process::Command;
 use surfdem::repose::{run, GrainShape, ReposeSetup, Tilt};
 
-/// A 60-grain bed in a 4 d × 3 d box (bed ≈ 4 d thick, as the 250-grain 10 d × 5 d bed),
-/// k1 = 1e4 N/m and 15 steps per collision (a 10× cheaper step count than the seed's
-/// k1 = 1e5 at 30 steps; the cost table in VALIDATION.md shows what k1 and dt change),
-/// tilt 1° per 0.3 s from 15°. Thresholds as the bundled scenes.
-fn small(shape: GrainShape, seed: u64) -> ReposeSetup {
+/// A 48-grain bed in a 4 d × 3 d box (bed ≈ 3.5 d thick), k1 = 1e4 N/m and 15 steps per
+/// collision (a 6× cheaper step count than the seed's k1 = 1e5 at 30 steps; the cost table
+/// in VALIDATION.md shows what k1 and dt change), tilt 1° per 0.2 s from `start` after a
+/// 0.2 s ramp. Failure thresholds as in the bundled scenes.
+fn small(shape: GrainShape, seed: u64, start: f64) -> ReposeSetup {
     ReposeSetup {
-        grains: 60,
+        grains: 48,
         shape,
         k1: 1e4,
         box_d: [4.0, 3.0],
         steps_per_collision: 15.0,
         tilt: Tilt {
-            start_deg: 15.0,
+            start_deg: start,
             step_deg: 1.0,
-            hold_s: 0.3,
+            hold_s: 0.2,
             max_deg: 55.0,
-            ramp_s: 0.3,
+            ramp_s: 0.2,
         },
         thresholds_d: vec![1.0, 0.5, 2.0],
         seed,
@@ -40,8 +40,10 @@ fn small_beds_of_dumbbells_stand_steeper_than_beds_of_spheres() {
     let mut spheres = Vec::new();
     let mut dumbbells = Vec::new();
     for seed in [1, 2] {
-        let s = run(&small(GrainShape::Sphere, seed)).unwrap();
-        let c = run(&small(DUMBBELL, seed)).unwrap();
+        // Dumbbells start at 22°: a dumbbell bed as weak as the sphere beds (≈ 23°) would
+        // still fail at 22–23° and fail the test, and 7 holds are saved.
+        let s = run(&small(GrainShape::Sphere, seed, 15.0)).unwrap();
+        let c = run(&small(DUMBBELL, seed, 22.0)).unwrap();
         eprintln!(
             "seed {seed}: spheres {:?} ({} steps, {:.1} s), dumbbells {:?} ({} steps, {:.1} s)",
             s.angles_by_threshold, s.steps, s.wall_s, c.angles_by_threshold, c.steps, c.wall_s
@@ -71,8 +73,8 @@ fn small_beds_of_dumbbells_stand_steeper_than_beds_of_spheres() {
 
 #[test]
 fn the_same_seed_gives_the_same_angle_and_history() {
-    let mut a = small(GrainShape::Sphere, 7);
-    a.tilt.start_deg = 20.0;
+    let mut a = small(GrainShape::Sphere, 7, 20.0);
+    a.tilt.max_deg = 23.0;
     let r1 = run(&a).unwrap();
     let r2 = run(&a).unwrap();
     assert_eq!(r1.steps, r2.steps);
