@@ -164,10 +164,10 @@ impl SizeDistribution {
                 let weight = |i: usize| mass_fractions[i] / diameters[i].powi(3);
                 let total: f64 = (0..diameters.len()).map(weight).sum();
                 let mut pick = rng.random::<f64>() * total;
-                for i in 0..diameters.len() {
+                for (i, &d) in diameters.iter().enumerate() {
                     pick -= weight(i);
                     if pick < 0.0 {
-                        return diameters[i];
+                        return d;
                     }
                 }
                 diameters[diameters.len() - 1]
