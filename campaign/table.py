@@ -1,6 +1,13 @@
 #!/usr/bin/env python3
-"""Markdown rows from campaign/out/*/ (repose.csv + scene.toml): one row per variant."""
+"""Markdown rows from campaign/out/*/ (holds.csv, repose.csv, scene.toml): one row per variant
+and shape. Critical angles are recomputed from holds.csv with the final failure rule (first
+hold after the θ0 hold with mean down-slope displacement D > threshold), which is what the
+final binary writes: runs made by the earlier binary (which also tested the θ0 hold) stopped
+at the same hold unless their θ0 hold already exceeded the largest threshold; such runs are
+flagged '!'."""
 import csv, glob, os, statistics as st, sys, re
+
+THRESH = [1.0, 0.5, 2.0]
 
 def scene_vals(path):
     v = {}
@@ -18,8 +25,14 @@ def ms(xs):
         return f"{xs[0]:.1f}"
     return f"{st.mean(xs):.1f} ± {st.stdev(xs):.1f}"
 
+def angles(holds, t):
+    for k, (a, d) in enumerate(holds):
+        if k > 0 and d > t:
+            return a
+    return None
+
 names = sys.argv[1:] or sorted(os.path.basename(d) for d in glob.glob("campaign/out/*") if os.path.isdir(d))
-print("| variant | k1 (N/m) | steps/t_c | θ0, Δθ, t_h | rate (°/s) | shape | S | runs | angle (1 d) | angle (0.5 d) | angle (2 d) | per-run angles (1 d) | wall s/run | simulated s/run |")
+print("| variant | k1 (N/m) | steps/t_c | θ0, Δθ, t_h | rate (°/s) | shape | S | runs | angle, 1 d (°) | 0.5 d (°) | 2 d (°) | per-run, 1 d (°) | wall s/run | sim. s/run |")
 print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for n in names:
     d = f"campaign/out/{n}"
@@ -27,13 +40,22 @@ for n in names:
         continue
     sc = scene_vals(f"{d}/scene.toml")
     rows = list(csv.DictReader(open(f"{d}/repose.csv")))
+    hrows = list(csv.DictReader(open(f"{d}/holds.csv")))
     keys = sorted({(r["shape"], r["ratio"], r["gamma2_rad"]) for r in rows}, key=lambda k: float(k[2]))
     for k in keys:
         rs = [r for r in rows if (r["shape"], r["ratio"], r["gamma2_rad"]) == k]
-        f = lambda c: [float(r[c]) if r[c] else None for r in rs]
+        per = {}
+        flag = ""
+        for r in rs:
+            h = [(float(x["angle_deg"]), float(x["mean_downslope_d"])) for x in hrows
+                 if (x["shape"], x["ratio"], x["gamma2_rad"], x["seed"]) == k + (r["seed"],)]
+            if h and h[0][1] > max(THRESH):
+                flag = " !"
+            per[r["seed"]] = [angles(h, t) for t in THRESH]
+        col = lambda i: [per[r["seed"]][i] for r in rs]
         rate = float(sc["step_deg"]) / float(sc["hold_s"])
-        shape = "sphere" if k[0] == "sphere" else f"γ2 = {float(k[2])/3.141592653589793*8:.0f}π/8"
-        print(f"| {n} | {sc['k1_n_m']} | {sc['steps_per_collision']} | {sc['start_deg']}°, {sc['step_deg']}°, {sc['hold_s']} s | {rate:g} | {shape} | {float(rs[0]['sphericity']):.3f} | {len(rs)} | "
-              f"{ms(f('angle_at_1d'))} | {ms(f('angle_at_0.5d'))} | {ms(f('angle_at_2d'))} | "
-              f"{', '.join('—' if a is None else f'{a:g}' for a in f('angle_at_1d'))} | "
-              f"{st.mean(f('wall_s')):.0f} | {st.mean(f('simulated_s')):.1f} |")
+        shape = "sphere" if k[0] == "sphere" else f"γ2 = {round(float(k[2])/3.141592653589793*8)}π/8"
+        print(f"| {n}{flag} | {sc['k1_n_m']} | {sc['steps_per_collision']} | {float(sc['start_deg']):g}°, {float(sc['step_deg']):g}°, {float(sc['hold_s']):g} s | {rate:g} | {shape} | {float(rs[0]['sphericity']):.3f} | {len(rs)} | "
+              f"{ms(col(0))} | {ms(col(1))} | {ms(col(2))} | "
+              f"{', '.join('—' if a is None else f'{a:g}' for a in col(0))} | "
+              f"{st.mean(float(r['wall_s']) for r in rs):.0f} | {st.mean(float(r['simulated_s']) for r in rs):.1f} |")

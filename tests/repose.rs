@@ -38,14 +38,14 @@ const DUMBBELL: GrainShape = GrainShape::Composite {
 #[test]
 fn small_beds_of_dumbbells_stand_steeper_than_beds_of_spheres() {
     // Two workers (seed 1 and seed 2), each running one sphere bed and one dumbbell bed.
-    // Dumbbells start at 22°: a dumbbell bed as weak as the sphere beds would still fail at
-    // 22–25° and fail the test, and 7 holds are saved.
+    // Dumbbells start at 26° (11 holds saved): a dumbbell bed as weak as the sphere beds
+    // (≈ 25°) would fail in its first hold, giving 26° < spheres + 4°, and fail the test.
     let runs: Vec<(f64, f64)> = std::thread::scope(|sc| {
         let jobs: Vec<_> = [1, 2]
             .map(|seed| {
                 sc.spawn(move || {
                     let s = run(&small(GrainShape::Sphere, seed, 15.0)).unwrap();
-                    let c = run(&small(DUMBBELL, seed, 22.0)).unwrap();
+                    let c = run(&small(DUMBBELL, seed, 26.0)).unwrap();
                     eprintln!(
                         "seed {seed}: spheres {:?} ({} steps, {:.1} s), dumbbells {:?} ({} steps, {:.1} s)",
                         s.angles_by_threshold, s.steps, s.wall_s, c.angles_by_threshold, c.steps, c.wall_s

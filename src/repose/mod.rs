@@ -9,10 +9,11 @@
 //! simulation frame: [`Slope::gravity_sim_frame`]), so down-slope is −x. θ starts at θ0
 //! and grows by Δθ after every hold of t_h seconds (seed: 0.1° per 1 s).
 //!
-//! Failure: during the hold at tilt θ, the mean down-slope displacement of the mobile
+//! Failure: during the hold at tilt θ > θ0, the mean down-slope displacement of the mobile
 //! grains, −⟨Δx⟩ (unwrapped across the periodic seam), exceeds `threshold` grain
 //! diameters d = 2 R1. The critical angle for that threshold is the θ of the first such
 //! hold (the seed's convention: the angle at which failure is observed, precision Δθ).
+//! The hold at θ0 itself is a consolidation hold after the ramp and is not tested.
 //! Several thresholds are tracked in the same run; the run stops once the largest has
 //! fired (the seed then rotates gravity back; we do not: nothing after failure is used).
 
@@ -447,8 +448,10 @@ pub fn run(s: &ReposeSetup) -> Result<ReposeResult, ReposeError> {
             mean_downslope_d: downslope,
             peak_ke: peak,
         });
+        // The hold at θ0 consolidates the bed after the ramp and is not tested: in the
+        // campaign it moved 0.1–1.5 d and then stopped (spec/repose.md).
         for (a, &t) in angles.iter_mut().zip(&s.thresholds_d) {
-            if a.is_none() && downslope > t {
+            if k > 0 && a.is_none() && downslope > t {
                 *a = Some(theta);
             }
         }
