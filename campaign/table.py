@@ -7,7 +7,7 @@ at the same hold unless their θ0 hold already exceeded the largest threshold; s
 flagged '!'."""
 import csv, glob, os, statistics as st, sys, re
 
-THRESH = [1.0, 0.5, 2.0]
+THRESH = [2.0, 1.0, 0.5]
 
 def scene_vals(path):
     v = {}
@@ -32,15 +32,17 @@ def angles(holds, t):
     return None
 
 names = sys.argv[1:] or sorted(os.path.basename(d) for d in glob.glob("campaign/out/*") if os.path.isdir(d))
-print("| variant | k1 (N/m) | steps/t_c | θ0, Δθ, t_h | rate (°/s) | shape | S | runs | angle, 1 d (°) | 0.5 d (°) | 2 d (°) | per-run, 1 d (°) | wall s/run | sim. s/run |")
+print("| variant | k1 (N/m) | steps/t_c | θ0, Δθ, t_h | rate (°/s) | shape | S | runs | angle, 2 d (°) | 1 d (°) | 0.5 d (°) | per-run, 2 d (°) | wall s/run | sim. s/run |")
 print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for n in names:
-    d = f"campaign/out/{n}"
-    if not os.path.exists(f"{d}/repose.csv"):
+    # "a+b" pools variants a and b (same protocol, different seeds) into one row.
+    parts = n.split("+")
+    ds = [f"campaign/out/{p}" for p in parts]
+    if not all(os.path.exists(f"{d}/repose.csv") for d in ds):
         continue
-    sc = scene_vals(f"{d}/scene.toml")
-    rows = list(csv.DictReader(open(f"{d}/repose.csv")))
-    hrows = list(csv.DictReader(open(f"{d}/holds.csv")))
+    sc = scene_vals(f"{ds[0]}/scene.toml")
+    rows = [r for d in ds for r in csv.DictReader(open(f"{d}/repose.csv"))]
+    hrows = [r for d in ds for r in csv.DictReader(open(f"{d}/holds.csv"))]
     keys = sorted({(r["shape"], r["ratio"], r["gamma2_rad"]) for r in rows}, key=lambda k: float(k[2]))
     for k in keys:
         rs = [r for r in rows if (r["shape"], r["ratio"], r["gamma2_rad"]) == k]

@@ -24,7 +24,7 @@ fn small(shape: GrainShape, seed: u64, start: f64) -> ReposeSetup {
             max_deg: 55.0,
             ramp_s: 0.2,
         },
-        thresholds_d: vec![1.0, 0.5, 2.0],
+        thresholds_d: vec![2.0, 1.0, 0.5],
         seed,
         ..ReposeSetup::seed_spheres()
     }

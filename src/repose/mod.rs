@@ -137,7 +137,7 @@ impl ReposeSetup {
                 max_deg: 60.0,
                 ramp_s: 0.0,
             },
-            thresholds_d: vec![1.0, 0.5, 2.0],
+            thresholds_d: vec![2.0, 1.0, 0.5],
             seed: 1,
         }
     }
