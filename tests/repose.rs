@@ -179,3 +179,46 @@ fn cli_rejects_out_of_range_values_naming_field_and_range() {
     assert_eq!(code, Some(2), "stderr: {err}");
     assert!(err.contains("shape.gamma2_rad = 4"), "{err}");
 }
+
+/// `World::set_gravity` (used for the tilt, eq 4.5) takes effect exactly at the step
+/// boundary: a free sphere falling under g1 for n1 steps, then g2 for n2 steps, has velocity
+/// g1 n1 dt + g2 n2 dt. Velocity Verlet is exact for piecewise constant forces, so the only
+/// error is round-off (1e-12 relative); forgetting the m Δg correction of the force already
+/// evaluated would leave an error of (g2 − g1) dt/2, 3e-4 relative here.
+#[test]
+fn set_gravity_changes_the_force_from_the_next_step_on() {
+    use nalgebra::Vector3;
+    use surfdem::engine::{Config, ContactModel, DtCheck, DtPolicy, Effects, Stepper, World};
+    use surfdem::particle::ParticleSet;
+    let mut p = ParticleSet::new();
+    let z = Vector3::zeros();
+    p.add_sphere(Vector3::new(0.01, 0.01, 1.0), z, z, 1e-3, 2650.0)
+        .unwrap();
+    let dt = 1e-4;
+    let g1 = Vector3::new(0.0, 0.0, -9.81);
+    let cfg = Config {
+        dt,
+        stepper: Stepper::VelocityVerlet,
+        effects: Effects {
+            gravity: Some(g1),
+            contacts: false,
+            plane: false,
+            rotation: true,
+        },
+        contact: ContactModel::new(1e5, 0.6, 1.0).unwrap(),
+        box_lengths: [0.02, 0.02],
+        skin: None,
+        dt_check: DtCheck {
+            steps_per_collision: 30.0,
+            policy: DtPolicy::Refuse,
+        },
+    };
+    let mut w = World::new(cfg, p).unwrap();
+    w.run(500);
+    let g2 = Vector3::new(-9.81 * 0.5, 0.0, -9.81 * 0.75f64.sqrt());
+    w.set_gravity(Some(g2));
+    w.run(500);
+    let expected = (g1 + g2) * (500.0 * dt);
+    let err = (w.velocity(0) - expected).norm() / expected.norm();
+    assert!(err < 1e-12, "relative velocity error {err:e}");
+}
