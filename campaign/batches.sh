@@ -23,3 +23,4 @@ campaign/run.sh $B2 comp-5pi8-k1e5-spc30 $C 2 hold_s=0.5 start_deg=20.0 gamma2_r
 campaign/run.sh $B2 sph-cheap-0.1degps-seedrate $S 2 hold_s=1.0 step_deg=0.1 $CHEAP
 campaign/run.sh $B2 sph-cheap-start12 $S 4 hold_s=0.5 start_deg=12.0 $CHEAP
 campaign/run.sh $B2 sph-1degps-k1e5-spc30 $S 2 hold_s=0.5 step_deg=0.5
+campaign/run.sh $B2 comp-5pi8-k1e5-spc30-seeds3-4 $C 2 hold_s=0.5 start_deg=20.0 seed=3 gamma2_rad=[1.9634954084936207]
