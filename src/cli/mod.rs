@@ -6,6 +6,7 @@ mod composite;
 mod formula;
 mod plot;
 mod simulate;
+mod repose;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -35,6 +36,8 @@ enum Command {
     Settle(simulate::SettleArgs),
     /// Draw flux.svg and profiles.svg from a run folder.
     Plot(plot::Args),
+    /// Angle of repose of a bed tilted by rotating gravity (seed §5.5); writes CSV + JSON to --out.
+    Repose(repose::Args),
 }
 
 /// A user-facing failure: printed as `surfdem: <message>` and exit code 2.
@@ -52,6 +55,7 @@ pub fn main() -> ExitCode {
         Command::Check(args) => simulate::check(&args),
         Command::Settle(args) => simulate::settle(&args),
         Command::Plot(args) => plot::run(&args),
+        Command::Repose(args) => repose::run(&args),
     };
     match result {
         Ok(json) => {

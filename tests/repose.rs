@@ -1,0 +1,224 @@
+//! Angle of repose (seed §5.5, spec/repose.md): a small, fast version of the protocol
+//! that still separates spheres from dumbbell-like composites, determinism, and the
+//! CLI's error handling.
+
+use std::f64::consts::PI;
+use std::process::Command;
+use surfdem::repose::{run, GrainShape, ReposeSetup, Tilt};
+
+/// A 60-grain bed in a 4 d × 3 d box (bed ≈ 4.5 d thick, stoppers every 4 d), k1 = 1e4 N/m
+/// and 15 steps per collision (a 6× cheaper step count than the seed's k1 = 1e5 at 30 steps;
+/// the cost table in VALIDATION.md shows what k1 and dt change), tilt 1° per 0.25 s from
+/// `start` after a 0.2 s ramp. Failure thresholds as in the bundled scenes.
+fn small(shape: GrainShape, seed: u64, start: f64) -> ReposeSetup {
+    ReposeSetup {
+        grains: 60,
+        shape,
+        k1: 1e4,
+        box_d: [4.0, 3.0],
+        steps_per_collision: 15.0,
+        tilt: Tilt {
+            start_deg: start,
+            step_deg: 1.0,
+            hold_s: 0.25,
+            max_deg: 55.0,
+            ramp_s: 0.2,
+        },
+        thresholds_d: vec![2.0, 1.0, 0.5],
+        seed,
+        ..ReposeSetup::seed_spheres()
+    }
+}
+
+const DUMBBELL: GrainShape = GrainShape::Composite {
+    ratio: 0.5,
+    gamma2: PI,
+};
+
+#[test]
+fn small_beds_of_dumbbells_stand_steeper_than_beds_of_spheres() {
+    // Two workers (seed 1 and seed 2), each running one sphere bed and one dumbbell bed.
+    // Dumbbells start at 26° (11 holds saved): a dumbbell bed as weak as the sphere beds
+    // (≈ 25°) would fail in its first hold, giving 26° < spheres + 4°, and fail the test.
+    let runs: Vec<(f64, f64)> = std::thread::scope(|sc| {
+        let jobs: Vec<_> = [1, 2]
+            .map(|seed| {
+                sc.spawn(move || {
+                    let s = run(&small(GrainShape::Sphere, seed, 15.0)).unwrap();
+                    let c = run(&small(DUMBBELL, seed, 26.0)).unwrap();
+                    eprintln!(
+                        "seed {seed}: spheres {:?} ({} steps, {:.1} s), dumbbells {:?} ({} steps, {:.1} s)",
+                        s.angles_by_threshold, s.steps, s.wall_s, c.angles_by_threshold, c.steps, c.wall_s
+                    );
+                    assert!(s.settled && c.settled, "both beds settle before tilting");
+                    (
+                        s.critical_angle_deg.expect("spheres fail below 55°"),
+                        c.critical_angle_deg.expect("dumbbells fail below 55°"),
+                    )
+                })
+            })
+            .into_iter()
+            .collect();
+        jobs.into_iter().map(|j| j.join().unwrap()).collect()
+    });
+    let spheres: Vec<f64> = runs.iter().map(|r| r.0).collect();
+    let dumbbells: Vec<f64> = runs.iter().map(|r| r.1).collect();
+    let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+    let (ms, mc) = (mean(&spheres), mean(&dumbbells));
+    eprintln!("mean spheres {ms}°, dumbbells {mc}°");
+    // Spheres: a wide band around the seed's 26°. Small beds depend on their geometry (a
+    // stopper every 4 d under a 4.5 d bed; measured 23–34° per run while calibrating with
+    // 48–60 grains and 0.2–0.3 s holds) and the critical hold is ≥ the true angle by up to
+    // 1°, so [18, 34]° does not reject a working engine, but does reject a bed that slides at
+    // once (fails in its first holds, ≤ 16°) or is as strong as the dumbbells.
+    assert!(
+        (18.0..=34.0).contains(&ms),
+        "spheres {ms}° not in [18, 34]°"
+    );
+    // The seed's Fig. 5.4 rises by ≈ 10° from spheres to the dumbbell end (S ≈ 0.63), and
+    // calibration runs gave 10–18°; we ask for 4°, about twice the scatter of a 2-run mean
+    // difference (per-run spread ≈ 2–3°).
+    assert!(
+        mc > ms + 4.0,
+        "dumbbells {mc}° not ≥ 4° steeper than spheres {ms}°"
+    );
+}
+
+#[test]
+fn the_same_seed_gives_the_same_angle_and_history() {
+    let mut a = small(GrainShape::Sphere, 7, 20.0);
+    a.tilt.max_deg = 23.0;
+    let r1 = run(&a).unwrap();
+    let r2 = run(&a).unwrap();
+    assert_eq!(r1.steps, r2.steps);
+    assert_eq!(r1.angles_by_threshold, r2.angles_by_threshold);
+    // Bit-identical hold records: every displacement and KE of the run.
+    assert_eq!(r1.holds, r2.holds);
+    // A different seed moves the lattice jitter, so the history differs.
+    a.seed = 8;
+    let r3 = run(&a).unwrap();
+    assert_ne!(r1.holds, r3.holds);
+}
+
+fn scene_text(extra: &str) -> String {
+    let base = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/scenes/repose-spheres.toml"
+    ))
+    .unwrap();
+    format!("{base}\n{extra}")
+}
+
+/// Runs the binary on a scene text; returns (exit code, stderr).
+fn cli(name: &str, text: &str) -> (Option<i32>, String) {
+    let dir =
+        std::env::temp_dir().join(format!("surfdem-repose-test-{name}-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let scene = dir.join("scene.toml");
+    std::fs::write(&scene, text).unwrap();
+    let out = Command::new(env!("CARGO_BIN_EXE_surfdem"))
+        .arg("repose")
+        .arg(&scene)
+        .arg("--out")
+        .arg(dir.join("out"))
+        .output()
+        .unwrap();
+    (out.status.code(), String::from_utf8(out.stderr).unwrap())
+}
+
+#[test]
+fn cli_rejects_an_unknown_key_with_file_and_key_on_one_line() {
+    let text = scene_text("").replace("[tilt]\n", "[tilt]\nhold_time = 2.0\n");
+    let (code, err) = cli("unknown", &text);
+    assert_eq!(code, Some(2), "stderr: {err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
+    assert!(err.contains("scene.toml"), "{err}");
+    assert!(err.contains("hold_time"), "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+}
+
+#[test]
+fn cli_rejects_out_of_range_values_naming_field_and_range() {
+    for (name, from, to, field, range) in [
+        (
+            "restitution",
+            "restitution = 0.6",
+            "restitution = 1.5",
+            "material.restitution",
+            "(0, 1]",
+        ),
+        (
+            "step",
+            "step_deg = 1.0",
+            "step_deg = 0.0",
+            "tilt.step_deg",
+            "(0, 10]",
+        ),
+        (
+            "grains",
+            "grains = 250",
+            "grains = 0",
+            "grains",
+            "[1, 100000]",
+        ),
+    ] {
+        let text = scene_text("").replace(from, to);
+        assert_ne!(text, scene_text(""), "{from} is in the bundled scene");
+        let (code, err) = cli(name, &text);
+        assert_eq!(code, Some(2), "stderr: {err}");
+        assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
+        assert!(err.contains("scene.toml"), "{err}");
+        assert!(err.contains(field) && err.contains(range), "{err}");
+    }
+    // A composite with γ2 outside [0, π] names the scene's key.
+    let text = scene_text("").replace(
+        "kind = \"sphere\"",
+        "kind = \"composite\"\nratio = 0.5\ngamma2_rad = [0.5, 4.0]",
+    );
+    let (code, err) = cli("gamma", &text);
+    assert_eq!(code, Some(2), "stderr: {err}");
+    assert!(err.contains("shape.gamma2_rad = 4"), "{err}");
+}
+
+/// `World::set_gravity` (used for the tilt, eq 4.5) takes effect exactly at the step
+/// boundary: a free sphere falling under g1 for n1 steps, then g2 for n2 steps, has velocity
+/// g1 n1 dt + g2 n2 dt. Velocity Verlet is exact for piecewise constant forces, so the only
+/// error is round-off (1e-12 relative); forgetting the m Δg correction of the force already
+/// evaluated would leave an error of (g2 − g1) dt/2, 3e-4 relative here.
+#[test]
+fn set_gravity_changes_the_force_from_the_next_step_on() {
+    use nalgebra::Vector3;
+    use surfdem::engine::{Config, ContactModel, DtCheck, DtPolicy, Effects, Stepper, World};
+    use surfdem::particle::ParticleSet;
+    let mut p = ParticleSet::new();
+    let z = Vector3::zeros();
+    p.add_sphere(Vector3::new(0.01, 0.01, 1.0), z, z, 1e-3, 2650.0)
+        .unwrap();
+    let dt = 1e-4;
+    let g1 = Vector3::new(0.0, 0.0, -9.81);
+    let cfg = Config {
+        dt,
+        stepper: Stepper::VelocityVerlet,
+        effects: Effects {
+            gravity: Some(g1),
+            contacts: false,
+            plane: false,
+            rotation: true,
+        },
+        contact: ContactModel::new(1e5, 0.6, 1.0).unwrap(),
+        box_lengths: [0.02, 0.02],
+        skin: None,
+        dt_check: DtCheck {
+            steps_per_collision: 30.0,
+            policy: DtPolicy::Refuse,
+        },
+    };
+    let mut w = World::new(cfg, p).unwrap();
+    w.run(500);
+    let g2 = Vector3::new(-9.81 * 0.5, 0.0, -9.81 * 0.75f64.sqrt());
+    w.set_gravity(Some(g2));
+    w.run(500);
+    let expected = (g1 + g2) * (500.0 * dt);
+    let err = (w.velocity(0) - expected).norm() / expected.norm();
+    assert!(err < 1e-12, "relative velocity error {err:e}");
+}
