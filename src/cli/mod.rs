@@ -5,8 +5,8 @@
 mod composite;
 mod formula;
 mod plot;
-mod simulate;
 mod repose;
+mod simulate;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
