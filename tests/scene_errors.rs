@@ -133,7 +133,9 @@ fn bundled_scenes_round_trip_and_check() {
     let mut n = 0;
     for entry in std::fs::read_dir(root).unwrap() {
         let path = entry.unwrap().path();
-        if path.extension().is_none_or(|e| e != "toml") {
+        // repose-*.toml are `surfdem repose` scenes, another format (tests/repose.rs).
+        let name = path.file_name().unwrap().to_string_lossy().to_string();
+        if path.extension().is_none_or(|e| e != "toml") || name.starts_with("repose-") {
             continue;
         }
         let loaded = surfdem::scene::load(&path).unwrap_or_else(|e| panic!("{e}"));
