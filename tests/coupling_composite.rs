@@ -1,6 +1,8 @@
 //! Fluid coupling of composite particles (seed §5.6.1, eq 3.12; src/coupling/,
 //! spec/coupling.md "Composite particles"): union volume per slab, projected area and
 //! diameter from the elements, settling, and the coupled momentum budget.
+mod coupling_support;
+use coupling_support::step_with_budget;
 use nalgebra::{UnitQuaternion, Vector3};
 use proptest::prelude::*;
 use std::f64::consts::PI;
@@ -477,17 +479,8 @@ fn eq_3_12_momentum_budget_closes_with_composites_suspended() {
     let q0 = c.world().orientation(0);
     let mut worst: f64 = 0.0;
     for s in 0..300 {
-        c.update_concentration();
-        let before = c.horizontal_momentum();
-        let t = c.time();
-        c.step();
-        let after = c.horizontal_momentum();
-        let fluid_volume: f64 = c
-            .column()
-            .concentration()
-            .iter()
-            .map(|&ni| area * (1.0 - ni) * h)
-            .sum();
+        let (fluid_volume, err) = step_with_budget(&mut c, a_inf, grain_volume, FRESH.density, s);
+        worst = worst.max(err);
         // Every grain's volume lies in the slabs and N_i counts each lens once, so the
         // grains' eq 5.2 volumes plus the fluid's fill the column: Lx Ly n h. Round-off
         // of 100 slab terms: 1e-12 relative. Counting the lens twice in N_i would leave
@@ -497,31 +490,6 @@ fn eq_3_12_momentum_budget_closes_with_composites_suspended() {
             ((grain_volume + fluid_volume) / column_volume - 1.0).abs() < 1e-12,
             "step {s}"
         );
-        let a = a_inf(t + 0.5 * dt);
-        let scale: f64 = area
-            * c.column()
-                .velocity(0)
-                .iter()
-                .chain(c.column().velocity(1))
-                .map(|u| FRESH.density * h * u.abs())
-                .sum::<f64>();
-        for (k, &a_k) in a.iter().enumerate() {
-            let expected = dt
-                * (FRESH.density * a_k * (grain_volume + fluid_volume)
-                    + area * c.column().bottom_stress()[k]);
-            let err = (after[k] - before[k] - expected).abs();
-            worst = worst.max(err / scale);
-            // Round-off of ~200 slab terms and a tridiagonal solve: a few hundred ulps
-            // of the scale; tolerance 1e-12 of it. One composite's ρ V a∞ dt is
-            // ~3e-11 kg m/s, four orders above: a reaction not spread with the weights
-            // that gave the grain its fluid velocity, or not normalised by their sum,
-            // would fail this. (This budget holds for any N_i; the next check does not.)
-            assert!(
-                err < 1e-12 * scale,
-                "step {s}, component {k}: ΔP = {:e}, expected {expected:e}",
-                after[k] - before[k]
-            );
-        }
     }
     let turned = c.world().orientation(0).angle_to(&q0);
     println!("worst momentum-budget error / momentum scale: {worst:e}; composite 0 turned {turned:.2} rad");

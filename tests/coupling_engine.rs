@@ -1,5 +1,7 @@
 //! The engine and the slab column stepped together through eq 3.12
 //! (src/coupling/coupled.rs, spec/coupling.md).
+mod coupling_support;
+use coupling_support::step_with_budget;
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 use surfdem::constants::{GRAVITY, QUARTZ_DENSITY};
@@ -95,46 +97,11 @@ fn grains_and_fluid_change_momentum_only_by_the_pressure_gradient_and_bottom_str
         c.column_mut().velocity_mut(0)[i] = 0.2 * (i as f64 / 30.0).tanh();
         c.column_mut().velocity_mut(1)[i] = -0.05 * (i as f64 / 10.0).tanh();
     }
-    let area = c.bed_area();
     let grain_volume = 8.0 * 4.0 / 3.0 * PI * r * r * r;
     let mut worst: f64 = 0.0;
     for s in 0..300 {
-        c.update_concentration(); // the N_i the step will use: momentum read consistently
-        let before = c.horizontal_momentum();
-        let t = c.time();
-        c.step();
-        let after = c.horizontal_momentum();
-        let fluid_volume: f64 = c
-            .column()
-            .concentration()
-            .iter()
-            .map(|&ni| area * (1.0 - ni) * h)
-            .sum();
-        let a = a_inf(t + 0.5 * dt);
-        // Magnitude scale of the sums involved: fluid momentum ρ Lx Ly Σ h |u| ≈ 1e-3 kg m/s.
-        let scale: f64 = area
-            * c.column()
-                .velocity(0)
-                .iter()
-                .chain(c.column().velocity(1))
-                .map(|u| FRESH.density * h * u.abs())
-                .sum::<f64>();
-        for (k, &a_k) in a.iter().enumerate() {
-            let expected = dt
-                * (FRESH.density * a_k * (grain_volume + fluid_volume)
-                    + area * c.column().bottom_stress()[k]);
-            let err = (after[k] - before[k] - expected).abs();
-            worst = worst.max(err / scale);
-            // Round-off of ~200 slab terms and a tridiagonal solve: a few hundred ulps of
-            // the scale (~1e-16 kg m/s); tolerance 1e-12 of it (~1e-15). The smallest
-            // physical term a wrong exchange would leave, ρ V a∞ dt for one grain, is
-            // ~5e-11 kg m/s: four orders above the tolerance.
-            assert!(
-                err < 1e-12 * scale,
-                "step {s}, component {k}: ΔP = {:e}, expected {expected:e}",
-                after[k] - before[k]
-            );
-        }
+        let (_, err) = step_with_budget(&mut c, a_inf, grain_volume, FRESH.density, s);
+        worst = worst.max(err);
     }
     println!("worst momentum-budget error / momentum scale: {worst:e}");
 }

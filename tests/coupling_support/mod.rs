@@ -1,0 +1,57 @@
+//! The coupled momentum budget of spec/coupling.md, shared by the coupling tests.
+#![allow(dead_code)] // each test file uses its own subset
+
+use surfdem::coupling::coupled::CoupledWorld;
+
+/// Advances `c` one step under the free-stream acceleration `a_inf` (the one the world
+/// was built with) and asserts the per-step horizontal budget
+///   ΔP = dt [ρ a∞ (Σ V_k + Lx Ly Σ (1 − N_i) h) + Lx Ly τ_b]
+/// for grains of total volume `grain_volume` in fluid of density `rho`. Returns the
+/// fluid volume Lx Ly Σ (1 − N_i) h and the step's worst error relative to the fluid
+/// momentum scale ρ Lx Ly Σ h |u|.
+pub fn step_with_budget(
+    c: &mut CoupledWorld,
+    a_inf: impl Fn(f64) -> [f64; 2],
+    grain_volume: f64,
+    rho: f64,
+    step: usize,
+) -> (f64, f64) {
+    let (area, h, dt) = (c.bed_area(), c.column().thickness(), c.world().config().dt);
+    c.update_concentration(); // the N_i the step will use: momentum read consistently
+    let before = c.horizontal_momentum();
+    let t = c.time();
+    c.step();
+    let after = c.horizontal_momentum();
+    let fluid_volume: f64 = c
+        .column()
+        .concentration()
+        .iter()
+        .map(|&ni| area * (1.0 - ni) * h)
+        .sum();
+    let a = a_inf(t + 0.5 * dt);
+    let scale: f64 = area
+        * c.column()
+            .velocity(0)
+            .iter()
+            .chain(c.column().velocity(1))
+            .map(|u| rho * h * u.abs())
+            .sum::<f64>();
+    let mut worst: f64 = 0.0;
+    for (k, &a_k) in a.iter().enumerate() {
+        let expected =
+            dt * (rho * a_k * (grain_volume + fluid_volume) + area * c.column().bottom_stress()[k]);
+        let err = (after[k] - before[k] - expected).abs();
+        worst = worst.max(err / scale);
+        // Round-off of ~200 slab terms and a tridiagonal solve: a few hundred ulps of
+        // the scale; tolerance 1e-12 of it. The smallest physical term a wrong exchange
+        // would leave, ρ V a∞ dt for one grain (≳ 3e-11 kg m/s in these tests), is four
+        // orders above: a reaction not spread with the weights that gave the grain its
+        // fluid velocity, or not normalised by their sum, fails this.
+        assert!(
+            err < 1e-12 * scale,
+            "step {step}, component {k}: ΔP = {:e}, expected {expected:e}",
+            after[k] - before[k]
+        );
+    }
+    (fluid_volume, worst)
+}
