@@ -2,7 +2,7 @@
 //! spec/coupling.md "Composite particles"): union volume per slab, projected area and
 //! diameter from the elements, settling, and the coupled momentum budget.
 mod coupling_support;
-use coupling_support::step_with_budget;
+use coupling_support::{down, free_flight_config, step_with_budget, FRESH};
 use nalgebra::{UnitQuaternion, Vector3};
 use proptest::prelude::*;
 use std::f64::consts::PI;
@@ -10,16 +10,11 @@ use surfdem::constants::{GRAVITY, QUARTZ_DENSITY};
 use surfdem::coupling::coupled::{CoupledWorld, CouplingError, FreeStream, DEFAULT_AREA_WEIGHT};
 use surfdem::coupling::grain_force::{ball_pair_projected_areas, ForceTerms, GrainShape};
 use surfdem::coupling::slab_volume::BallPair;
-use surfdem::engine::{Config, ContactModel, DtCheck, DtPolicy, Effects, Stepper, World};
-use surfdem::fluid::column::{FluidProperties, SlabColumn};
+use surfdem::engine::World;
+use surfdem::fluid::column::SlabColumn;
 use surfdem::fluid::eddy_viscosity::MixingLength;
 use surfdem::particle::ParticleSet;
 use surfdem::shape::composite::Composite;
-
-const FRESH: FluidProperties = FluidProperties {
-    density: 998.2,
-    kinematic_viscosity: 1.004e-6,
-};
 
 /// The two balls of composite `c` with its CM at `cm` and orientation `q` (body z = axis).
 fn pair(c: &Composite, q: &UnitQuaternion<f64>, cm: &Vector3<f64>) -> BallPair {
@@ -293,32 +288,6 @@ fn eq_5_2_and_section_5_6_1_shape_from_the_elements_matches_shape_composite() {
     );
 }
 
-/// Engine config without contacts or plane (grains far apart and far above z = 0);
-/// rotation on, so composites turn with their angular velocity.
-fn config(dt: f64, gravity: Option<Vector3<f64>>, box_length: f64) -> Config {
-    Config {
-        dt,
-        stepper: Stepper::VelocityVerlet,
-        effects: Effects {
-            gravity,
-            contacts: false,
-            plane: false,
-            rotation: true,
-        },
-        contact: ContactModel::new(1e4, 0.8, 0.5).unwrap(),
-        box_lengths: [box_length; 2],
-        skin: None,
-        dt_check: DtCheck {
-            steps_per_collision: 10.0,
-            policy: DtPolicy::Refuse,
-        },
-    }
-}
-
-fn down() -> Option<Vector3<f64>> {
-    Some(Vector3::new(0.0, 0.0, -GRAVITY))
-}
-
 fn column(n: usize, h: f64) -> SlabColumn {
     SlabColumn::new(n, h, FRESH, None, 1.0).unwrap()
 }
@@ -338,7 +307,7 @@ fn single_composite_world(c: &Composite, q: UnitQuaternion<f64>, z: f64) -> Worl
         q,
     )
     .unwrap();
-    World::new(config(1e-4, down(), 0.01), p).unwrap()
+    World::new(free_flight_config(1e-4, down(), 0.01, true), p).unwrap()
 }
 
 #[test]
@@ -457,7 +426,7 @@ fn eq_3_12_momentum_budget_closes_with_composites_suspended() {
                 .unwrap();
         }
     }
-    let world = World::new(config(dt, down(), lx), p).unwrap();
+    let world = World::new(free_flight_config(dt, down(), lx, true), p).unwrap();
     let a_inf = |t: f64| {
         [
             0.3 + 0.8 * (2.0 * PI * t / 0.01).sin(),

@@ -1,47 +1,17 @@
 //! The engine and the slab column stepped together through eq 3.12
 //! (src/coupling/coupled.rs, spec/coupling.md).
 mod coupling_support;
-use coupling_support::step_with_budget;
+use coupling_support::{down, free_flight_config, step_with_budget, FRESH};
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 use surfdem::constants::{GRAVITY, QUARTZ_DENSITY};
 use surfdem::coupling::coupled::{CoupledWorld, FluidAcceleration, FreeStream};
 use surfdem::coupling::grain_force::{ForceTerms, ADDED_MASS_COEFFICIENT};
 use surfdem::coupling::slab_volume::for_each_slab;
-use surfdem::engine::{Config, ContactModel, DtCheck, DtPolicy, Effects, Stepper, World};
-use surfdem::fluid::column::{FluidProperties, SlabColumn};
+use surfdem::engine::{Stepper, World};
+use surfdem::fluid::column::SlabColumn;
 use surfdem::fluid::eddy_viscosity::MixingLength;
 use surfdem::particle::ParticleSet;
-
-const FRESH: FluidProperties = FluidProperties {
-    density: 998.2,
-    kinematic_viscosity: 1.004e-6,
-};
-
-/// Engine config without contacts or plane (grains far apart and far above z = 0).
-fn config(dt: f64, gravity: Option<Vector3<f64>>, box_length: f64) -> Config {
-    Config {
-        dt,
-        stepper: Stepper::VelocityVerlet,
-        effects: Effects {
-            gravity,
-            contacts: false,
-            plane: false,
-            rotation: false,
-        },
-        contact: ContactModel::new(1e4, 0.8, 0.5).unwrap(),
-        box_lengths: [box_length; 2],
-        skin: None,
-        dt_check: DtCheck {
-            steps_per_collision: 10.0,
-            policy: DtPolicy::Refuse,
-        },
-    }
-}
-
-fn down() -> Option<Vector3<f64>> {
-    Some(Vector3::new(0.0, 0.0, -GRAVITY))
-}
 
 fn column(n: usize, h: f64, mixing: Option<MixingLength>) -> SlabColumn {
     SlabColumn::new(n, h, FRESH, mixing, 1.0).unwrap()
@@ -75,7 +45,7 @@ fn grains_and_fluid_change_momentum_only_by_the_pressure_gradient_and_bottom_str
         )
         .unwrap();
     }
-    let world = World::new(config(dt, down(), lx), p).unwrap();
+    let world = World::new(free_flight_config(dt, down(), lx, false), p).unwrap();
     let mixing = Some(MixingLength {
         kappa: 0.41,
         z0: 0.0,
@@ -151,7 +121,7 @@ fn settle(dt: f64) -> Vec<f64> {
         QUARTZ_DENSITY,
     )
     .unwrap();
-    let world = World::new(config(dt, down(), 0.01), p).unwrap();
+    let world = World::new(free_flight_config(dt, down(), 0.01, false), p).unwrap();
     let mut c = CoupledWorld::new(
         world,
         column(200, 1e-3, None),
@@ -220,7 +190,7 @@ fn grain_at_rest_in_uniformly_accelerating_fluid_takes_the_added_mass_ratio() {
         QUARTZ_DENSITY,
     )
     .unwrap();
-    let world = World::new(config(dt, None, lx), p).unwrap();
+    let world = World::new(free_flight_config(dt, None, lx, false), p).unwrap();
     let terms = ForceTerms {
         drag: false,
         ..ForceTerms::ALL
@@ -287,7 +257,8 @@ fn mixing_origin_is_the_top_of_the_highest_slab_above_n_z() {
     )
     .unwrap();
     let make = || {
-        let world = World::new(config(1e-4, down(), 2.0 * r), p.clone()).unwrap();
+        let world =
+            World::new(free_flight_config(1e-4, down(), 2.0 * r, false), p.clone()).unwrap();
         let mixing = Some(MixingLength {
             kappa: 0.41,
             z0: 0.0,
@@ -315,7 +286,7 @@ fn zero_external_force_and_mass_step_bit_identically_to_the_plain_engine() {
     // A sphere bouncing on the plane, both steppers: enabling the external arrays with
     // zeros must not change a single bit (F + 0 = F, 1/(m + 0) = 1/m).
     for stepper in [Stepper::VelocityVerlet, Stepper::Gear] {
-        let mut cfg = config(2e-6, down(), 0.01);
+        let mut cfg = free_flight_config(2e-6, down(), 0.01, false);
         cfg.stepper = stepper;
         cfg.effects.plane = true;
         cfg.effects.rotation = true;

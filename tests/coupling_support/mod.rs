@@ -1,7 +1,49 @@
 //! The coupled momentum budget of spec/coupling.md, shared by the coupling tests.
 #![allow(dead_code)] // each test file uses its own subset
 
+use nalgebra::Vector3;
+use surfdem::constants::GRAVITY;
 use surfdem::coupling::coupled::CoupledWorld;
+use surfdem::engine::{Config, ContactModel, DtCheck, DtPolicy, Effects, Stepper};
+use surfdem::fluid::column::FluidProperties;
+
+/// Fresh water at 20 °C (the seed's King (1991) comparisons).
+pub const FRESH: FluidProperties = FluidProperties {
+    density: 998.2,
+    kinematic_viscosity: 1.004e-6,
+};
+
+/// Downward gravity.
+pub fn down() -> Option<Vector3<f64>> {
+    Some(Vector3::new(0.0, 0.0, -GRAVITY))
+}
+
+/// Engine config without contacts or plane (grains far apart and far above z = 0),
+/// velocity Verlet, rotation as given.
+pub fn free_flight_config(
+    dt: f64,
+    gravity: Option<Vector3<f64>>,
+    box_length: f64,
+    rotation: bool,
+) -> Config {
+    Config {
+        dt,
+        stepper: Stepper::VelocityVerlet,
+        effects: Effects {
+            gravity,
+            contacts: false,
+            plane: false,
+            rotation,
+        },
+        contact: ContactModel::new(1e4, 0.8, 0.5).unwrap(),
+        box_lengths: [box_length; 2],
+        skin: None,
+        dt_check: DtCheck {
+            steps_per_collision: 10.0,
+            policy: DtPolicy::Refuse,
+        },
+    }
+}
 
 /// Advances `c` one step under the free-stream acceleration `a_inf` (the one the world
 /// was built with) and asserts the per-step horizontal budget
