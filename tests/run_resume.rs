@@ -7,6 +7,26 @@ fn read(path: &std::path::Path) -> String {
     std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
 
+/// Runs `dir/s.toml` whole (into `whole/`) and stopped after `stop` steps then resumed
+/// (into `part/`), both with --trace, calling `between` on the stopped folder before
+/// resuming; returns (whole, stopped, resumed) summaries.
+fn whole_and_resumed(
+    dir: &std::path::Path,
+    stop: &str,
+    between: impl Fn(&std::path::Path),
+) -> [serde_json::Value; 3] {
+    let run = |out: &str, extra: &[&str]| {
+        let mut args = vec!["run", "s.toml", "--out", out, "--quiet", "--trace"];
+        args.extend_from_slice(extra);
+        ok(dir, &args)
+    };
+    let whole = run("whole", &[]);
+    let stopped = run("part", &["--stop-after", stop]);
+    between(&dir.join("part"));
+    let resumed = ok(dir, &["run", "--resume", "part", "--quiet"]);
+    [whole, stopped, resumed]
+}
+
 /// A run killed after a checkpoint and resumed writes the same bytes and ends in the
 /// same state (hash of every position, velocity and slab velocity bit) as one that
 /// never stopped; the folder of the stopped run holds no final outputs.
@@ -14,30 +34,14 @@ fn read(path: &std::path::Path) -> String {
 fn resume_equals_uninterrupted_bit_for_bit() {
     let dir = scratch("resume");
     std::fs::write(dir.join("s.toml"), coupled_scene(40, 0.004, 90.0, 0.0)).unwrap();
-    let whole = ok(
-        &dir,
-        &["run", "s.toml", "--out", "whole", "--quiet", "--trace"],
-    );
-    let stopped = ok(
-        &dir,
-        &[
-            "run",
-            "s.toml",
-            "--out",
-            "part",
-            "--quiet",
-            "--trace",
-            "--stop-after",
-            "2500",
-        ],
-    );
+    let [whole, stopped, resumed] = whole_and_resumed(&dir, "2500", |part| {
+        assert!(
+            !part.join("flux.csv").exists(),
+            "a stopped run leaves only .part files"
+        );
+        assert!(part.join("checkpoint.bin").exists());
+    });
     assert!(stopped["stopped_at_step"].as_u64().is_some());
-    assert!(
-        !dir.join("part/flux.csv").exists(),
-        "a stopped run leaves only .part files"
-    );
-    assert!(dir.join("part/checkpoint.bin").exists());
-    let resumed = ok(&dir, &["run", "--resume", "part", "--quiet"]);
     assert_eq!(whole["final_state_hash"], resumed["final_state_hash"]);
     assert_eq!(whole["steps"], resumed["steps"]);
     for f in ["flux.csv", "profiles.csv", "trace.csv"] {
@@ -165,24 +169,7 @@ fn resume_with_gear_and_a_composite_equals_uninterrupted() {
     let text = coupled_scene(20, 0.002, 45.0, 0.0).replace("seed = 7", "seed = 7\nstepper = \"gear\"")
         + "\n[[grains]]\ncomposite = { r1_m = 0.0005, ratio = 0.5, gamma2_rad = 1.9635 }\nposition_m = [0.003, 0.0025, 0.03]\nvelocity_m_s = [0.0, 0.0, -0.1]\nomega_rad_s = [20.0, 5.0, 0.0]\naxis = [1.0, 0.0, 1.0]\n";
     std::fs::write(dir.join("s.toml"), text).unwrap();
-    let whole = ok(
-        &dir,
-        &["run", "s.toml", "--out", "whole", "--quiet", "--trace"],
-    );
-    ok(
-        &dir,
-        &[
-            "run",
-            "s.toml",
-            "--out",
-            "part",
-            "--quiet",
-            "--trace",
-            "--stop-after",
-            "1700",
-        ],
-    );
-    let resumed = ok(&dir, &["run", "--resume", "part", "--quiet"]);
+    let [whole, _, resumed] = whole_and_resumed(&dir, "1700", |_| ());
     assert_eq!(whole["final_state_hash"], resumed["final_state_hash"]);
     for f in ["flux.csv", "trace.csv"] {
         assert_eq!(
