@@ -1,5 +1,7 @@
-//! `surfdem plot DIR`: flux.svg (u∞, a∞ and q_x against time, as seed Fig. 3.6) and
-//! profiles.svg (the last fluid-velocity and concentration profiles) from a run folder.
+//! `surfdem plot DIR`: from a `surfdem run` folder, flux.svg (u∞, a∞ and q_x against
+//! time, as seed Fig. 3.6) and profiles.svg (the last fluid-velocity and concentration
+//! profiles); from a `surfdem repose` folder, repose.svg (critical angle against
+//! sphericity, every run and the mean per shape, as seed Fig. 5.4).
 
 use super::CliError;
 use plotters::prelude::*;
@@ -80,21 +82,77 @@ fn panels(path: &Path, x_label: &str, items: &[Panel<'_>]) -> Result<(), String>
     root.present().map_err(|e| e.to_string())
 }
 
+/// Critical angle against sphericity: every run (dots) and the mean per sphericity (line).
+fn repose_figure(csv_path: &Path, svg: &Path) -> Result<(), CliError> {
+    let c = read_columns(csv_path, &["sphericity", "critical_angle_deg"])?;
+    let (s, angle) = (&c[0], &c[1]);
+    let mut shapes: Vec<f64> = s.clone();
+    shapes.sort_by(f64::total_cmp);
+    shapes.dedup();
+    let means: Vec<(f64, f64)> = shapes
+        .iter()
+        .map(|&x| {
+            let runs: Vec<f64> = (0..s.len())
+                .filter(|&i| s[i] == x)
+                .map(|i| angle[i])
+                .collect();
+            (x, runs.iter().sum::<f64>() / runs.len() as f64)
+        })
+        .collect();
+    let draw = || -> Result<(), String> {
+        let root = SVGBackend::new(svg, (700, 500)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let mut chart = ChartBuilder::on(&root)
+            .margin(12)
+            .x_label_area_size(36)
+            .y_label_area_size(60)
+            .build_cartesian_2d(range(s), range(angle))
+            .map_err(|e| e.to_string())?;
+        chart
+            .configure_mesh()
+            .x_desc("sphericity")
+            .y_desc("critical angle (deg)")
+            .draw()
+            .map_err(|e| e.to_string())?;
+        chart
+            .draw_series(
+                s.iter()
+                    .zip(angle)
+                    .map(|(&x, &y)| Circle::new((x, y), 3, BLUE.filled())),
+            )
+            .map_err(|e| e.to_string())?;
+        chart
+            .draw_series(LineSeries::new(means, &RED))
+            .map_err(|e| e.to_string())?;
+        root.present().map_err(|e| e.to_string())
+    };
+    draw().map_err(|e| CliError(format!("{}: {e}", svg.display())))
+}
+
 pub fn run(args: &Args) -> Result<Value, CliError> {
+    let mut written = Vec::new();
+    let repose = args.dir.join("repose.csv");
+    if repose.exists() {
+        let svg = args.dir.join("repose.svg");
+        repose_figure(&repose, &svg)?;
+        written.push(svg.display().to_string());
+    }
     let flux = args.dir.join("flux.csv");
-    let c = read_columns(&flux, &["t_s", "u_inf_m_s", "a_inf_x_m_s2", "q_x_kg_m_s"])?;
-    let flux_svg = args.dir.join("flux.svg");
-    panels(
-        &flux_svg,
-        "t (s)",
-        &[
-            ("u_inf (m/s)", &c[0], &c[1]),
-            ("a_inf (m/s2)", &c[0], &c[2]),
-            ("q_x (kg/m/s)", &c[0], &c[3]),
-        ],
-    )
-    .map_err(|e| CliError(format!("{}: {e}", flux_svg.display())))?;
-    let mut written = vec![flux_svg.display().to_string()];
+    if flux.exists() || written.is_empty() {
+        let c = read_columns(&flux, &["t_s", "u_inf_m_s", "a_inf_x_m_s2", "q_x_kg_m_s"])?;
+        let flux_svg = args.dir.join("flux.svg");
+        panels(
+            &flux_svg,
+            "t (s)",
+            &[
+                ("u_inf (m/s)", &c[0], &c[1]),
+                ("a_inf (m/s2)", &c[0], &c[2]),
+                ("q_x (kg/m/s)", &c[0], &c[3]),
+            ],
+        )
+        .map_err(|e| CliError(format!("{}: {e}", flux_svg.display())))?;
+        written.push(flux_svg.display().to_string());
+    }
     let profiles = args.dir.join("profiles.csv");
     if profiles.exists() {
         let p = read_columns(&profiles, &["t_s", "z_m", "u_fluid_m_s", "concentration"])?;
