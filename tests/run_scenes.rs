@@ -117,5 +117,6 @@ fn settling_sphere_scene_reaches_the_eq_3_13_terminal_velocity() {
     );
     // After 0.3 s ≈ 15 relaxation times the remaining approach is < 1e-4 relative; the
     // explicit coupling is first order in dt = 1e-5 s (≈ 5e-5 relative, tests/coupling_engine.rs).
-    assert!((w / s.velocity - 1.0).abs() < 1e-3, "{w} vs {}", s.velocity);
+    // Their sum, rounded up: 2e-4.
+    assert!((w / s.velocity - 1.0).abs() < 2e-4, "{w} vs {}", s.velocity);
 }

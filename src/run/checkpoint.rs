@@ -57,22 +57,22 @@ impl Checkpoint {
 
     /// Writes the checkpoint for `step` (outputs up to this step already written).
     pub fn save(
-        &mut self,
+        &self,
         out: &Path,
         step: u64,
         model: &Model,
         outputs: &mut Outputs,
         wall_s: f64,
     ) -> Result<(), RunError> {
-        self.step = step;
-        self.model = Some(model.state());
-        self.lengths = outputs.lengths()?;
-        self.vtk_frames = outputs.vtk_frames();
-        let saved_wall = self.wall_time_s;
-        self.wall_time_s += wall_s;
-        let bytes = bincode::serialize(self).map_err(|e| RunError::io(&out.join(FILE), e))?;
-        self.wall_time_s = saved_wall;
-        self.model = None;
+        let snapshot = Checkpoint {
+            step,
+            model: Some(model.state()),
+            lengths: outputs.lengths()?,
+            vtk_frames: outputs.vtk_frames(),
+            wall_time_s: self.wall_time_s + wall_s,
+            ..self.clone()
+        };
+        let bytes = bincode::serialize(&snapshot).map_err(|e| RunError::io(&out.join(FILE), e))?;
         let tmp = out.join(format!("{FILE}.tmp"));
         std::fs::write(&tmp, bytes).map_err(|e| RunError::io(&tmp, e))?;
         std::fs::rename(&tmp, out.join(FILE)).map_err(|e| RunError::io(&out.join(FILE), e))

@@ -85,7 +85,7 @@ pub fn run(scene: &Scene, out: &Path, options: RunOptions) -> Result<serde_json:
         None => (scene.clone(), None),
     };
     let model = Model::new(&scene)?;
-    let outputs = Outputs::create(out, &scene, &model, options)?;
+    let outputs = Outputs::create(out, &model, options)?;
     std::fs::write(out.join("scene.toml"), &scene.loaded.text).map_err(|e| RunError::io(out, e))?;
     let start = Checkpoint::start(&scene, settle, options);
     drive(&scene, model, start, outputs, out, options, false)
@@ -106,7 +106,7 @@ pub fn resume(out: &Path, options: RunOptions) -> Result<serde_json::Value, RunE
         vtk: cp.vtk,
         ..options
     };
-    let outputs = Outputs::reopen(out, &scene, &model, &cp)?;
+    let outputs = Outputs::reopen(out, &model, &cp)?;
     drive(&scene, model, cp, outputs, out, options, true)
 }
 

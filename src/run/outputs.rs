@@ -6,7 +6,6 @@ use crate::forcing::Forcing;
 use crate::observe::measure::{bedload_flux, grain_velocity_profile, sheet_thickness};
 use crate::observe::periods::Sample;
 use crate::scene::model::Model;
-use crate::scene::Scene;
 use std::fs::{File, OpenOptions};
 use std::io::{BufWriter, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
@@ -132,12 +131,7 @@ impl Outputs {
         }
     }
 
-    pub fn create(
-        dir: &Path,
-        _scene: &Scene,
-        model: &Model,
-        options: RunOptions,
-    ) -> Result<Outputs, RunError> {
+    pub fn create(dir: &Path, model: &Model, options: RunOptions) -> Result<Outputs, RunError> {
         let grains = model.world().is_some();
         let parts = [
             Some(Part::create(dir, "flux.csv", FLUX_HEADER)?),
@@ -156,12 +150,7 @@ impl Outputs {
         Ok(Outputs::new(dir, model, parts, vtk))
     }
 
-    pub fn reopen(
-        dir: &Path,
-        _scene: &Scene,
-        model: &Model,
-        cp: &Checkpoint,
-    ) -> Result<Outputs, RunError> {
+    pub fn reopen(dir: &Path, model: &Model, cp: &Checkpoint) -> Result<Outputs, RunError> {
         let grains = model.world().is_some();
         let parts = [
             Some(Part::reopen(dir, "flux.csv", cp)?),

@@ -65,12 +65,8 @@ pub fn settle(
     still.forcing = scene.forcing.as_ref().map(|_| Forcing::PressureGradient {
         acceleration: [0.0; 2],
     });
+    // A zero pressure gradient has u∞(0) = 0: the column starts at rest.
     let mut model = Model::new(&still)?;
-    if let Some(c) = model_column_mut(&mut model) {
-        for k in 0..2 {
-            c.velocity_mut(k).fill(0.0);
-        }
-    }
     let check_every = ((settle.check_interval_s / scene.dt).round() as u64).max(1);
     let max_steps = (settle.max_time_s / scene.dt).ceil() as u64;
     let mut rms = rms_speed(&model);
@@ -98,13 +94,6 @@ pub fn settle(
         })
         .collect();
     Ok((bed, report))
-}
-
-fn model_column_mut(model: &mut Model) -> Option<&mut crate::fluid::column::SlabColumn> {
-    match model {
-        Model::Coupled(c) => Some(c.column_mut()),
-        _ => None,
-    }
 }
 
 /// `scene` with its bodies replaced by the settled bed (at rest).

@@ -179,8 +179,11 @@ impl Scene {
             (None, false) => return Err(s.error("material", "grains need a [material] table")),
             (Some(m), false) => Some(material(s, m)?),
         };
-        if let (Some((density, _)), false) = (&material, f.grains.is_empty()) {
-            check_explicit_overlaps(s, &particle_set(s, &bodies, *density)?)?;
+        let set = material
+            .map(|(density, _)| particle_set(s, &bodies, density))
+            .transpose()?;
+        if let (Some(set), false) = (&set, f.grains.is_empty()) {
+            check_explicit_overlaps(s, set)?;
         }
         let dt_check = DtCheck {
             steps_per_collision: positive(s, "run.steps_per_collision", f.run.steps_per_collision)?,
@@ -190,9 +193,8 @@ impl Scene {
             },
         };
         let contacts = fx.contacts || fx.plane;
-        let limit = match (&material, contacts) {
-            (Some((density, model)), true) => {
-                let set = particle_set(s, &bodies, *density)?;
+        let limit = match (&material, &set, contacts) {
+            (Some((_, model)), Some(set), true) => {
                 timestep::smallest_collision_time(&set.bodies, model.normal.k1)
                     .map(|tc| (tc, tc / dt_check.steps_per_collision))
             }
@@ -275,6 +277,8 @@ impl Scene {
             contact,
             box_lengths: self.box_lengths,
             skin: None,
+            // `Scene::new` already refused dt over the limit (or the scene chose "warn"):
+            // the engine need not refuse it again.
             dt_check: DtCheck {
                 policy: DtPolicy::Warn,
                 ..self.dt_check
@@ -553,44 +557,49 @@ fn generated_bed(
         )
     })?;
     check(s, "bed.grains", n as f64, n >= 1, ">= 1")?;
-    let dist = match bed
+    let (kind, dist) = match bed
         .distribution
         .clone()
         .unwrap_or(DistributionSection::King1991 {})
     {
-        DistributionSection::Identical { diameter_m } => SizeDistribution::Identical {
-            diameter: diameter_m,
-        },
-        DistributionSection::Uniform { min_m, max_m } => SizeDistribution::Uniform {
-            min: min_m,
-            max: max_m,
-        },
+        DistributionSection::Identical { diameter_m } => (
+            "identical",
+            SizeDistribution::Identical {
+                diameter: diameter_m,
+            },
+        ),
+        DistributionSection::Uniform { min_m, max_m } => (
+            "uniform",
+            SizeDistribution::Uniform {
+                min: min_m,
+                max: max_m,
+            },
+        ),
         DistributionSection::Lognormal {
             median_m,
             sigma_ln,
             min_m,
             max_m,
-        } => SizeDistribution::Lognormal {
-            median: median_m,
-            sigma_ln,
-            min: min_m,
-            max: max_m,
-        },
-        DistributionSection::King1991 {} => SizeDistribution::king_1991(),
+        } => (
+            "lognormal",
+            SizeDistribution::Lognormal {
+                median: median_m,
+                sigma_ln,
+                min: min_m,
+                max: max_m,
+            },
+        ),
+        DistributionSection::King1991 {} => ("king_1991", SizeDistribution::king_1991()),
         DistributionSection::Table {
             diameters_m,
             mass_fractions,
-        } => SizeDistribution::Table {
-            diameters: diameters_m,
-            mass_fractions,
-        },
-    };
-    let kind = match &bed.distribution {
-        Some(DistributionSection::Identical { .. }) => "identical",
-        Some(DistributionSection::Uniform { .. }) => "uniform",
-        Some(DistributionSection::Lognormal { .. }) => "lognormal",
-        Some(DistributionSection::Table { .. }) => "table",
-        _ => "king_1991",
+        } => (
+            "table",
+            SizeDistribution::Table {
+                diameters: diameters_m,
+                mass_fractions,
+            },
+        ),
     };
     dist.validate(&format!("bed.distribution.{kind}"))
         .map_err(|e| bed_error(s, e))?;
