@@ -9,7 +9,7 @@
 //! wall times).
 
 use super::CliError;
-use crate::repose::{self, GrainShape, ReposeResult, ReposeSetup, Tilt};
+use crate::repose::{self, Failure, GrainShape, ReposeResult, ReposeSetup, Tilt};
 use serde::Deserialize;
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
@@ -68,6 +68,12 @@ struct TiltSpec {
     max_deg: f64,
     #[serde(default)]
     ramp_s: f64,
+    #[serde(default = "yes")]
+    rotate_back: bool,
+}
+
+fn yes() -> bool {
+    true
 }
 
 #[derive(Deserialize)]
@@ -79,8 +85,9 @@ struct SettleSpec {
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct Failure {
-    thresholds_d: Vec<f64>,
+struct FailureSpec {
+    speeds_sqrt_gd: Vec<f64>,
+    end_window: f64,
 }
 
 #[derive(Deserialize)]
@@ -100,7 +107,7 @@ struct Scene {
     material: Material,
     settle: SettleSpec,
     tilt: TiltSpec,
-    failure: Failure,
+    failure: FailureSpec,
 }
 
 fn one() -> usize {
@@ -170,8 +177,12 @@ fn load(path: &Path) -> Result<(Vec<ReposeSetup>, usize), CliError> {
                 hold_s: scene.tilt.hold_s,
                 max_deg: scene.tilt.max_deg,
                 ramp_s: scene.tilt.ramp_s,
+                rotate_back: scene.tilt.rotate_back,
             },
-            thresholds_d: scene.failure.thresholds_d.clone(),
+            failure: Failure {
+                speeds: scene.failure.speeds_sqrt_gd.clone(),
+                end_window: scene.failure.end_window,
+            },
             seed: scene.seed,
         })
         .collect();
@@ -257,9 +268,10 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
                 if let Ok(r) = &r {
                     let (kind, ratio, g2) = shape_cols(&job.shape);
                     eprintln!(
-                        "surfdem repose: {kind} ratio {ratio} gamma2 {g2:.4} seed {}: angle {} deg, {:.1} s wall",
+                        "surfdem repose: {kind} ratio {ratio} gamma2 {g2:.4} seed {}: angle {} deg, stop {} deg, {:.1} s wall",
                         job.seed,
                         fmt_angle(r.critical_angle_deg),
+                        fmt_angle(r.stop_by_threshold[0]),
                         r.wall_s
                     );
                 }
@@ -274,16 +286,19 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
         .map(|r| r.expect("every job ran").map_err(CliError))
         .collect::<Result<_, _>>()?;
 
-    let thresholds = &setups[0].thresholds_d;
+    let thresholds = &setups[0].failure.speeds;
     let mut csv = String::from(
         "shape,ratio,gamma2_rad,sphericity,seed,critical_angle_deg,settled,settle_s,bed_height_d,steps,simulated_s,wall_s",
     );
     for t in thresholds {
-        csv.push_str(&format!(",angle_at_{t}d"));
+        csv.push_str(&format!(",angle_at_v{t}"));
+    }
+    for t in thresholds {
+        csv.push_str(&format!(",stop_at_v{t}"));
     }
     csv.push('\n');
     let mut holds =
-        String::from("shape,ratio,gamma2_rad,seed,angle_deg,mean_downslope_d,peak_ke_mgd\n");
+        String::from("shape,ratio,gamma2_rad,seed,angle_deg,rotating_back,mean_downslope_d,end_speed_sqrt_gd,peak_ke_mgd\n");
     for (job, r) in jobs.iter().zip(&results) {
         let (kind, ratio, g2) = shape_cols(&job.shape);
         csv.push_str(&format!(
@@ -298,15 +313,15 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
             r.simulated_s,
             r.wall_s
         ));
-        for a in &r.angles_by_threshold {
+        for a in r.angles_by_threshold.iter().chain(&r.stop_by_threshold) {
             csv.push(',');
             csv.push_str(&fmt_angle(*a));
         }
         csv.push('\n');
         for h in &r.holds {
             holds.push_str(&format!(
-                "{kind},{ratio},{g2},{},{:.4},{:.6e},{:.6e}\n",
-                job.seed, h.angle_deg, h.mean_downslope_d, h.peak_ke
+                "{kind},{ratio},{g2},{},{:.4},{},{:.6e},{:.6e},{:.6e}\n",
+                job.seed, h.angle_deg, h.rotating_back, h.mean_downslope_d, h.end_speed, h.peak_ke
             ));
         }
     }
@@ -319,8 +334,11 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
             .enumerate()
             .map(|(k, t)| {
                 let v: Vec<f64> = rs.iter().filter_map(|r| r.angles_by_threshold[k]).collect();
+                let stop: Vec<f64> = rs.iter().filter_map(|r| r.stop_by_threshold[k]).collect();
                 let (m, sd) = mean_sd(&v);
-                json!({"threshold_d": t, "runs_failed": v.len(), "mean_deg": m, "sd_deg": sd})
+                let (stop_m, stop_sd) = mean_sd(&stop);
+                json!({"speed_sqrt_gd": t, "runs_failed": v.len(), "mean_deg": m, "sd_deg": sd,
+                       "runs_stopped": stop.len(), "stop_mean_deg": stop_m, "stop_sd_deg": stop_sd})
             })
             .collect();
         let v: Vec<f64> = rs.iter().filter_map(|r| r.critical_angle_deg).collect();

@@ -9,13 +9,14 @@
 //! simulation frame: [`Slope::gravity_sim_frame`]), so down-slope is −x. θ starts at θ0
 //! and grows by Δθ after every hold of t_h seconds (seed: 0.1° per 1 s).
 //!
-//! Failure: during the hold at tilt θ > θ0, the mean down-slope displacement of the mobile
-//! grains, −⟨Δx⟩ (unwrapped across the periodic seam), exceeds `threshold` grain
-//! diameters d = 2 R1. The critical angle for that threshold is the θ of the first such
-//! hold (the seed's convention: the angle at which failure is observed, precision Δθ).
-//! The hold at θ0 itself is a consolidation hold after the ramp and is not tested.
-//! Several thresholds are tracked in the same run; the run stops once the largest has
-//! fired (the seed then rotates gravity back; we do not: nothing after failure is used).
+//! Failure is sustained motion: the bed is *moving at the end* of the hold at θ and again
+//! at the end of the next hold. "Moving" means the mean down-slope speed of the mobile
+//! grains over the last `end_window` of the hold, −⟨Δx⟩/Δt (unwrapped across the periodic
+//! seam), exceeds v* (units of √(g d), d = 2 R1). An arrested slip, which stops within its
+//! hold, is not a failure. The critical angle for v* is that θ (the seed's convention: the
+//! angle at which failure is observed, precision Δθ). Several v* are tracked in one run.
+//! After failure gravity is rotated back by Δθ per hold (seed §5.5); the stop angle for v*
+//! is the first tilt on the way back at which the bed is at rest (end speed < v*).
 
 use crate::bed::lattice::{fixed_centres, lattice_centres, FixedLayer, Lattice};
 use crate::bed::BedError;
@@ -77,6 +78,17 @@ pub struct Tilt {
     /// first hold (0: a jump). A sudden jump to θ0 loads the elastic contact network
     /// dynamically (overshoot) and made some beds fail at θ0 well below their angle.
     pub ramp_s: f64,
+    /// After failure, rotate back by Δθ per hold until the bed is at rest (seed §5.5).
+    pub rotate_back: bool,
+}
+
+/// Failure test (module docs, spec/repose.md).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct Failure {
+    /// Speeds v* (units of √(g d)); the first gives the reported angles, all are listed.
+    pub speeds: Vec<f64>,
+    /// The end of a hold over which the speed is measured, as a fraction of the hold.
+    pub end_window: f64,
 }
 
 /// Everything one run needs.
@@ -105,9 +117,7 @@ pub struct ReposeSetup {
     /// Give up settling after this time (the run still proceeds; `settled` = false).
     pub settle_max_s: f64,
     pub tilt: Tilt,
-    /// Failure thresholds on the mean down-slope displacement per hold (units of d);
-    /// the first is the reported critical angle, all are listed.
-    pub thresholds_d: Vec<f64>,
+    pub failure: Failure,
     pub seed: u64,
 }
 
@@ -136,8 +146,12 @@ impl ReposeSetup {
                 hold_s: 1.0,
                 max_deg: 60.0,
                 ramp_s: 0.0,
+                rotate_back: true,
             },
-            thresholds_d: vec![2.0, 1.0, 0.5],
+            failure: Failure {
+                speeds: vec![1e-2, 1e-3, 3e-2],
+                end_window: 0.2,
+            },
             seed: 1,
         }
     }
@@ -147,8 +161,12 @@ impl ReposeSetup {
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize)]
 pub struct Hold {
     pub angle_deg: f64,
+    /// On the way back after failure.
+    pub rotating_back: bool,
     /// Mean down-slope displacement of the mobile grains over the hold (units of d).
     pub mean_downslope_d: f64,
+    /// Mean down-slope speed over the hold's end window (units of √(g d)).
+    pub end_speed: f64,
     /// Largest KE per grain seen in the hold, units of m g d.
     pub peak_ke: f64,
 }
@@ -156,10 +174,12 @@ pub struct Hold {
 /// Result of one run.
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
 pub struct ReposeResult {
-    /// Critical angle for `thresholds_d[0]` (degrees); None if the bed held to max_deg.
+    /// Critical angle for `failure.speeds[0]` (degrees); None if the bed held to max_deg.
     pub critical_angle_deg: Option<f64>,
-    /// Critical angle for each threshold, in the order given.
+    /// Critical angle for each speed v*, in the order given.
     pub angles_by_threshold: Vec<Option<f64>>,
+    /// Stop angle on the way back for each v* (None: not rotated back, or still moving at 0°).
+    pub stop_by_threshold: Vec<Option<f64>>,
     pub sphericity: f64,
     pub settled: bool,
     /// Settling time (s).
@@ -259,16 +279,24 @@ pub fn validate(s: &ReposeSetup) -> Result<(), ReposeError> {
         t.max_deg >= t.start_deg && t.max_deg < 90.0,
         "[tilt.start_deg, 90) deg",
     )?;
-    if s.thresholds_d.is_empty() {
+    if s.failure.speeds.is_empty() {
         return Err(ReposeError::OutOfRange {
-            field: "failure.thresholds_d",
+            field: "failure.speeds_sqrt_gd",
             value: f64::NAN,
-            allowed: "a non-empty list of values > 0 (grain diameters)",
+            allowed: "a non-empty list of values > 0 (units of sqrt(g d))",
         });
     }
-    for &v in &s.thresholds_d {
-        check("failure.thresholds_d", v, v > 0.0, "> 0 grain diameters")?;
+    for &v in &s.failure.speeds {
+        check("failure.speeds_sqrt_gd", v, v > 0.0, "> 0 (units of sqrt(g d))")?;
     }
+    let w = s.failure.end_window;
+    check("failure.end_window", w, w > 0.0 && w <= 1.0, "(0, 1] of a hold")?;
+    check(
+        "failure.end_window",
+        w,
+        w * t.hold_s >= 5e-3,
+        ">= 5 ms of simulated time (end_window * tilt.hold_s)",
+    )?;
     if let GrainShape::Composite { ratio, gamma2 } = s.shape {
         Composite::new(s.radius, ratio, gamma2)?;
     }
@@ -365,6 +393,62 @@ pub fn world(s: &ReposeSetup) -> Result<(World, f64), ReposeError> {
     Ok((World::new(config, p)?, sphericity))
 }
 
+/// Step counts of one hold: the whole hold, and the end window in which the speed is taken.
+struct HoldTiming {
+    sample: u64,
+    steps: u64,
+    end_steps: u64,
+    /// Duration of the end window (s).
+    end_s: f64,
+}
+
+impl HoldTiming {
+    fn new(s: &ReposeSetup, dt: f64, sample: u64) -> Self {
+        let steps = ((s.tilt.hold_s / dt).round() as u64).max(1);
+        let end_steps = ((s.failure.end_window * steps as f64).round() as u64).clamp(1, steps);
+        Self {
+            sample,
+            steps,
+            end_steps,
+            end_s: end_steps as f64 * dt,
+        }
+    }
+
+    /// Runs one hold; returns the summed x displacement of `movers` over the hold and over
+    /// its end window, and the largest KE per grain seen (sampled every `sample` steps).
+    fn run(
+        &self,
+        w: &mut World,
+        movers: &[usize],
+        ke_per_grain: &dyn Fn(&World) -> f64,
+    ) -> (f64, f64, f64) {
+        let window_start = self.steps - self.end_steps;
+        let mut prev: Vec<Vector3<f64>> = movers.iter().map(|&i| w.bodies().position[i]).collect();
+        let (mut dx, mut dx_end, mut peak) = (0.0, 0.0, 0.0f64);
+        let mut done = 0;
+        while done < self.steps {
+            // Chunks end exactly at the window's start, so the window is whole steps.
+            let next = if done < window_start { window_start } else { self.steps };
+            let n = self.sample.min(next - done);
+            w.run(n);
+            done += n;
+            let bx = *w.periodic_box();
+            let mut step_dx = 0.0;
+            for (p, &i) in prev.iter_mut().zip(movers) {
+                let now = w.bodies().position[i];
+                step_dx += bx.separation(p, &now).x;
+                *p = now;
+            }
+            dx += step_dx;
+            if done > window_start {
+                dx_end += step_dx;
+            }
+            peak = peak.max(ke_per_grain(w));
+        }
+        (dx, dx_end, peak)
+    }
+}
+
 fn mobile(w: &World) -> Vec<usize> {
     (0..w.len())
         .filter(|&i| w.bodies().kind[i] != BodyKind::Fixed)
@@ -402,7 +486,6 @@ pub fn run(s: &ReposeSetup) -> Result<ReposeResult, ReposeError> {
     // Tilting. Displacements are accumulated every `sample` steps by minimum image,
     // which is exact while no grain moves half a box in 1 ms (it would need > 12 m/s).
     let sample = ((1e-3 / dt).round() as u64).max(1);
-    let hold_steps = ((s.tilt.hold_s / dt).round() as u64).max(1);
     let gravity_at = |theta_deg: f64| {
         let g = Slope::new(0.0, theta_deg.to_radians())
             .expect("theta < 90 deg")
@@ -420,48 +503,64 @@ pub fn run(s: &ReposeSetup) -> Result<ReposeResult, ReposeError> {
         w.run(n);
         done += n;
     }
-    let mut angles: Vec<Option<f64>> = vec![None; s.thresholds_d.len()];
-    let mut holds = Vec::new();
+    let timing = HoldTiming::new(s, dt, sample);
+    let unit_speed = (GRAVITY * d).sqrt();
+    let hold = |w: &mut World, theta: f64, rotating_back: bool| {
+        w.set_gravity(gravity_at(theta));
+        let (dx, dx_end, peak) = timing.run(w, &movers, &ke_per_grain);
+        Hold {
+            angle_deg: theta,
+            rotating_back,
+            mean_downslope_d: -dx / nm / d,
+            end_speed: -dx_end / nm / timing.end_s / unit_speed,
+            peak_ke: peak,
+        }
+    };
+    let speeds = &s.failure.speeds;
+    let mut angles: Vec<Option<f64>> = vec![None; speeds.len()];
+    let mut holds: Vec<Hold> = Vec::new();
     let n_holds = ((s.tilt.max_deg - s.tilt.start_deg) / s.tilt.step_deg + 1e-9).floor() as u64 + 1;
     for k in 0..n_holds {
         let theta = s.tilt.start_deg + k as f64 * s.tilt.step_deg;
-        w.set_gravity(gravity_at(theta));
-        let mut prev: Vec<Vector3<f64>> = movers.iter().map(|&i| w.bodies().position[i]).collect();
-        let mut dx = 0.0;
-        let mut peak = 0.0f64;
-        let mut done = 0;
-        while done < hold_steps {
-            let n = sample.min(hold_steps - done);
-            w.run(n);
-            done += n;
-            let bx = *w.periodic_box();
-            for (p, &i) in prev.iter_mut().zip(&movers) {
-                let now = w.bodies().position[i];
-                dx += bx.separation(p, &now).x;
-                *p = now;
-            }
-            peak = peak.max(ke_per_grain(&w));
-        }
-        let downslope = -dx / nm / d;
-        holds.push(Hold {
-            angle_deg: theta,
-            mean_downslope_d: downslope,
-            peak_ke: peak,
-        });
-        // The hold at θ0 consolidates the bed after the ramp and is not tested: in the
-        // campaign it moved 0.1–1.5 d and then stopped (spec/repose.md).
-        for (a, &t) in angles.iter_mut().zip(&s.thresholds_d) {
-            if k > 0 && a.is_none() && downslope > t {
-                *a = Some(theta);
+        let h = hold(&mut w, theta, false);
+        // Sustained motion: moving at the end of the previous hold and of this one.
+        if let Some(prev) = holds.last() {
+            for (a, &v) in angles.iter_mut().zip(speeds) {
+                if a.is_none() && prev.end_speed > v && h.end_speed > v {
+                    *a = Some(prev.angle_deg);
+                }
             }
         }
+        holds.push(h);
         if angles.iter().all(Option::is_some) {
             break;
         }
     }
+    // Rotate back until the bed is at rest for every v* that failed (or θ = 0).
+    let mut stops: Vec<Option<f64>> = vec![None; speeds.len()];
+    let last = holds.last().map_or(s.tilt.start_deg, |h| h.angle_deg);
+    let waiting = |stops: &[Option<f64>]| {
+        stops.iter().zip(&angles).any(|(st, a)| st.is_none() && a.is_some())
+    };
+    let mut k = 1;
+    while s.tilt.rotate_back && waiting(&stops) {
+        let theta = (last - k as f64 * s.tilt.step_deg).max(0.0);
+        let h = hold(&mut w, theta, true);
+        for ((st, &v), a) in stops.iter_mut().zip(speeds).zip(&angles) {
+            if st.is_none() && a.is_some() && h.end_speed < v {
+                *st = Some(theta);
+            }
+        }
+        holds.push(h);
+        if theta == 0.0 {
+            break;
+        }
+        k += 1;
+    }
     Ok(ReposeResult {
         critical_angle_deg: angles[0],
         angles_by_threshold: angles,
+        stop_by_threshold: stops,
         sphericity,
         settled,
         settle_s,

@@ -1,0 +1,28 @@
+#!/bin/bash
+# Campaign of session 3 (sustained-motion failure rule, rotate-back), in the order it ran.
+# BIN = release binary of the commit that added the rule (or later). One process at a time,
+# two threads; results in campaign/out/NAME. Variants with rotate_back=false only measure the
+# critical angle (the tilt-up phase is identical with and without rotate-back).
+cd "$(dirname "$0")/.."
+BIN=${BIN:-target/release/surfdem}
+S=scenes/repose-spheres.toml
+C=scenes/repose-composite.toml
+CHEAP="k1_n_m=1e4 steps_per_collision=15"
+G5=1.9634954084936207
+r() { campaign/run.sh $BIN "$@"; }
+r v2-sph-cheap $S 10 $CHEAP
+r v2-comp5-cheap $C 10 start_deg=20.0 gamma2_rad=[$G5] $CHEAP
+r v2-sph-seedmat $S 4 hold_s=0.5 rotate_back=false
+r v2-comp5-seedmat $C 4 start_deg=20.0 gamma2_rad=[$G5] rotate_back=false
+r v2-sph-k1e4 $S 4 k1_n_m=1e4 rotate_back=false
+r v2-sph-spc15 $S 4 steps_per_collision=15 rotate_back=false
+r v2-sph-cheap-4degps $S 4 hold_s=0.25 $CHEAP rotate_back=false
+r v2-sph-cheap-1degps $S 4 step_deg=0.5 $CHEAP rotate_back=false
+r v2-sph-cheap-0.5degps $S 4 step_deg=0.5 hold_s=1.0 $CHEAP rotate_back=false
+r v2-sph-cheap-start12 $S 4 start_deg=12.0 $CHEAP rotate_back=false
+r v2-sph-seedmat-1degps $S 2 step_deg=0.5 rotate_back=false
+r v2-sph-cheap-0.1degps $S 2 step_deg=0.1 hold_s=1.0 $CHEAP rotate_back=false
+for k in 1 2 3 4 6 7 8; do
+  g=$(python3 -c "import math; print(repr($k*math.pi/8))")
+  r v2-comp${k}-cheap $C 10 start_deg=20.0 gamma2_rad=[$g] $CHEAP rotate_back=false
+done
