@@ -4,12 +4,14 @@
 
 use std::f64::consts::PI;
 use std::process::Command;
-use surfdem::repose::{run, GrainShape, ReposeSetup, Tilt};
+use surfdem::repose::{
+    critical_angle, run, stop_angle, Failure, GrainShape, Hold, ReposeSetup, Tilt,
+};
 
 /// A 60-grain bed in a 4 d × 3 d box (bed ≈ 4.5 d thick, stoppers every 4 d), k1 = 1e4 N/m
 /// and 15 steps per collision (a 6× cheaper step count than the seed's k1 = 1e5 at 30 steps;
 /// the cost table in VALIDATION.md shows what k1 and dt change), tilt 1° per 0.25 s from
-/// `start` after a 0.2 s ramp. Failure thresholds as in the bundled scenes.
+/// `start` after a 0.2 s ramp, no rotate-back. Failure speeds as in the bundled scenes.
 fn small(shape: GrainShape, seed: u64, start: f64) -> ReposeSetup {
     ReposeSetup {
         grains: 60,
@@ -23,8 +25,12 @@ fn small(shape: GrainShape, seed: u64, start: f64) -> ReposeSetup {
             hold_s: 0.25,
             max_deg: 55.0,
             ramp_s: 0.2,
+            rotate_back: false,
         },
-        thresholds_d: vec![2.0, 1.0, 0.5],
+        failure: Failure {
+            speeds: vec![1e-2, 1e-3, 3e-2],
+            end_window: 0.2,
+        },
         seed,
         ..ReposeSetup::seed_spheres()
     }
@@ -82,6 +88,93 @@ fn small_beds_of_dumbbells_stand_steeper_than_beds_of_spheres() {
         mc > ms + 4.0,
         "dumbbells {mc}° not ≥ 4° steeper than spheres {ms}°"
     );
+}
+
+fn up(angle_deg: f64, mean_downslope_d: f64, end_speed: f64) -> Hold {
+    Hold {
+        angle_deg,
+        rotating_back: false,
+        mean_downslope_d,
+        end_speed,
+        peak_ke: 0.0,
+    }
+}
+
+/// The failure rule on the holds of a measured run (250 spheres, seed 2 of
+/// `campaign/out/v2-sph-cheap`, rounded): an arrested slip of 2.57 d at 22° that still
+/// moved at the end of its hold (0.053 √(g d)) but was at rest by the end of the next, then
+/// the failure at 27°. A displacement threshold of 2 d would report 22°; sustained motion
+/// reports 27° for every v* between the slip's creep at the end of the next hold (1.9e-5)
+/// and the speed the failure reached in its first hold (0.25); below that creep the slip
+/// counts (22°).
+#[test]
+fn critical_angle_is_the_first_of_two_moving_holds_not_an_arrested_slip() {
+    let holds = [
+        up(18.0, 0.42, 5.9e-3),
+        up(19.0, 0.052, -9.2e-7),
+        up(20.0, 1.6e-4, 8.4e-7),
+        up(21.0, 3.5e-4, 1.4e-7),
+        up(22.0, 2.57, 5.3e-2),
+        up(23.0, 0.36, 1.9e-5),
+        up(24.0, 9.7e-5, -9.3e-7),
+        up(25.0, 8.6e-5, 2.5e-6),
+        up(26.0, 1.2e-4, -6.1e-7),
+        up(27.0, 3.43, 0.246),
+        up(28.0, 15.2, 1.005),
+    ];
+    for v in [3e-5, 1e-4, 1e-3, 1e-2, 3e-2, 0.2] {
+        assert_eq!(critical_angle(&holds, v), Some(27.0), "v* = {v}");
+    }
+    assert_eq!(critical_angle(&holds, 1e-5), Some(22.0));
+    assert_eq!(
+        critical_angle(&holds, 0.5),
+        None,
+        "28° has no following hold"
+    );
+    assert_eq!(
+        critical_angle(&holds[..10], 1e-2),
+        None,
+        "27° alone is not sustained"
+    );
+    // Back holds are not part of the tilt-up sequence, and the stop is the first at rest.
+    let mut with_back = holds.to_vec();
+    for (a, v) in [(27.0, 1.36), (26.0, 0.4), (25.0, 5e-3), (24.0, 2e-6)] {
+        with_back.push(Hold {
+            rotating_back: true,
+            ..up(a, 1.0, v)
+        });
+    }
+    assert_eq!(critical_angle(&with_back, 1e-2), Some(27.0));
+    assert_eq!(stop_angle(&with_back, 1e-2), Some(25.0));
+    assert_eq!(stop_angle(&with_back, 1e-3), Some(24.0));
+    assert_eq!(stop_angle(&holds, 1e-2), None, "never rotated back");
+}
+
+/// After failure gravity is rotated back (seed §5.5) and the flow must stop at a positive
+/// tilt: a bed of frictional spheres dissipates, so on a slope well below its failure
+/// angle it comes to rest (seed run: stops 13–21° after failing at 22–27°). A tilt that did
+/// not follow the schedule back, or a step that fed energy into the flow, would keep the
+/// bed moving to 0° (no stop angle) or stop it only near 0°; the bound 5° leaves room for an
+/// energetic flow of this small bed.
+#[test]
+fn rotated_back_the_failed_bed_comes_to_rest_below_its_critical_angle() {
+    let mut s = small(GrainShape::Sphere, 1, 18.0);
+    s.tilt.rotate_back = true;
+    let r = run(&s).unwrap();
+    let crit = r.critical_angle_deg.expect("spheres fail below 55°");
+    let stop = r.stop_by_threshold[0].expect("the flow stops before 0°");
+    eprintln!(
+        "critical {crit}°, stop {stop}°, {} holds, {:.1} s",
+        r.holds.len(),
+        r.wall_s
+    );
+    assert!(
+        stop > 5.0 && stop < crit,
+        "stop {stop}° not in (5°, {crit}°)"
+    );
+    // The run ends at the first back hold at rest for the smallest v* (1e-3).
+    let last = r.holds.last().unwrap();
+    assert!(last.rotating_back && last.end_speed < 1e-3 && last.angle_deg <= stop);
 }
 
 #[test]

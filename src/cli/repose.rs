@@ -88,6 +88,7 @@ struct SettleSpec {
 struct FailureSpec {
     speeds_sqrt_gd: Vec<f64>,
     end_window: f64,
+    sustain_s: f64,
 }
 
 #[derive(Deserialize)]
@@ -182,6 +183,7 @@ fn load(path: &Path) -> Result<(Vec<ReposeSetup>, usize), CliError> {
             failure: Failure {
                 speeds: scene.failure.speeds_sqrt_gd.clone(),
                 end_window: scene.failure.end_window,
+                sustain_s: scene.failure.sustain_s,
             },
             seed: scene.seed,
         })

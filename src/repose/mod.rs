@@ -9,11 +9,12 @@
 //! simulation frame: [`Slope::gravity_sim_frame`]), so down-slope is −x. θ starts at θ0
 //! and grows by Δθ after every hold of t_h seconds (seed: 0.1° per 1 s).
 //!
-//! Failure is sustained motion: the bed is *moving at the end* of the hold at θ and again
-//! at the end of the next hold. "Moving" means the mean down-slope speed of the mobile
-//! grains over the last `end_window` of the hold, −⟨Δx⟩/Δt (unwrapped across the periodic
-//! seam), exceeds v* (units of √(g d), d = 2 R1). An arrested slip, which stops within its
-//! hold, is not a failure. The critical angle for v* is that θ (the seed's convention: the
+//! Failure is sustained motion: the bed is *moving at the end* of the hold at θ and at the
+//! end of every following hold until `sustain_s` has passed (seed §5.5: "one second of
+//! real time is sufficient for complete failure of the bed to develop"). "Moving" means the
+//! mean down-slope speed of the mobile grains over the last `end_window` of the hold,
+//! −⟨Δx⟩/Δt (unwrapped across the periodic seam), exceeds v* (units of √(g d), d = 2 R1).
+//! An arrested slip, which stops within that time, is not a failure. The critical angle for v* is that θ (the seed's convention: the
 //! angle at which failure is observed, precision Δθ). Several v* are tracked in one run.
 //! After failure gravity is rotated back by Δθ per hold (seed §5.5); the stop angle for v*
 //! is the first tilt on the way back at which the bed is at rest (end speed < v*).
@@ -89,6 +90,15 @@ pub struct Failure {
     pub speeds: Vec<f64>,
     /// The end of a hold over which the speed is measured, as a fraction of the hold.
     pub end_window: f64,
+    /// Motion must last this long after the end of the failing hold (s).
+    pub sustain_s: f64,
+}
+
+impl Failure {
+    /// Holds after the failing one that must also end moving: ⌈sustain_s / hold_s⌉.
+    pub fn following_holds(&self, hold_s: f64) -> usize {
+        (self.sustain_s / hold_s - 1e-9).ceil().max(0.0) as usize
+    }
 }
 
 /// Everything one run needs.
@@ -149,8 +159,9 @@ impl ReposeSetup {
                 rotate_back: true,
             },
             failure: Failure {
-                speeds: vec![1e-2, 1e-3, 3e-2],
+                speeds: vec![1e-2, 1e-3, 1e-4],
                 end_window: 0.2,
+                sustain_s: 1.0,
             },
             seed: 1,
         }
@@ -287,10 +298,26 @@ pub fn validate(s: &ReposeSetup) -> Result<(), ReposeError> {
         });
     }
     for &v in &s.failure.speeds {
-        check("failure.speeds_sqrt_gd", v, v > 0.0, "> 0 (units of sqrt(g d))")?;
+        check(
+            "failure.speeds_sqrt_gd",
+            v,
+            v > 0.0,
+            "> 0 (units of sqrt(g d))",
+        )?;
     }
+    check(
+        "failure.sustain_s",
+        s.failure.sustain_s,
+        (0.0..=100.0).contains(&s.failure.sustain_s),
+        "[0, 100] s",
+    )?;
     let w = s.failure.end_window;
-    check("failure.end_window", w, w > 0.0 && w <= 1.0, "(0, 1] of a hold")?;
+    check(
+        "failure.end_window",
+        w,
+        w > 0.0 && w <= 1.0,
+        "(0, 1] of a hold",
+    )?;
     check(
         "failure.end_window",
         w,
@@ -393,6 +420,28 @@ pub fn world(s: &ReposeSetup) -> Result<(World, f64), ReposeError> {
     Ok((World::new(config, p)?, sphericity))
 }
 
+/// Critical angle for v* (units of √(g d)): θ of the first tilt-up hold that ends with the
+/// bed moving faster than v*, as do the `following` tilt-up holds after it (sustained
+/// motion, [`Failure::following_holds`]).
+pub fn critical_angle(holds: &[Hold], v: f64, following: usize) -> Option<f64> {
+    let up = holds.iter().take_while(|h| !h.rotating_back).count();
+    holds[..up]
+        .windows(following + 1)
+        .find(|run| run.iter().all(|h| h.end_speed > v))
+        .map(|run| run[0].angle_deg)
+}
+
+/// Stop angle for v*: θ of the first rotate-back hold that ends with the bed slower than v*,
+/// for a bed that failed at v*.
+pub fn stop_angle(holds: &[Hold], v: f64, following: usize) -> Option<f64> {
+    critical_angle(holds, v, following)?;
+    holds
+        .iter()
+        .filter(|h| h.rotating_back)
+        .find(|h| h.end_speed < v)
+        .map(|h| h.angle_deg)
+}
+
 /// Step counts of one hold: the whole hold, and the end window in which the speed is taken.
 struct HoldTiming {
     sample: u64,
@@ -428,7 +477,11 @@ impl HoldTiming {
         let mut done = 0;
         while done < self.steps {
             // Chunks end exactly at the window's start, so the window is whole steps.
-            let next = if done < window_start { window_start } else { self.steps };
+            let next = if done < window_start {
+                window_start
+            } else {
+                self.steps
+            };
             let n = self.sample.min(next - done);
             w.run(n);
             done += n;
@@ -517,46 +570,42 @@ pub fn run(s: &ReposeSetup) -> Result<ReposeResult, ReposeError> {
         }
     };
     let speeds = &s.failure.speeds;
-    let mut angles: Vec<Option<f64>> = vec![None; speeds.len()];
     let mut holds: Vec<Hold> = Vec::new();
+    let m = s.failure.following_holds(s.tilt.hold_s);
+    let all_failed = |holds: &[Hold]| {
+        speeds
+            .iter()
+            .all(|&v| critical_angle(holds, v, m).is_some())
+    };
     let n_holds = ((s.tilt.max_deg - s.tilt.start_deg) / s.tilt.step_deg + 1e-9).floor() as u64 + 1;
     for k in 0..n_holds {
         let theta = s.tilt.start_deg + k as f64 * s.tilt.step_deg;
-        let h = hold(&mut w, theta, false);
-        // Sustained motion: moving at the end of the previous hold and of this one.
-        if let Some(prev) = holds.last() {
-            for (a, &v) in angles.iter_mut().zip(speeds) {
-                if a.is_none() && prev.end_speed > v && h.end_speed > v {
-                    *a = Some(prev.angle_deg);
-                }
-            }
-        }
-        holds.push(h);
-        if angles.iter().all(Option::is_some) {
+        holds.push(hold(&mut w, theta, false));
+        if all_failed(&holds) {
             break;
         }
     }
     // Rotate back until the bed is at rest for every v* that failed (or θ = 0).
-    let mut stops: Vec<Option<f64>> = vec![None; speeds.len()];
     let last = holds.last().map_or(s.tilt.start_deg, |h| h.angle_deg);
-    let waiting = |stops: &[Option<f64>]| {
-        stops.iter().zip(&angles).any(|(st, a)| st.is_none() && a.is_some())
+    let waiting = |holds: &[Hold]| {
+        speeds
+            .iter()
+            .any(|&v| critical_angle(holds, v, m).is_some() && stop_angle(holds, v, m).is_none())
     };
     let mut k = 1;
-    while s.tilt.rotate_back && waiting(&stops) {
+    while s.tilt.rotate_back && waiting(&holds) {
         let theta = (last - k as f64 * s.tilt.step_deg).max(0.0);
-        let h = hold(&mut w, theta, true);
-        for ((st, &v), a) in stops.iter_mut().zip(speeds).zip(&angles) {
-            if st.is_none() && a.is_some() && h.end_speed < v {
-                *st = Some(theta);
-            }
-        }
-        holds.push(h);
+        holds.push(hold(&mut w, theta, true));
         if theta == 0.0 {
             break;
         }
         k += 1;
     }
+    let angles: Vec<Option<f64>> = speeds
+        .iter()
+        .map(|&v| critical_angle(&holds, v, m))
+        .collect();
+    let stops = speeds.iter().map(|&v| stop_angle(&holds, v, m)).collect();
     Ok(ReposeResult {
         critical_angle_deg: angles[0],
         angles_by_threshold: angles,
