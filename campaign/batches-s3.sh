@@ -1,6 +1,6 @@
 #!/bin/bash
 # Campaign of session 3 (sustained-motion failure rule, rotate-back), in the order it ran.
-# BIN = release binary of the commit that added the rule (or later). One process at a time,
+# BIN = release binary of commit f94b554 (or later). One process at a time,
 # two threads; results in campaign/out/NAME. Variants with rotate_back=false only measure the
 # critical angle (the tilt-up phase is identical with and without rotate-back).
 cd "$(dirname "$0")/.."

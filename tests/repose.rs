@@ -28,8 +28,9 @@ fn small(shape: GrainShape, seed: u64, start: f64) -> ReposeSetup {
             rotate_back: false,
         },
         failure: Failure {
-            speeds: vec![1e-2, 1e-3, 3e-2],
+            speeds: vec![1e-2, 1e-3, 1e-4],
             end_window: 0.2,
+            sustain_s: 1.0,
         },
         seed,
         ..ReposeSetup::seed_spheres()
@@ -100,54 +101,71 @@ fn up(angle_deg: f64, mean_downslope_d: f64, end_speed: f64) -> Hold {
     }
 }
 
-/// The failure rule on the holds of a measured run (250 spheres, seed 2 of
-/// `campaign/out/v2-sph-cheap`, rounded): an arrested slip of 2.57 d at 22° that still
-/// moved at the end of its hold (0.053 √(g d)) but was at rest by the end of the next, then
-/// the failure at 27°. A displacement threshold of 2 d would report 22°; sustained motion
-/// reports 27° for every v* between the slip's creep at the end of the next hold (1.9e-5)
-/// and the speed the failure reached in its first hold (0.25); below that creep the slip
-/// counts (22°).
+/// The failure rule on the hold record of a measured run (250 spheres, seed 8 of
+/// `campaign/out/v2-sph-cheap`, 1° per 0.5 s, values to 3 digits): a slip at 21–22°
+/// (D = 1.58 and 1.72 d, still moving at the end of both holds) that was at rest from 23°
+/// on, then the failure at 28°. With T* = 1 s (2 following holds) the rule reports 28° for
+/// every v* from just above the bed's creep (≤ 9.2e-6) to the speed the failure reached in its first
+/// hold (0.65); asking only for the next hold (T* = 0.5 s) reports the slip (21°), as would
+/// a displacement threshold of 1 d.
 #[test]
-fn critical_angle_is_the_first_of_two_moving_holds_not_an_arrested_slip() {
-    let holds = [
-        up(18.0, 0.42, 5.9e-3),
-        up(19.0, 0.052, -9.2e-7),
-        up(20.0, 1.6e-4, 8.4e-7),
-        up(21.0, 3.5e-4, 1.4e-7),
-        up(22.0, 2.57, 5.3e-2),
-        up(23.0, 0.36, 1.9e-5),
-        up(24.0, 9.7e-5, -9.3e-7),
-        up(25.0, 8.6e-5, 2.5e-6),
-        up(26.0, 1.2e-4, -6.1e-7),
-        up(27.0, 3.43, 0.246),
-        up(28.0, 15.2, 1.005),
+fn critical_angle_needs_one_second_of_motion_so_an_arrested_slip_is_not_failure() {
+    let record = [
+        (18.0, 6.93e-2, 8.66e-6),
+        (19.0, 1.17e-4, 9.22e-6),
+        (20.0, 1.39e-4, 5.69e-6),
+        (21.0, 1.58, 8.09e-2),
+        (22.0, 1.72, 1.03e-2),
+        (23.0, 6.31e-2, 4.59e-7),
+        (24.0, 7.96e-5, 7.90e-7),
+        (25.0, 1.03e-4, 1.05e-6),
+        (26.0, 1.16e-4, 1.20e-9),
+        (27.0, 7.27e-4, -6.00e-8),
+        (28.0, 7.24, 0.649),
+        (29.0, 23.4, 1.33),
+        (30.0, 40.0, 2.00),
     ];
-    for v in [3e-5, 1e-4, 1e-3, 1e-2, 3e-2, 0.2] {
-        assert_eq!(critical_angle(&holds, v), Some(27.0), "v* = {v}");
+    let holds: Vec<Hold> = record.iter().map(|&(a, d, v)| up(a, d, v)).collect();
+    let failure = Failure {
+        speeds: vec![],
+        end_window: 0.2,
+        sustain_s: 1.0,
+    };
+    let m = failure.following_holds(0.5);
+    assert_eq!(m, 2);
+    for v in [1e-5, 1e-4, 1e-3, 1e-2, 0.1, 0.6] {
+        assert_eq!(critical_angle(&holds, v, m), Some(28.0), "v* = {v}");
     }
-    assert_eq!(critical_angle(&holds, 1e-5), Some(22.0));
+    assert_eq!(critical_angle(&holds, 1e-2, 1), Some(21.0), "T* = 0.5 s");
     assert_eq!(
-        critical_angle(&holds, 0.5),
+        critical_angle(&holds, 1.0, m),
         None,
-        "28° has no following hold"
+        "1.33 at 29° is the last > 1"
     );
     assert_eq!(
-        critical_angle(&holds[..10], 1e-2),
+        critical_angle(&holds[..12], 1e-2, m),
         None,
-        "27° alone is not sustained"
+        "28°, 29° alone"
     );
-    // Back holds are not part of the tilt-up sequence, and the stop is the first at rest.
-    let mut with_back = holds.to_vec();
-    for (a, v) in [(27.0, 1.36), (26.0, 0.4), (25.0, 5e-3), (24.0, 2e-6)] {
+    // Back holds are not part of the tilt-up sequence; the stop is the first at rest.
+    let mut with_back = holds.clone();
+    for (a, v) in [
+        (29.0, 2.16),
+        (18.0, 0.137),
+        (17.0, 4.66e-3),
+        (16.0, 5.81e-3),
+        (15.0, 1.59e-6),
+    ] {
         with_back.push(Hold {
             rotating_back: true,
             ..up(a, 1.0, v)
         });
     }
-    assert_eq!(critical_angle(&with_back, 1e-2), Some(27.0));
-    assert_eq!(stop_angle(&with_back, 1e-2), Some(25.0));
-    assert_eq!(stop_angle(&with_back, 1e-3), Some(24.0));
-    assert_eq!(stop_angle(&holds, 1e-2), None, "never rotated back");
+    assert_eq!(critical_angle(&with_back, 1e-2, m), Some(28.0));
+    assert_eq!(stop_angle(&with_back, 1e-2, m), Some(17.0));
+    assert_eq!(stop_angle(&with_back, 1e-3, m), Some(15.0));
+    assert_eq!(stop_angle(&holds, 1e-2, m), None, "never rotated back");
+    assert_eq!(stop_angle(&with_back, 3.0, m), None, "never failed at 3");
 }
 
 /// After failure gravity is rotated back (seed §5.5) and the flow must stop at a positive
@@ -246,6 +264,20 @@ fn cli_rejects_out_of_range_values_naming_field_and_range() {
             "step_deg = 0.0",
             "tilt.step_deg",
             "(0, 10]",
+        ),
+        (
+            "sustain",
+            "sustain_s = 1.0",
+            "sustain_s = -1.0",
+            "failure.sustain_s",
+            "[0, 100] s",
+        ),
+        (
+            "window",
+            "end_window = 0.2 ",
+            "end_window = 1.5 ",
+            "failure.end_window",
+            "(0, 1] of a hold",
         ),
         (
             "grains",
