@@ -1,13 +1,21 @@
 #!/usr/bin/env python3
-"""Markdown rows from campaign/out/*/ (holds.csv, repose.csv, scene.toml): one row per variant
-and shape. Critical angles are recomputed from holds.csv with the final failure rule (first
-hold after the θ0 hold with mean down-slope displacement D > threshold), which is what the
-final binary writes: runs made by the earlier binary (which also tested the θ0 hold) stopped
-at the same hold unless their θ0 hold already exceeded the largest threshold; such runs are
-flagged '!'."""
-import csv, glob, os, statistics as st, sys, re
+"""Markdown rows from the session-3 campaign (campaign/out/v2-*/: holds.csv, repose.csv,
+scene.toml), one row per variant and shape. Every angle is recomputed from holds.csv with the
+rule of src/repose/mod.rs (critical_angle, stop_angle), so the columns can vary the rule on the
+same runs:
 
-THRESH = [2.0, 1.0, 0.5]
+- sustained motion, the reported rule: the first tilt-up hold ending with mean down-slope
+  speed > v* whose next ceil(T*/t_h) tilt-up holds also end with speed > v*; T* = 1 s, and
+  T* = 0.5 s (the next hold only) for comparison;
+- the displacement rule of session 2: the first tilt-up hold after the θ0 hold whose mean
+  down-slope displacement exceeds D* grain diameters.
+
+Usage: python3 campaign/table.py NAME[+NAME...] ...  ("a+b" pools runs of the same protocol).
+       python3 campaign/table.py --stops NAME ...   (stop angles on the way back instead)."""
+import csv, math, os, re, statistics as st, sys
+
+SPEEDS = [1e-2, 1e-3, 1e-4]
+
 
 def scene_vals(path):
     v = {}
@@ -17,47 +25,112 @@ def scene_vals(path):
             v[m.group(1)] = m.group(2).strip()
     return v
 
-def ms(xs):
-    xs = [x for x in xs if x is not None]
-    if not xs:
-        return "—"
-    if len(xs) == 1:
-        return f"{xs[0]:.1f}"
-    return f"{st.mean(xs):.1f} ± {st.stdev(xs):.1f}"
 
-def angles(holds, t):
-    for k, (a, d) in enumerate(holds):
-        if k > 0 and d > t:
-            return a
+def ms(xs):
+    if any(x is None for x in xs):
+        n = sum(x is None for x in xs)
+        xs = [x for x in xs if x is not None]
+        tail = f" ({n} none)"
+    else:
+        tail = ""
+    if not xs:
+        return "—" + tail
+    if len(xs) == 1:
+        return f"{xs[0]:.1f}" + tail
+    return f"{st.mean(xs):.1f} ± {st.stdev(xs):.1f}" + tail
+
+
+def following(sustain_s, hold_s):
+    return max(0, math.ceil(sustain_s / hold_s - 1e-9))
+
+
+def critical(holds, v, m):
+    up = [h for h in holds if not h["back"]]
+    for k in range(len(up) - m):
+        if all(h["speed"] > v for h in up[k:k + m + 1]):
+            return up[k]["angle"]
     return None
 
-names = sys.argv[1:] or sorted(os.path.basename(d) for d in glob.glob("campaign/out/*") if os.path.isdir(d))
-print("| variant | k1 (N/m) | steps/t_c | θ0, Δθ, t_h | rate (°/s) | shape | S | runs | angle, 2 d (°) | 1 d (°) | 0.5 d (°) | per-run, 2 d (°) | wall s/run | sim. s/run |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-for n in names:
-    # "a+b" pools variants a and b (same protocol, different seeds) into one row.
-    parts = n.split("+")
+
+def stop(holds, v, m):
+    if critical(holds, v, m) is None:
+        return None
+    for h in holds:
+        if h["back"] and h["speed"] < v:
+            return h["angle"]
+    return None
+
+
+def displacement(holds, d):
+    up = [h for h in holds if not h["back"]]
+    for h in up[1:]:
+        if h["disp"] > d:
+            return h["angle"]
+    return None
+
+
+def load(name):
+    parts = name.split("+")
     ds = [f"campaign/out/{p}" for p in parts]
     if not all(os.path.exists(f"{d}/repose.csv") for d in ds):
-        continue
+        return None
     sc = scene_vals(f"{ds[0]}/scene.toml")
     rows = [r for d in ds for r in csv.DictReader(open(f"{d}/repose.csv"))]
-    hrows = [r for d in ds for r in csv.DictReader(open(f"{d}/holds.csv"))]
-    keys = sorted({(r["shape"], r["ratio"], r["gamma2_rad"]) for r in rows}, key=lambda k: float(k[2]))
-    for k in keys:
-        rs = [r for r in rows if (r["shape"], r["ratio"], r["gamma2_rad"]) == k]
-        per = {}
-        flag = ""
-        for r in rs:
-            h = [(float(x["angle_deg"]), float(x["mean_downslope_d"])) for x in hrows
-                 if (x["shape"], x["ratio"], x["gamma2_rad"], x["seed"]) == k + (r["seed"],)]
-            if h and h[0][1] > max(THRESH):
-                flag = " !"
-            per[r["seed"]] = [angles(h, t) for t in THRESH]
-        col = lambda i: [per[r["seed"]][i] for r in rs]
-        rate = float(sc["step_deg"]) / float(sc["hold_s"])
-        shape = "sphere" if k[0] == "sphere" else f"γ2 = {round(float(k[2])/3.141592653589793*8)}π/8"
-        print(f"| {n}{flag} | {sc['k1_n_m']} | {sc['steps_per_collision']} | {float(sc['start_deg']):g}°, {float(sc['step_deg']):g}°, {float(sc['hold_s']):g} s | {rate:g} | {shape} | {float(rs[0]['sphericity']):.3f} | {len(rs)} | "
-              f"{ms(col(0))} | {ms(col(1))} | {ms(col(2))} | "
-              f"{', '.join('—' if a is None else f'{a:g}' for a in col(0))} | "
-              f"{st.mean(float(r['wall_s']) for r in rs):.0f} | {st.mean(float(r['simulated_s']) for r in rs):.1f} |")
+    holds = {}
+    for d in ds:
+        for x in csv.DictReader(open(f"{d}/holds.csv")):
+            key = (x["shape"], x["ratio"], x["gamma2_rad"], x["seed"])
+            holds.setdefault(key, []).append({
+                "angle": float(x["angle_deg"]),
+                "back": x["rotating_back"] == "true",
+                "disp": float(x["mean_downslope_d"]),
+                "speed": float(x["end_speed_sqrt_gd"]),
+            })
+    return sc, rows, holds
+
+
+def shape_name(k):
+    return "sphere" if k[0] == "sphere" else f"γ2 = {round(float(k[2]) / math.pi * 8)}π/8"
+
+
+def main(args):
+    stops = args[:1] == ["--stops"]
+    names = args[1:] if stops else args
+    if stops:
+        print("| variant | shape | runs | critical, v* = 1e-2 (°) | stop, 1e-2 (°) | stop, 1e-3 (°) | stop, 1e-4 (°) | per-run critical → stop (°) |")
+        print("|---|---|---|---|---|---|---|---|")
+    else:
+        print("| variant | k1 (N/m) | steps/t_c | θ0, Δθ, t_h | rate (°/s) | shape | S | runs | **v* = 1e-2, T* = 1 s** (°) | 1e-3 (°) | 1e-4 (°) | 1e-2, T* = 0.5 s (°) | D* = 2 d (°) | 1 d (°) | 0.5 d (°) | per-run, reported (°) | wall s/run | sim. s/run |")
+        print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for n in names:
+        got = load(n)
+        if got is None:
+            continue
+        sc, rows, holds = got
+        hold_s = float(sc["hold_s"])
+        m1 = following(float(sc.get("sustain_s", "1.0")), hold_s)
+        m05 = following(0.5, hold_s)
+        keys = sorted({(r["shape"], r["ratio"], r["gamma2_rad"]) for r in rows}, key=lambda k: float(k[2]))
+        for k in keys:
+            rs = [r for r in rows if (r["shape"], r["ratio"], r["gamma2_rad"]) == k]
+            hs = [holds[k + (r["seed"],)] for r in rs]
+            rep = [critical(h, SPEEDS[0], m1) for h in hs]
+            if stops:
+                st_cols = [ms([stop(h, v, m1) for h in hs]) for v in SPEEDS]
+                per = ", ".join(f"{a:g} → {'—' if b is None else f'{b:g}'}" for a, b in
+                                zip(rep, [stop(h, SPEEDS[0], m1) for h in hs]) if a is not None)
+                print(f"| {n} | {shape_name(k)} | {len(rs)} | {ms(rep)} | {' | '.join(st_cols)} | {per} |")
+                continue
+            cols = [ms(rep)]
+            cols += [ms([critical(h, v, m1) for h in hs]) for v in SPEEDS[1:]]
+            cols.append(ms([critical(h, SPEEDS[0], m05) for h in hs]))
+            cols += [ms([displacement(h, d) for h in hs]) for d in (2.0, 1.0, 0.5)]
+            rate = float(sc["step_deg"]) / hold_s
+            per = ", ".join("—" if a is None else f"{a:g}" for a in rep)
+            print(f"| {n} | {sc['k1_n_m']} | {sc['steps_per_collision']} | {float(sc['start_deg']):g}°, {float(sc['step_deg']):g}°, {hold_s:g} s | {rate:g} | {shape_name(k)} | {float(rs[0]['sphericity']):.3f} | {len(rs)} | "
+                  + " | ".join(cols)
+                  + f" | {per} | {st.mean(float(r['wall_s']) for r in rs):.0f} | {st.mean(float(r['simulated_s']) for r in rs):.1f} |")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
