@@ -74,15 +74,9 @@ struct GrainStep {
 
 /// A [`World`] and a [`SlabColumn`] exchanging the forces of eq 3.12.
 pub struct CoupledWorld {
-    world: World,
-    column: SlabColumn,
-    terms: ForceTerms,
-    mixing_threshold: f64,
-    mixing_origin: f64,
-    fluid_acceleration: FluidAcceleration,
+    /// What is carried from step to step (and checkpointed).
+    state: CoupledState,
     free_stream: FreeStream,
-    /// w of a composite's drag area (seed §5.6.1).
-    area_weight: f64,
     /// V, A, D of every body (eq 3.12), fixed by its elements and `area_weight`.
     shapes: Vec<GrainShape>,
     /// (slab, V_i) of every body at the last concentration update, body b's entries
@@ -153,7 +147,7 @@ impl CoupledWorld {
         if !(0.0..=1.0).contains(&w) {
             return Err(CouplingError::BadAreaWeight(w));
         }
-        self.area_weight = w;
+        self.state.area_weight = w;
         self.update_shapes();
         Ok(self)
     }
@@ -164,9 +158,9 @@ impl CoupledWorld {
     }
 
     fn update_shapes(&mut self) {
-        let (bodies, elements) = (self.world.bodies(), self.world.elements());
+        let (bodies, elements) = (self.state.world.bodies(), self.state.world.elements());
         self.shapes = (0..bodies.kind.len())
-            .map(|b| grain_shape(bodies, elements, b, self.area_weight))
+            .map(|b| grain_shape(bodies, elements, b, self.state.area_weight))
             .collect();
     }
 
@@ -175,51 +169,51 @@ impl CoupledWorld {
         if !(n_z > 0.0 && n_z < 1.0) {
             return Err(CouplingError::BadMixingThreshold(n_z));
         }
-        self.mixing_threshold = n_z;
+        self.state.mixing_threshold = n_z;
         self.update_concentration();
         Ok(self)
     }
 
     /// Chooses the fluid acceleration at the grains (see [`FluidAcceleration`]).
     pub fn with_fluid_acceleration(mut self, source: FluidAcceleration) -> CoupledWorld {
-        self.fluid_acceleration = source;
+        self.state.fluid_acceleration = source;
         self
     }
 
     pub fn world(&self) -> &World {
-        &self.world
+        &self.state.world
     }
 
     pub fn column(&self) -> &SlabColumn {
-        &self.column
+        &self.state.column
     }
 
     /// The column, e.g. to set an initial velocity profile.
     pub fn column_mut(&mut self) -> &mut SlabColumn {
-        &mut self.column
+        &mut self.state.column
     }
 
     /// Simulated time (s).
     pub fn time(&self) -> f64 {
-        self.world.time()
+        self.state.world.time()
     }
 
     /// Lx Ly (m²), the bed area the slab quantities are per.
     pub fn bed_area(&self) -> f64 {
-        let bx = self.world.periodic_box();
+        let bx = self.state.world.periodic_box();
         bx.x.length * bx.y.length
     }
 
     /// z0 set by the last concentration update (m).
     pub fn mixing_origin(&self) -> f64 {
-        self.mixing_origin
+        self.state.mixing_origin
     }
 
     /// Grain plus fluid momentum along x and y (kg m s⁻¹): Σ m_s v + Lx Ly Σ ρ(1 − N_i) h u_i,
     /// the fluid part with the concentrations of the last update.
     pub fn horizontal_momentum(&self) -> [f64; 2] {
-        let grains = self.world.linear_momentum();
-        let fluid = self.column.momentum();
+        let grains = self.state.world.linear_momentum();
+        let fluid = self.state.column.momentum();
         let area = self.bed_area();
         [grains.x + area * fluid[0], grains.y + area * fluid[1]]
     }
@@ -229,9 +223,9 @@ impl CoupledWorld {
     /// mixing-length origin. `step` starts with it; calling it between steps changes
     /// nothing but lets the fluid momentum be read at the step's N_i.
     pub fn update_concentration(&mut self) {
-        let (n, h) = (self.column.len(), self.column.thickness());
+        let (n, h) = (self.state.column.len(), self.state.column.thickness());
         let scale = 1.0 / (self.bed_area() * h);
-        let (bodies, elements) = (self.world.bodies(), self.world.elements());
+        let (bodies, elements) = (self.state.world.bodies(), self.state.world.elements());
         let (weights, start) = (&mut self.slab_weights, &mut self.weight_start);
         weights.clear();
         start.clear();
@@ -241,26 +235,29 @@ impl CoupledWorld {
             for_each_body_slab(&body, h, n, |i, v| weights.push((i, v)));
         }
         start.push(weights.len());
-        let concentration = self.column.concentration_mut();
+        let concentration = self.state.column.concentration_mut();
         concentration.fill(0.0);
         for &(i, v) in weights.iter() {
             concentration[i] += v;
         }
         concentration.iter_mut().for_each(|c| *c *= scale);
-        self.mixing_origin = concentration
+        self.state.mixing_origin = concentration
             .iter()
-            .rposition(|&c| c > self.mixing_threshold)
+            .rposition(|&c| c > self.state.mixing_threshold)
             .map_or(0.0, |i| (i + 1) as f64 * h);
-        self.column.set_mixing_origin(self.mixing_origin);
+        self.state
+            .column
+            .set_mixing_origin(self.state.mixing_origin);
     }
 
     /// Advances grains and fluid by one engine time step (see the module docs).
     pub fn step(&mut self) {
-        let dt = self.world.config().dt;
-        let a_inf = (self.free_stream)(self.world.time() + 0.5 * dt);
+        let dt = self.state.world.config().dt;
+        let a_inf = (self.free_stream)(self.state.world.time() + 0.5 * dt);
         self.update_concentration();
         self.grain_forces(Vector3::new(a_inf[0], a_inf[1], 0.0));
         let (force, added_mass) = self
+            .state
             .world
             .external_mut()
             .expect("CoupledWorld::new enables the external arrays");
@@ -268,13 +265,13 @@ impl CoupledWorld {
             force[g.body] = g.force.on_grain;
             added_mass[g.body] = g.force.added_mass;
         }
-        self.world.step();
+        self.state.world.step();
         for g in &mut self.grains {
-            let du_dt = (self.world.velocity(g.body) - g.velocity) / dt;
+            let du_dt = (self.state.world.velocity(g.body) - g.velocity) / dt;
             g.reaction = g.force.on_fluid(&du_dt);
         }
         self.spread_reactions();
-        self.column.step(dt, a_inf);
+        self.state.column.step(dt, a_inf);
     }
 
     /// Advances `n` steps.
@@ -288,15 +285,16 @@ impl CoupledWorld {
     /// velocity and acceleration (weights of the concentration update that starts the
     /// step), with pressure acceleration `a_inf`.
     fn grain_forces(&mut self, a_inf: Vector3<f64>) {
-        let fluid = self.column.properties();
+        let fluid = self.state.column.properties();
         let gravity = self
+            .state
             .world
             .config()
             .effects
             .gravity
             .unwrap_or_else(Vector3::zeros);
-        let bodies = self.world.bodies();
-        let column = &self.column;
+        let bodies = self.state.world.bodies();
+        let column = &self.state.column;
         let (u, a) = (
             [column.velocity(0), column.velocity(1)],
             [column.acceleration(0), column.acceleration(1)],
@@ -314,7 +312,7 @@ impl CoupledWorld {
             }
             let at = FluidAtGrain {
                 velocity: Vector3::new(u_sum[0], u_sum[1], 0.0) / slab_volume,
-                acceleration: match self.fluid_acceleration {
+                acceleration: match self.state.fluid_acceleration {
                     FluidAcceleration::FreeStream => a_inf,
                     FluidAcceleration::Slabs => Vector3::new(a_sum[0], a_sum[1], 0.0) / slab_volume,
                 },
@@ -326,7 +324,7 @@ impl CoupledWorld {
                 body: b,
                 slab_volume,
                 velocity,
-                force: fluid_force(self.terms, &fluid, &gravity, &shape, &velocity, &at),
+                force: fluid_force(self.state.terms, &fluid, &gravity, &shape, &velocity, &at),
                 reaction: Vector3::zeros(),
             });
         }
@@ -337,7 +335,7 @@ impl CoupledWorld {
     fn spread_reactions(&mut self) {
         let inv_area = 1.0 / self.bed_area();
         for c in 0..2 {
-            let slab_force = self.column.grain_force_mut(c);
+            let slab_force = self.state.column.grain_force_mut(c);
             slab_force.fill(0.0);
             for g in &self.grains {
                 let per_volume = g.reaction[c] * inv_area / g.slab_volume;
@@ -362,21 +360,14 @@ pub struct CoupledState {
     mixing_threshold: f64,
     mixing_origin: f64,
     fluid_acceleration: FluidAcceleration,
+    /// w of a composite's drag area (seed §5.6.1).
     area_weight: f64,
 }
 
 impl CoupledWorld {
     /// A copy of the state (see [`CoupledState`]).
     pub fn state(&self) -> CoupledState {
-        CoupledState {
-            world: self.world.clone(),
-            column: self.column.clone(),
-            terms: self.terms,
-            mixing_threshold: self.mixing_threshold,
-            mixing_origin: self.mixing_origin,
-            fluid_acceleration: self.fluid_acceleration,
-            area_weight: self.area_weight,
-        }
+        self.state.clone()
     }
 
     /// Resumes from `state` under the free stream `free_stream` (the world's external
@@ -386,14 +377,8 @@ impl CoupledWorld {
         let mobile = kinds.iter().filter(|&&k| k != BodyKind::Fixed).count();
         let n_bodies = kinds.len();
         let mut coupled = CoupledWorld {
-            world: state.world,
-            column: state.column,
-            terms: state.terms,
-            mixing_threshold: state.mixing_threshold,
-            mixing_origin: state.mixing_origin,
-            fluid_acceleration: state.fluid_acceleration,
+            state,
             free_stream,
-            area_weight: state.area_weight,
             shapes: Vec::with_capacity(n_bodies),
             slab_weights: Vec::new(),
             weight_start: Vec::with_capacity(n_bodies + 1),
