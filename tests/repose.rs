@@ -58,6 +58,10 @@ fn small_beds_of_dumbbells_stand_steeper_than_beds_of_spheres() {
                         s.angles_by_threshold, s.steps, s.wall_s, c.angles_by_threshold, c.steps, c.wall_s
                     );
                     assert!(s.settled && c.settled, "both beds settle before tilting");
+                    for (name, r) in [("spheres", &s), ("dumbbells", &c)] {
+                        let before: Vec<String> = r.holds.iter().map(|h| format!("{}:{:.1e}", h.angle_deg, h.max_overlap_fraction)).collect();
+                        eprintln!("seed {seed}: {name} overlap by hold {}, run {:.2e}", before.join(" "), r.max_overlap_fraction);
+                    }
                     (
                         s.critical_angle_deg.expect("spheres fail below 55°"),
                         c.critical_angle_deg.expect("dumbbells fail below 55°"),
@@ -98,6 +102,7 @@ fn up(angle_deg: f64, mean_downslope_d: f64, end_speed: f64) -> Hold {
         mean_downslope_d,
         end_speed,
         peak_ke: 0.0,
+        max_overlap_fraction: 0.0,
     }
 }
 

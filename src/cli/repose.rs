@@ -290,7 +290,7 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
 
     let thresholds = &setups[0].failure.speeds;
     let mut csv = String::from(
-        "shape,ratio,gamma2_rad,sphericity,seed,critical_angle_deg,settled,settle_s,bed_height_d,steps,simulated_s,wall_s",
+        "shape,ratio,gamma2_rad,sphericity,seed,critical_angle_deg,settled,settle_s,bed_height_d,steps,max_overlap_fraction,simulated_s,wall_s",
     );
     for t in thresholds {
         csv.push_str(&format!(",angle_at_v{t}"));
@@ -300,11 +300,11 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
     }
     csv.push('\n');
     let mut holds =
-        String::from("shape,ratio,gamma2_rad,seed,angle_deg,rotating_back,mean_downslope_d,end_speed_sqrt_gd,peak_ke_mgd\n");
+        String::from("shape,ratio,gamma2_rad,seed,angle_deg,rotating_back,mean_downslope_d,end_speed_sqrt_gd,peak_ke_mgd,max_overlap_fraction\n");
     for (job, r) in jobs.iter().zip(&results) {
         let (kind, ratio, g2) = shape_cols(&job.shape);
         csv.push_str(&format!(
-            "{kind},{ratio},{g2},{:.6},{},{},{},{:.4},{:.4},{},{:.4},{:.2}",
+            "{kind},{ratio},{g2},{:.6},{},{},{},{:.4},{:.4},{},{:.3e},{:.4},{:.2}",
             r.sphericity,
             job.seed,
             fmt_angle(r.critical_angle_deg),
@@ -312,6 +312,7 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
             r.settle_s,
             r.bed_height_d,
             r.steps,
+            r.max_overlap_fraction,
             r.simulated_s,
             r.wall_s
         ));
@@ -322,8 +323,14 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
         csv.push('\n');
         for h in &r.holds {
             holds.push_str(&format!(
-                "{kind},{ratio},{g2},{},{:.4},{},{:.6e},{:.6e},{:.6e}\n",
-                job.seed, h.angle_deg, h.rotating_back, h.mean_downslope_d, h.end_speed, h.peak_ke
+                "{kind},{ratio},{g2},{},{:.4},{},{:.6e},{:.6e},{:.6e},{:.3e}\n",
+                job.seed,
+                h.angle_deg,
+                h.rotating_back,
+                h.mean_downslope_d,
+                h.end_speed,
+                h.peak_ke,
+                h.max_overlap_fraction
             ));
         }
     }

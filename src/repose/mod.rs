@@ -180,6 +180,8 @@ pub struct Hold {
     pub end_speed: f64,
     /// Largest KE per grain seen in the hold, units of m g d.
     pub peak_ke: f64,
+    /// Largest overlap of the run so far (settling included), fraction of a diameter.
+    pub max_overlap_fraction: f64,
 }
 
 /// Result of one run.
@@ -201,6 +203,9 @@ pub struct ReposeResult {
     pub bed_height_d: f64,
     pub dt: f64,
     pub steps: u64,
+    /// Largest overlap of the run, as a fraction of the smaller diameter of the pair
+    /// (seed §3.3.2 asks for < 1 %).
+    pub max_overlap_fraction: f64,
     pub simulated_s: f64,
     pub wall_s: f64,
     pub holds: Vec<Hold>,
@@ -567,6 +572,7 @@ pub fn run(s: &ReposeSetup) -> Result<ReposeResult, ReposeError> {
             mean_downslope_d: -dx / nm / d,
             end_speed: -dx_end / nm / timing.end_s / unit_speed,
             peak_ke: peak,
+            max_overlap_fraction: w.stats().max_overlap_fraction,
         }
     };
     let speeds = &s.failure.speeds;
@@ -617,6 +623,7 @@ pub fn run(s: &ReposeSetup) -> Result<ReposeResult, ReposeError> {
         bed_height_d,
         dt,
         steps: w.stats().steps,
+        max_overlap_fraction: w.stats().max_overlap_fraction,
         simulated_s: w.time(),
         wall_s: start.elapsed().as_secs_f64(),
         holds,
