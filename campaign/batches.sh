@@ -1,7 +1,8 @@
 #!/bin/bash
 # The campaign of VALIDATION.md "Angle of repose (issue 6)" (sustained-motion failure rule,
 # rotate-back), in the order it ran.
-# BIN = release binary of commit f94b554 (or later). One process at a time,
+# BIN = release binary of commit f94b554 up to v2-comp3-cheap, a64d5c8 from v2-comp4-cheap on
+# (a64d5c8 only adds the overlap columns; same holds to the last digit). One process at a time,
 # two threads; results in campaign/out/NAME. Variants with rotate_back=false only measure the
 # critical angle (the tilt-up phase is identical with and without rotate-back).
 cd "$(dirname "$0")/.."
