@@ -10,8 +10,10 @@ same runs:
 - the displacement rule of session 2: the first tilt-up hold after the θ0 hold whose mean
   down-slope displacement exceeds D* grain diameters.
 
-Usage: python3 campaign/table.py NAME[+NAME...] ...  ("a+b" pools runs of the same protocol).
-       python3 campaign/table.py --stops NAME ...   (stop angles on the way back instead)."""
+Usage: python3 campaign/table.py [--rules|--cost|--stops] NAME[+NAME...] ...
+  ("a+b" pools runs of the same protocol). --rules (default): the angle under each rule;
+  --cost: protocol, reported angle, bed height, largest overlap, wall and simulated time;
+  --stops: stop angles on the way back."""
 import csv, math, os, re, statistics as st, sys
 
 SPEEDS = [1e-2, 1e-3, 1e-4]
@@ -69,6 +71,19 @@ def displacement(holds, d):
     return None
 
 
+def up_s(sc, r, holds):
+    """Simulated time of settling, ramp and tilt-up holds (the run without rotate-back)."""
+    n_up = sum(not h["back"] for h in holds)
+    return float(r["settle_s"]) + float(sc.get("ramp_s", "0")) + n_up * float(sc["hold_s"])
+
+
+def overlap(rs):
+    """Largest overlap over the runs (fraction of the smaller diameter), if recorded."""
+    if "max_overlap_fraction" not in rs[0]:
+        return "—"
+    return f"{max(float(r['max_overlap_fraction']) for r in rs):.2g}"
+
+
 def load(name):
     parts = name.split("+")
     ds = [f"campaign/out/{p}" for p in parts]
@@ -93,43 +108,53 @@ def shape_name(k):
     return "sphere" if k[0] == "sphere" else f"γ2 = {round(float(k[2]) / math.pi * 8)}π/8"
 
 
+HEADERS = {
+    "--rules": "| variant | shape | S | runs | **v* = 1e-2, T* = 1 s** (°) | 1e-3 (°) | 1e-4 (°) | 1e-2, T* = 0.5 s (°) | D* = 2 d (°) | 1 d (°) | 0.5 d (°) | per-run, reported (°) |",
+    "--cost": "| variant | k1 (N/m) | steps/t_c | θ0, Δθ, t_h | rate (°/s) | shape | runs | angle (°) | per-run (°) | bed height (d) | largest overlap (d) | wall s/run | sim. s/run | sim. s without rotate-back | wall s without rotate-back (est.) |",
+    "--stops": "| variant | shape | runs | critical, v* = 1e-2 (°) | stop, 1e-2 (°) | stop, 1e-3 (°) | stop, 1e-4 (°) | per-run critical → stop (°) |",
+}
+
+
+def row(mode, n, sc, k, rs, hs):
+    hold_s = float(sc["hold_s"])
+    m1 = following(float(sc.get("sustain_s", "1.0")), hold_s)
+    rep = [critical(h, SPEEDS[0], m1) for h in hs]
+    per = ", ".join("—" if a is None else f"{a:g}" for a in rep)
+    if mode == "--stops":
+        cols = [ms([stop(h, v, m1) for h in hs]) for v in SPEEDS]
+        per = ", ".join(f"{a:g} → {'—' if b is None else f'{b:g}'}" for a, b in
+                        zip(rep, [stop(h, SPEEDS[0], m1) for h in hs]) if a is not None)
+        return [n, shape_name(k), len(rs), ms(rep)] + cols + [per]
+    if mode == "--rules":
+        cols = [ms([critical(h, v, m1) for h in hs]) for v in SPEEDS[1:]]
+        cols.append(ms([critical(h, SPEEDS[0], following(0.5, hold_s)) for h in hs]))
+        cols += [ms([displacement(h, d) for h in hs]) for d in (2.0, 1.0, 0.5)]
+        return [n, shape_name(k), f"{float(rs[0]['sphericity']):.3f}", len(rs), ms(rep)] + cols + [per]
+    rate = float(sc["step_deg"]) / hold_s
+    tilt = f"{float(sc['start_deg']):g}°, {float(sc['step_deg']):g}°, {hold_s:g} s"
+    return [n, sc["k1_n_m"], sc["steps_per_collision"], tilt, f"{rate:g}", shape_name(k), len(rs),
+            ms(rep), per, f"{st.mean(float(r['bed_height_d']) for r in rs):.3f}", overlap(rs),
+            f"{st.mean(float(r['wall_s']) for r in rs):.0f}",
+            f"{st.mean(float(r['simulated_s']) for r in rs):.1f}",
+            f"{st.mean(up_s(sc, r, h) for r, h in zip(rs, hs)):.1f}",
+            f"{st.mean(float(r['wall_s']) * up_s(sc, r, h) / float(r['simulated_s']) for r, h in zip(rs, hs)):.0f}"]
+
+
 def main(args):
-    stops = args[:1] == ["--stops"]
-    names = args[1:] if stops else args
-    if stops:
-        print("| variant | shape | runs | critical, v* = 1e-2 (°) | stop, 1e-2 (°) | stop, 1e-3 (°) | stop, 1e-4 (°) | per-run critical → stop (°) |")
-        print("|---|---|---|---|---|---|---|---|")
-    else:
-        print("| variant | k1 (N/m) | steps/t_c | θ0, Δθ, t_h | rate (°/s) | shape | S | runs | **v* = 1e-2, T* = 1 s** (°) | 1e-3 (°) | 1e-4 (°) | 1e-2, T* = 0.5 s (°) | D* = 2 d (°) | 1 d (°) | 0.5 d (°) | per-run, reported (°) | wall s/run | sim. s/run |")
-        print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    mode = args[0] if args and args[0] in HEADERS else "--rules"
+    names = args[1:] if args and args[0] in HEADERS else args
+    print(HEADERS[mode])
+    print("|" + "---|" * HEADERS[mode].count(" | ") + "---|")
     for n in names:
         got = load(n)
         if got is None:
             continue
         sc, rows, holds = got
-        hold_s = float(sc["hold_s"])
-        m1 = following(float(sc.get("sustain_s", "1.0")), hold_s)
-        m05 = following(0.5, hold_s)
         keys = sorted({(r["shape"], r["ratio"], r["gamma2_rad"]) for r in rows}, key=lambda k: float(k[2]))
         for k in keys:
             rs = [r for r in rows if (r["shape"], r["ratio"], r["gamma2_rad"]) == k]
             hs = [holds[k + (r["seed"],)] for r in rs]
-            rep = [critical(h, SPEEDS[0], m1) for h in hs]
-            if stops:
-                st_cols = [ms([stop(h, v, m1) for h in hs]) for v in SPEEDS]
-                per = ", ".join(f"{a:g} → {'—' if b is None else f'{b:g}'}" for a, b in
-                                zip(rep, [stop(h, SPEEDS[0], m1) for h in hs]) if a is not None)
-                print(f"| {n} | {shape_name(k)} | {len(rs)} | {ms(rep)} | {' | '.join(st_cols)} | {per} |")
-                continue
-            cols = [ms(rep)]
-            cols += [ms([critical(h, v, m1) for h in hs]) for v in SPEEDS[1:]]
-            cols.append(ms([critical(h, SPEEDS[0], m05) for h in hs]))
-            cols += [ms([displacement(h, d) for h in hs]) for d in (2.0, 1.0, 0.5)]
-            rate = float(sc["step_deg"]) / hold_s
-            per = ", ".join("—" if a is None else f"{a:g}" for a in rep)
-            print(f"| {n} | {sc['k1_n_m']} | {sc['steps_per_collision']} | {float(sc['start_deg']):g}°, {float(sc['step_deg']):g}°, {hold_s:g} s | {rate:g} | {shape_name(k)} | {float(rs[0]['sphericity']):.3f} | {len(rs)} | "
-                  + " | ".join(cols)
-                  + f" | {per} | {st.mean(float(r['wall_s']) for r in rs):.0f} | {st.mean(float(r['simulated_s']) for r in rs):.1f} |")
+            print("| " + " | ".join(str(c) for c in row(mode, n, sc, k, rs, hs)) + " |")
 
 
 if __name__ == "__main__":
