@@ -32,7 +32,15 @@ fn read_columns(path: &Path, names: &[&str]) -> Result<Vec<Vec<f64>>, CliError> 
     for record in reader.records() {
         let record = record.map_err(|e| err(e.to_string()))?;
         for (c, &i) in index.iter().enumerate() {
-            cols[c].push(record[i].parse::<f64>().map_err(|e| err(e.to_string()))?);
+            // An empty cell (a repose run that held to max_deg) is NaN; callers filter it.
+            let cell = &record[i];
+            let value = if cell.is_empty() {
+                f64::NAN
+            } else {
+                cell.parse::<f64>()
+                    .map_err(|e| err(format!("{cell:?}: {e}")))?
+            };
+            cols[c].push(value);
         }
     }
     if cols[0].is_empty() {
@@ -82,22 +90,48 @@ fn panels(path: &Path, x_label: &str, items: &[Panel<'_>]) -> Result<(), String>
     root.present().map_err(|e| e.to_string())
 }
 
-/// Critical angle against sphericity: every run (dots) and the mean per sphericity (line).
+/// The seed's values (§5.5.1, §5.5.1.1): (sphericity, critical angle in degrees).
+const SEED_ANGLES: [(f64, f64); 2] = [(1.0, 26.0), (0.798, 32.9)];
+
+/// Seed Fig. 5.4: critical angle against sphericity, every run (dots), the mean ± one
+/// standard deviation per sphericity (line and bars), and the seed's two quoted values
+/// (triangles). Runs that held to `max_deg` (no critical angle) are left out.
 fn repose_figure(csv_path: &Path, svg: &Path) -> Result<(), CliError> {
     let c = read_columns(csv_path, &["sphericity", "critical_angle_deg"])?;
-    let (s, angle) = (&c[0], &c[1]);
-    let mut shapes: Vec<f64> = s.clone();
+    let runs: Vec<(f64, f64)> = c[0]
+        .iter()
+        .zip(&c[1])
+        .filter(|(_, a)| a.is_finite())
+        .map(|(&s, &a)| (s, a))
+        .collect();
+    if runs.is_empty() {
+        return Err(CliError(format!(
+            "{}: no run has a critical angle (every bed held to max_deg)",
+            csv_path.display()
+        )));
+    }
+    let mut shapes: Vec<f64> = runs.iter().map(|r| r.0).collect();
     shapes.sort_by(f64::total_cmp);
     shapes.dedup();
-    let means: Vec<(f64, f64)> = shapes
+    let stats: Vec<(f64, f64, f64)> = shapes
         .iter()
         .map(|&x| {
-            let runs: Vec<f64> = (0..s.len())
-                .filter(|&i| s[i] == x)
-                .map(|i| angle[i])
-                .collect();
-            (x, runs.iter().sum::<f64>() / runs.len() as f64)
+            let a: Vec<f64> = runs.iter().filter(|r| r.0 == x).map(|r| r.1).collect();
+            let n = a.len() as f64;
+            let mean = a.iter().sum::<f64>() / n;
+            let var = a.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0).max(1.0);
+            (x, mean, var.sqrt())
         })
+        .collect();
+    let xs: Vec<f64> = runs
+        .iter()
+        .map(|r| r.0)
+        .chain(SEED_ANGLES.map(|p| p.0))
+        .collect();
+    let ys: Vec<f64> = runs
+        .iter()
+        .map(|r| r.1)
+        .chain(SEED_ANGLES.map(|p| p.1))
         .collect();
     let draw = || -> Result<(), String> {
         let root = SVGBackend::new(svg, (700, 500)).into_drawing_area();
@@ -106,7 +140,7 @@ fn repose_figure(csv_path: &Path, svg: &Path) -> Result<(), CliError> {
             .margin(12)
             .x_label_area_size(36)
             .y_label_area_size(60)
-            .build_cartesian_2d(range(s), range(angle))
+            .build_cartesian_2d(range(&xs), range(&ys))
             .map_err(|e| e.to_string())?;
         chart
             .configure_mesh()
@@ -115,14 +149,33 @@ fn repose_figure(csv_path: &Path, svg: &Path) -> Result<(), CliError> {
             .draw()
             .map_err(|e| e.to_string())?;
         chart
+            .draw_series(runs.iter().map(|&p| Circle::new(p, 3, BLUE.filled())))
+            .map_err(|e| e.to_string())?
+            .label("runs")
+            .legend(|(x, y)| Circle::new((x, y), 3, BLUE.filled()));
+        chart
+            .draw_series(LineSeries::new(stats.iter().map(|&(x, m, _)| (x, m)), &RED))
+            .map_err(|e| e.to_string())?
+            .label("mean ± sd")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], RED));
+        chart
             .draw_series(
-                s.iter()
-                    .zip(angle)
-                    .map(|(&x, &y)| Circle::new((x, y), 3, BLUE.filled())),
+                stats
+                    .iter()
+                    .map(|&(x, m, sd)| PathElement::new(vec![(x, m - sd), (x, m + sd)], RED)),
             )
             .map_err(|e| e.to_string())?;
         chart
-            .draw_series(LineSeries::new(means, &RED))
+            .draw_series(SEED_ANGLES.map(|p| TriangleMarker::new(p, 7, BLACK)))
+            .map_err(|e| e.to_string())?
+            .label("seed §5.5 (26° spheres, 32.9° at S = 0.8)")
+            .legend(|(x, y)| TriangleMarker::new((x, y), 6, BLACK));
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperMiddle)
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
             .map_err(|e| e.to_string())?;
         root.present().map_err(|e| e.to_string())
     };
