@@ -109,7 +109,7 @@ def shape_name(k):
 
 
 HEADERS = {
-    "--rules": "| variant | shape | S | runs | **v* = 1e-2, T* = 1 s** (°) | 1e-3 (°) | 1e-4 (°) | 1e-2, T* = 0.5 s (°) | D* = 2 d (°) | 1 d (°) | 0.5 d (°) | per-run, reported (°) |",
+    "--rules": "| variant | shape | S | runs | **v* = 1e-2, T* = 1 s** (°) | 1e-3 (°) | 1e-4 (°) | 1e-2, T* = 0.5 s (°) | D* = 2 d (°) | 1 d (°) | 0.5 d (°) | runs equal at 1e-2 and 1e-3 | per-run, reported (°) |",
     "--cost": "| variant | k1 (N/m) | steps/t_c | θ0, Δθ, t_h | rate (°/s) | shape | runs | angle (°) | per-run (°) | bed height (d) | largest overlap (d) | wall s/run | sim. s/run | sim. s without rotate-back | wall s without rotate-back (est.) |",
     "--stops": "| variant | shape | runs | critical, v* = 1e-2 (°) | stop, 1e-2 (°) | stop, 1e-3 (°) | stop, 1e-4 (°) | per-run critical → stop (°) |",
 }
@@ -129,6 +129,7 @@ def row(mode, n, sc, k, rs, hs):
         cols = [ms([critical(h, v, m1) for h in hs]) for v in SPEEDS[1:]]
         cols.append(ms([critical(h, SPEEDS[0], following(0.5, hold_s)) for h in hs]))
         cols += [ms([displacement(h, d) for h in hs]) for d in (2.0, 1.0, 0.5)]
+        cols.append(f"{sum(critical(h, 1e-3, m1) == a for h, a in zip(hs, rep))}/{len(hs)}")
         return [n, shape_name(k), f"{float(rs[0]['sphericity']):.3f}", len(rs), ms(rep)] + cols + [per]
     rate = float(sc["step_deg"]) / hold_s
     tilt = f"{float(sc['start_deg']):g}°, {float(sc['step_deg']):g}°, {hold_s:g} s"
