@@ -13,8 +13,10 @@ same runs:
 Usage: python3 campaign/table.py [--rules|--cost|--stops] NAME[+NAME...] ...
   ("a+b" pools runs of the same protocol). --rules (default): the angle under each rule;
   --cost: protocol, reported angle, bed height, largest overlap, wall and simulated time;
-  --stops: stop angles on the way back."""
-import csv, math, os, re, statistics as st, sys
+  --stops: stop angles on the way back.
+  --agreement [NAME ...]: over every run (default: all of campaign/out/v2-*), how often each
+  other rule gives the reported angle."""
+import csv, glob, math, os, re, statistics as st, sys
 
 SPEEDS = [1e-2, 1e-3, 1e-4]
 
@@ -141,7 +143,34 @@ def row(mode, n, sc, k, rs, hs):
             f"{st.mean(float(r['wall_s']) * up_s(sc, r, h) / float(r['simulated_s']) for r, h in zip(rs, hs)):.0f}"]
 
 
+def agreement(names):
+    """How often the other rules give the reported angle, over every run of `names`."""
+    same = {"v* = 1e-3": [], "v* = 1e-4": [], "T* = 0.5 s": [], "D* = 0.5 d vs 2 d": []}
+    for n in names:
+        sc, _, holds = load(n)
+        hold_s = float(sc["hold_s"])
+        m1, m05 = following(float(sc.get("sustain_s", "1.0")), hold_s), following(0.5, hold_s)
+        for h in holds.values():
+            a = critical(h, SPEEDS[0], m1)
+            if a is None:
+                continue
+            for key, b in [("v* = 1e-3", critical(h, 1e-3, m1)), ("v* = 1e-4", critical(h, 1e-4, m1)),
+                           ("T* = 0.5 s", critical(h, SPEEDS[0], m05))]:
+                if b is not None:
+                    same[key].append(a - b)
+            x, y = displacement(h, 2.0), displacement(h, 0.5)
+            if x is not None and y is not None:
+                same["D* = 0.5 d vs 2 d"].append(x - y)
+    print("| rule against the reported one | runs compared | runs with the same angle | mean difference (°) | largest (°) |")
+    print("|---|---|---|---|---|")
+    for key, d in same.items():
+        print(f"| {key} | {len(d)} | {sum(x == 0 for x in d)} | {st.mean(d):.2f} | {max(d, key=abs):g} |")
+
+
 def main(args):
+    if args[:1] == ["--agreement"]:
+        names = args[1:] or sorted(os.path.basename(d) for d in glob.glob("campaign/out/v2-*"))
+        return agreement(n for n in names if load(n) is not None)
     mode = args[0] if args and args[0] in HEADERS else "--rules"
     names = args[1:] if args and args[0] in HEADERS else args
     print(HEADERS[mode])
