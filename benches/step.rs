@@ -5,7 +5,7 @@
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use nalgebra::Vector3;
 use std::hint::black_box;
-use surfdem::constants::{GRAVITY, QUARTZ_DENSITY};
+use surfdem::constants::QUARTZ_DENSITY;
 use surfdem::engine::{Config, ContactModel, DtCheck, DtPolicy, Effects, Stepper, World};
 use surfdem::particle::ParticleSet;
 
@@ -35,12 +35,7 @@ fn load(name: &str) -> World {
     let config = Config {
         dt: 2e-7,
         stepper: Stepper::VelocityVerlet,
-        effects: Effects {
-            gravity: Some(Vector3::new(0.0, 0.0, -GRAVITY)),
-            contacts: true,
-            plane: true,
-            rotation: true,
-        },
+        effects: Effects::default(), // gravity −g ẑ, contacts, plane, rotation
         contact: ContactModel::new(1e5, 0.6, 1.0).unwrap(),
         box_lengths: lengths,
         skin: None,

@@ -3,7 +3,6 @@
 
 use super::{validate, GrainShape, ReposeError, ReposeSetup};
 use crate::bed::lattice::{fixed_centres, lattice_centres, FixedLayer, Lattice};
-use crate::constants::GRAVITY;
 use crate::engine::timestep::smallest_collision_time;
 use crate::engine::{Config, ContactModel, DtCheck, DtPolicy, Effects, Stepper, World};
 use crate::particle::ParticleSet;
@@ -85,12 +84,7 @@ pub fn world(s: &ReposeSetup) -> Result<(World, f64), ReposeError> {
     let config = Config {
         dt,
         stepper: Stepper::VelocityVerlet,
-        effects: Effects {
-            gravity: Some(Vector3::new(0.0, 0.0, -GRAVITY)),
-            contacts: true,
-            plane: true,
-            rotation: true,
-        },
+        effects: Effects::default(), // gravity −g ẑ, contacts, plane, rotation
         contact: ContactModel::new(s.k1, s.restitution, s.friction)?,
         box_lengths: [s.box_d[0] * d, s.box_d[1] * d],
         skin: None,
