@@ -81,9 +81,10 @@ def up_s(sc, r, holds):
 
 def overlap(rs):
     """Largest overlap over the runs (fraction of the smaller diameter), if recorded."""
-    if "max_overlap_fraction" not in rs[0]:
+    v = [float(r["max_overlap_fraction"]) for r in rs if r.get("max_overlap_fraction")]
+    if not v:
         return "—"
-    return f"{max(float(r['max_overlap_fraction']) for r in rs):.2g}"
+    return f"{max(v):.2g}" + ("" if len(v) == len(rs) else f" ({len(v)} of {len(rs)} runs)")
 
 
 def load(name):
