@@ -35,6 +35,6 @@ r v2-comp5-seedmat-seeds5-10 $C 6 seed=5 start_deg=20.0 gamma2_rad=[$G5] rotate_
 r v2-comp5-k1e4 $C 4 start_deg=20.0 gamma2_rad=[$G5] k1_n_m=1e4 rotate_back=false
 r v2-comp5-spc15 $C 4 start_deg=20.0 gamma2_rad=[$G5] steps_per_collision=15 rotate_back=false
 r v2-sph-seedmat-0.1degps $S 2 step_deg=0.1 hold_s=1.0 rotate_back=false
-for k in 1 2 3 4 6 7 8; do
-  r v2-comp${k}-cheap-seeds6-10 $C 5 seed=6 start_deg=20.0 gamma2_rad=[$(gk $k)] $CHEAP rotate_back=false
-done
+# Fig. 5.4 from the cheap runs.
+python3 campaign/pool.py campaign/out/fig-5.4 campaign/out/v2-sph-cheap campaign/out/v2-comp{1,2,3,4,5,6,7,8}-cheap
+$BIN plot campaign/out/fig-5.4
