@@ -131,19 +131,30 @@ impl Outputs {
         }
     }
 
-    pub fn create(dir: &Path, model: &Model, options: RunOptions) -> Result<Outputs, RunError> {
-        let grains = model.world().is_some();
-        let parts = [
-            Some(Part::create(dir, "flux.csv", FLUX_HEADER)?),
+    /// The CSV parts this model writes (flux always, profiles with a fluid column, the
+    /// trace on request with grains), each opened by `open(name, header)`.
+    fn parts(
+        model: &Model,
+        trace: bool,
+        open: impl Fn(&'static str, &str) -> Result<Part, RunError>,
+    ) -> Result<[Option<Part>; 3], RunError> {
+        Ok([
+            Some(open("flux.csv", FLUX_HEADER)?),
             model
                 .column()
-                .map(|_| Part::create(dir, "profiles.csv", PROFILE_HEADER))
+                .map(|_| open("profiles.csv", PROFILE_HEADER))
                 .transpose()?,
-            (options.trace && grains)
-                .then(|| Part::create(dir, "trace.csv", TRACE_HEADER))
+            (trace && model.world().is_some())
+                .then(|| open("trace.csv", TRACE_HEADER))
                 .transpose()?,
-        ];
-        let vtk = (options.vtk && grains).then(Vec::new);
+        ])
+    }
+
+    pub fn create(dir: &Path, model: &Model, options: RunOptions) -> Result<Outputs, RunError> {
+        let parts = Self::parts(model, options.trace, |name, header| {
+            Part::create(dir, name, header)
+        })?;
+        let vtk = (options.vtk && model.world().is_some()).then(Vec::new);
         if vtk.is_some() {
             std::fs::create_dir_all(dir.join("vtk")).map_err(|e| RunError::io(dir, e))?;
         }
@@ -151,18 +162,8 @@ impl Outputs {
     }
 
     pub fn reopen(dir: &Path, model: &Model, cp: &Checkpoint) -> Result<Outputs, RunError> {
-        let grains = model.world().is_some();
-        let parts = [
-            Some(Part::reopen(dir, "flux.csv", cp)?),
-            model
-                .column()
-                .map(|_| Part::reopen(dir, "profiles.csv", cp))
-                .transpose()?,
-            (cp.trace && grains)
-                .then(|| Part::reopen(dir, "trace.csv", cp))
-                .transpose()?,
-        ];
-        let vtk = (cp.vtk && grains).then(|| cp.vtk_frames.clone());
+        let parts = Self::parts(model, cp.trace, |name, _| Part::reopen(dir, name, cp))?;
+        let vtk = (cp.vtk && model.world().is_some()).then(|| cp.vtk_frames.clone());
         Ok(Outputs::new(dir, model, parts, vtk))
     }
 
