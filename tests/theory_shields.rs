@@ -1,5 +1,6 @@
 //! Critical Shields parameter: eq 4.3, eqs 4.10–4.13 (seed §4.4.5.1) and Soulsby (1997).
 
+use approx::{abs_diff_eq, assert_abs_diff_eq, assert_relative_eq, relative_eq};
 use proptest::prelude::*;
 use surfdem::theory::bed_frame::Slope;
 use surfdem::theory::shields::{
@@ -21,50 +22,125 @@ fn config() -> ProptestConfig {
     }
 }
 
+// Exact values of eqs 4.12 and 4.13 at Φ = 26°, evaluated independently with mpmath at 40
+// significant digits (`cos(a)*sqrt(1 - tan(a)**2/tan(P)**2)` and `cos(b)*(1 - tan(b)/tan(P))`
+// with a = b = radians(±10), P = radians(26)) and confirmed with sympy's `N(..., 20)` of the same
+// closed forms. The f64 evaluations use about ten correctly rounded or ≤ 1-ulp libm operations
+// (to_radians, cos, tan, sqrt, ×, ÷, −), so their relative error is a few 1e-16; 1e-14 relative
+// (≈ 45 ulp) leaves an order of magnitude of headroom for another libm and is still ten digits
+// tighter than any physics question. Percent changes are 100(√r − 1), whose absolute error is
+// 100 × (that of √r) ≲ 1e-13 points; they are asserted to 1e-12 points.
+const EQ_4_12_RATIO_ALPHA_10: f64 = 0.918_198_161_108_161_9;
+const EQ_4_12_VELOCITY_DROP_PERCENT_ALPHA_10: f64 = 4.177_342_913_684_454;
+const EQ_4_13_RATIO_BETA_PLUS_10: f64 = 0.628_776_227_258_456_6;
+const EQ_4_13_CHANGE_PERCENT_BETA_PLUS_10: f64 = -20.704_588_577_997_994;
+const EQ_4_13_RATIO_BETA_MINUS_10: f64 = 1.340_839_278_765_959_5;
+const EQ_4_13_CHANGE_PERCENT_BETA_MINUS_10: f64 = 15.794_614_674_688_542;
+
 #[test]
-fn eq_4_12_alpha_10_gives_0_91() {
+fn eq_4_12_alpha_10_gives_0_918198() {
     let ratio = transverse_slope_ratio(10f64.to_radians(), repose()).unwrap();
-    let velocity_drop = 1.0 - ratio.sqrt();
+    let velocity_drop = 100.0 * (1.0 - ratio.sqrt());
     println!(
-        "eq 4.12 alpha=10 deg: theta_c/theta_c0 = {ratio:.6}, u_c drop = {:.3} %",
-        100.0 * velocity_drop
+        "eq 4.12 alpha=10 deg: theta_c/theta_c0 = {ratio:.16}, u_c drop = {velocity_drop:.15} %"
     );
-    // The seed prints 0.91; the formula gives 0.918, so the seed truncated to two decimals
-    // rather than rounding. Accept the truncation interval [0.91, 0.92) of the printed value.
-    assert!((0.91..0.92).contains(&ratio), "ratio {ratio}");
+    assert_relative_eq!(ratio, EQ_4_12_RATIO_ALPHA_10, max_relative = 1e-14);
+    assert_abs_diff_eq!(
+        velocity_drop,
+        EQ_4_12_VELOCITY_DROP_PERCENT_ALPHA_10,
+        epsilon = 1e-12
+    );
     // Seed: "less than a 5% decrease in the critical free stream velocity".
     assert!(
-        velocity_drop > 0.0 && velocity_drop < 0.05,
-        "drop {velocity_drop}"
+        velocity_drop > 0.0 && velocity_drop < 5.0,
+        "drop {velocity_drop} %"
     );
 }
 
 /// Percentage change of u_c at β (α = 0, Φ = 26°) from eq 4.13 and eq 4.3 at fixed c_f.
 fn velocity_change_percent(beta_deg: f64) -> f64 {
+    velocity_change_percent_at(beta_deg, repose())
+}
+
+fn velocity_change_percent_at(beta_deg: f64, phi: f64) -> f64 {
     100.0
-        * (along_flow_slope_ratio(beta_deg.to_radians(), repose())
+        * (along_flow_slope_ratio(beta_deg.to_radians(), phi)
             .unwrap()
             .sqrt()
             - 1.0)
 }
 
 #[test]
-fn eq_4_13_beta_plus_10_lowers_critical_velocity_about_22_percent() {
+fn eq_4_13_beta_plus_10_changes_critical_velocity_by_minus_20_705_percent() {
     let ratio = along_flow_slope_ratio(10f64.to_radians(), repose()).unwrap();
     let change = velocity_change_percent(10.0);
-    println!("eq 4.13 beta=+10 deg: ratio = {ratio:.6}, u_c change = {change:.2} %");
-    // Seed: "approximately a 22% reduction"; the formula gives -20.7 %. ±1.5 percentage points
-    // covers the seed's rounding and its "approximately" (see spec/critical-shields.md).
-    assert!((change - -22.0).abs() <= 1.5, "change {change}");
+    println!("eq 4.13 beta=+10 deg: ratio = {ratio:.16}, u_c change = {change:.15} %");
+    assert_relative_eq!(ratio, EQ_4_13_RATIO_BETA_PLUS_10, max_relative = 1e-14);
+    assert_abs_diff_eq!(change, EQ_4_13_CHANGE_PERCENT_BETA_PLUS_10, epsilon = 1e-12);
 }
 
 #[test]
-fn eq_4_13_beta_minus_10_raises_critical_velocity_about_16_percent() {
+fn eq_4_13_beta_minus_10_changes_critical_velocity_by_plus_15_795_percent() {
     let ratio = along_flow_slope_ratio(-10f64.to_radians(), repose()).unwrap();
     let change = velocity_change_percent(-10.0);
-    println!("eq 4.13 beta=-10 deg: ratio = {ratio:.6}, u_c change = {change:.2} %");
-    // Seed: "16% increase"; ±1.5 percentage points as above.
-    assert!((change - 16.0).abs() <= 1.5, "change {change}");
+    println!("eq 4.13 beta=-10 deg: ratio = {ratio:.16}, u_c change = {change:.15} %");
+    assert_relative_eq!(ratio, EQ_4_13_RATIO_BETA_MINUS_10, max_relative = 1e-14);
+    assert_abs_diff_eq!(
+        change,
+        EQ_4_13_CHANGE_PERCENT_BETA_MINUS_10,
+        epsilon = 1e-12
+    );
+}
+
+/// Value rounded to `places` decimals (half away from zero), and truncated toward zero.
+fn rounded(x: f64, places: i32) -> f64 {
+    let k = 10f64.powi(places);
+    (x * k).round() / k
+}
+
+fn truncated(x: f64, places: i32) -> f64 {
+    let k = 10f64.powi(places);
+    (x * k).trunc() / k
+}
+
+#[test]
+fn seed_printed_0_91_minus_22_plus_16_percent_vs_eqs_4_12_4_13() {
+    // The seed (§4.4.5.1, "Φ ≈ 26°") prints θc = 0.91 θc0 at α = 10°, "approximately a 22%
+    // reduction" at β = +10° and a "16% increase" at β = −10°. How each printed figure relates
+    // to the exact value at Φ = 26° (asserted above):
+    let phi26 = repose();
+    let r_alpha = transverse_slope_ratio(10f64.to_radians(), phi26).unwrap();
+    let up = velocity_change_percent(10.0);
+    let down = velocity_change_percent(-10.0);
+    println!(
+        "Phi = 26 deg: 0.91 vs {r_alpha:.6} (rounded {}, truncated {}); -22 vs {up:.3} (rounded {}); +16 vs {down:.3} (rounded {})",
+        rounded(r_alpha, 2),
+        truncated(r_alpha, 2),
+        rounded(up, 0),
+        rounded(down, 0)
+    );
+    // 0.918198 truncates to the printed 0.91; rounding would print 0.92.
+    assert_eq!(truncated(r_alpha, 2), 0.91);
+    assert_eq!(rounded(r_alpha, 2), 0.92);
+    // −20.705 % rounds to −21 %, not to the printed −22 %: the seed is 1.295 points off its formula.
+    assert_eq!(rounded(up, 0), -21.0);
+    assert_abs_diff_eq!(up - -22.0, 1.295_411_422_002_006, epsilon = 1e-12);
+    // +15.795 % rounds to the printed +16 %.
+    assert_eq!(rounded(down, 0), 16.0);
+    // All three printed figures are roundings of the formulas at Φ = 25° instead (mpmath:
+    // 0.911686, −21.743 %, +16.499 %), so the seed's arithmetic is consistent with Φ = 25°
+    // rather than the 26° it states. Recorded, not used: the tests above keep the stated 26°.
+    let phi25 = 25f64.to_radians();
+    let r25 = transverse_slope_ratio(10f64.to_radians(), phi25).unwrap();
+    let up25 = velocity_change_percent_at(10.0, phi25);
+    let down25 = velocity_change_percent_at(-10.0, phi25);
+    println!("Phi = 25 deg: {r25:.6}, {up25:.3} %, {down25:.3} %");
+    assert_relative_eq!(r25, 0.911_686_463_521_997_7, max_relative = 1e-14);
+    assert_abs_diff_eq!(up25, -21.742_857_561_012_2, epsilon = 1e-12);
+    assert_abs_diff_eq!(down25, 16.498_818_524_172_75, epsilon = 1e-12);
+    assert_eq!(rounded(r25, 2), 0.91);
+    assert_eq!(rounded(up25, 0), -22.0);
+    assert_eq!(rounded(down25, 0), 16.0);
 }
 
 #[test]
@@ -78,8 +154,8 @@ fn eq_4_13_predicted_critical_velocities_near_seed_observed_0_64_and_0_96() {
     // Loose: the observed values are read off simulated time series by a 0.1 kg/m/s flux
     // threshold and the seed calls the agreement "roughly consistent". 0.05 m/s is about the
     // scatter of such readings (the seed's own ±20 % summary vs the −21/+16 % prediction).
-    assert!((up - 0.64).abs() <= 0.05, "up-slope {up}");
-    assert!((down - 0.96).abs() <= 0.05, "down-slope {down}");
+    assert_abs_diff_eq!(up, 0.64, epsilon = 0.05);
+    assert_abs_diff_eq!(down, 0.96, epsilon = 0.05);
     // Direction of the effect must match exactly: lower up-slope, higher down-slope.
     assert!(up < 0.80 && down > 0.80);
 }
@@ -92,7 +168,7 @@ fn eq_4_3_seed_example_gives_friction_factor_near_0_0015() {
     let by_hand = 0.05 * 1.65 * 9.8 * 1.1e-3 / (0.8 * 0.8);
     println!("eq 4.3: c_f = {c_f:.6} (seed 0.0015)");
     // Same arithmetic, two orders of evaluation: agreement to rounding.
-    assert!((c_f - by_hand).abs() <= 1e-15);
+    assert_abs_diff_eq!(c_f, by_hand, epsilon = 1e-15);
     // u_c is "about 0.8 m/s" (one significant figure: 0.75–0.85). The seed's 0.0015 must lie in
     // the c_f band that this precision implies.
     let band = [
@@ -161,7 +237,11 @@ fn eq_4_11_rejects_beta_where_bed_is_unstable_at_rest() {
         );
     }
     // α = 0: the limit is the repose angle itself (tan β_max = tan Φ).
-    assert!((max_along_flow_angle(0.0, repose()).unwrap() - repose()).abs() <= 1e-15);
+    assert_abs_diff_eq!(
+        max_along_flow_angle(0.0, repose()).unwrap(),
+        repose(),
+        epsilon = 1e-15
+    );
 }
 
 #[test]
@@ -197,7 +277,7 @@ proptest! {
         let alpha = a * phi;
         let general = critical_shields_ratio(&Slope { alpha, beta: 0.0 }, phi).unwrap();
         // Same operations up to cos 0 = 1 and tan 0 = 0: equal to rounding (values ≤ 1).
-        prop_assert!((general - transverse_slope_ratio(alpha, phi).unwrap()).abs() <= 1e-12);
+        prop_assert!(abs_diff_eq!(general, transverse_slope_ratio(alpha, phi).unwrap(), epsilon = 1e-12));
     }
 
     #[test]
@@ -206,7 +286,7 @@ proptest! {
         let beta = b * phi;
         let general = critical_shields_ratio(&Slope { alpha: 0.0, beta }, phi).unwrap();
         // Values ≤ 2 here; 1e-12 is many ulps of rounding headroom.
-        prop_assert!((general - along_flow_slope_ratio(beta, phi).unwrap()).abs() <= 1e-12);
+        prop_assert!(abs_diff_eq!(general, along_flow_slope_ratio(beta, phi).unwrap(), epsilon = 1e-12));
     }
 
     #[test]
@@ -231,7 +311,7 @@ proptest! {
         let u = grain.velocity(theta_c0 * ratio, 0.0015).unwrap();
         let u0 = grain.velocity(theta_c0, 0.0015).unwrap();
         // Independent route (two eq 4.3 inversions) vs √ratio: rounding only.
-        prop_assert!((u / u0 - critical_velocity_ratio(&slope, phi).unwrap()).abs() <= 1e-12);
+        prop_assert!(abs_diff_eq!(u / u0, critical_velocity_ratio(&slope, phi).unwrap(), epsilon = 1e-12));
     }
 
     #[test]
@@ -242,7 +322,7 @@ proptest! {
         // Two multiplications and divisions each way: a few ulps.
         prop_assert!((back - theta).abs() <= 1e-14 * (1.0 + theta));
         if theta > 0.0 {
-            prop_assert!((grain.velocity(theta, c_f).unwrap() - u).abs() <= 1e-13 * u);
+            prop_assert!(relative_eq!(grain.velocity(theta, c_f).unwrap(), u, epsilon = 0.0, max_relative = 1e-13));
         }
     }
 }
@@ -275,11 +355,17 @@ fn soulsby_1997_1_1_mm_quartz_fresh_water_gives_0_0322() {
     let sea = Grain::new(2650.0 / 1024.76, 1.1e-3, 9.81).unwrap();
     let theta_sea = soulsby_critical_shields(&sea, 1.0766e-3 / 1024.76).unwrap();
     println!("Soulsby: fresh D* = {d_star:.4}, theta_cr = {theta:.5}; seawater theta_cr = {theta_sea:.5}");
+    // Exact (mpmath, 30 digits, same inputs): D* = 27.77835419298360, θcr = 0.03218161369295310;
+    // seawater D* = 26.57210703480278, θcr = 0.03179565616492976. A cube root, an exp and a few
+    // arithmetic operations: 1e-13 relative is ~500 ulp of headroom over their round-off.
+    assert_relative_eq!(d_star, 27.778_354_192_983_6, max_relative = 1e-13);
+    assert_relative_eq!(theta, 0.032_181_613_692_953_1, max_relative = 1e-13);
+    assert_relative_eq!(theta_sea, 0.031_795_656_164_929_76, max_relative = 1e-13);
     // Notes print 0.0322 (4 decimals): half a unit in the last place.
-    assert!((theta - 0.0322).abs() <= 5e-5, "theta {theta}");
+    assert_abs_diff_eq!(theta, 0.0322, epsilon = 5e-5);
     // D* by hand: 1.1e-3 (1.6548 · 9.81 / 1.004e-6²)^(1/3), with s − 1 = 1651.8/998.2.
     let by_hand = 1.1e-3 * ((1651.8 / 998.2) * 9.81 / (1.004e-6f64).powi(2)).cbrt();
-    assert!((d_star - by_hand).abs() <= 1e-12 * by_hand);
+    assert_relative_eq!(d_star, by_hand, epsilon = 0.0, max_relative = 1e-12);
     // Seawater (src/constants.rs) is reported in VALIDATION.md. D* is smaller (26.6) but still
     // above the curve's minimum (0.0299 at D* ≈ 17), so θcr lies between 0.03 and the fresh value.
     assert!(
@@ -296,9 +382,9 @@ fn soulsby_1997_limits() {
     let fine = soulsby_critical_shields(&tiny, 1e-6).unwrap();
     let coarse = soulsby_critical_shields(&huge, 1e-6).unwrap();
     // D* = 2.5e-4 here: 0.30/(1 + 3e-4) differs from 0.30 by 9e-5, the exp term adds 3e-7.
-    assert!((fine - 0.30).abs() < 1e-4, "fine {fine}");
+    assert_abs_diff_eq!(fine, 0.30, epsilon = 1e-4);
     // D* = 2.5e5: the first term is 1e-6 and exp(−5000) = 0.
-    assert!((coarse - 0.055).abs() < 2e-6, "coarse {coarse}");
+    assert_abs_diff_eq!(coarse, 0.055, epsilon = 2e-6);
     assert_eq!(
         dimensionless_grain_size(&tiny, 0.0).unwrap_err().param,
         "kinematic_viscosity"
