@@ -2,6 +2,7 @@
 //! limits, the seed's printed values, and independent numerical integration of the
 //! union of two balls (spec/shape-composite.md).
 
+use approx::{abs_diff_eq, assert_abs_diff_eq, assert_relative_eq, relative_eq};
 use proptest::prelude::*;
 use std::f64::consts::PI;
 use surfdem::shape::composite::Composite;
@@ -107,15 +108,30 @@ fn sphere_checks(p: &Composite, r: f64, z_centre: f64) {
     let s = Sphere::new(r).unwrap();
     // A handful of roundings per quantity; the parallel-axis subtraction I − M z² with
     // |z| ≤ R loses at most a factor (1 + 5/2) of that: 1e-13 relative.
-    assert!(rel(p.volume(), s.volume()) < 1e-13);
+    assert_relative_eq!(p.volume(), s.volume(), epsilon = 0.0, max_relative = 1e-13);
     for i in p.inertia_cm(QUARTZ) {
-        assert!(rel(i, s.moment_of_inertia(QUARTZ)) < 1e-13, "{i}");
+        assert_relative_eq!(
+            i,
+            s.moment_of_inertia(QUARTZ),
+            epsilon = 0.0,
+            max_relative = 1e-13
+        );
     }
-    assert!((p.cm_offset() - z_centre).abs() < 1e-13 * r);
-    assert!(p.sphere_centres_from_cm()[0].abs() < 1e-13 * r);
-    assert!((p.sphericity() - 1.0).abs() < 1e-13);
-    assert!(rel(p.projected_area_max(), s.projected_area()) < 1e-13);
-    assert!(rel(p.projected_area_min(), s.projected_area()) < 1e-13);
+    assert_abs_diff_eq!(p.cm_offset(), z_centre, epsilon = 1e-13 * r);
+    assert_abs_diff_eq!(p.sphere_centres_from_cm()[0], 0.0, epsilon = 1e-13 * r);
+    assert_abs_diff_eq!(p.sphericity(), 1.0, epsilon = 1e-13);
+    assert_relative_eq!(
+        p.projected_area_max(),
+        s.projected_area(),
+        epsilon = 0.0,
+        max_relative = 1e-13
+    );
+    assert_relative_eq!(
+        p.projected_area_min(),
+        s.projected_area(),
+        epsilon = 0.0,
+        max_relative = 1e-13
+    );
 }
 
 #[test]
@@ -135,7 +151,7 @@ fn eq_5_2_ratio_one_gamma2_up_to_half_pi_is_sphere() {
         // Both centres coincide at z = −R cos γ2.
         sphere_checks(&p, r, -r * gamma2.cos());
         let c = p.sphere_centres_from_cm();
-        assert!(c[1].abs() < 1e-13 * r);
+        assert_abs_diff_eq!(c[1], 0.0, epsilon = 1e-13 * r);
     }
 }
 
@@ -154,36 +170,60 @@ fn eq_5_9_perfect_dumbbell_is_two_touching_spheres() {
         p.sphericity()
     );
     // sin π ≈ 1.2e-16 makes γ1 ≈ 1e-16, a relative perturbation far below 1e-13.
-    assert!(rel(p.volume(), 2.0 * s.volume()) < 1e-13);
-    assert!(rel(i3, 2.0 * i0) < 1e-13);
+    assert_relative_eq!(
+        p.volume(),
+        2.0 * s.volume(),
+        epsilon = 0.0,
+        max_relative = 1e-13
+    );
+    assert_relative_eq!(i3, 2.0 * i0, epsilon = 0.0, max_relative = 1e-13);
     // Parallel-axis theorem about the contact point, which is the CM by symmetry.
-    assert!(rel(i1, 2.0 * (i0 + m * r * r)) < 1e-13 && i1 == i2);
-    assert!(p.cm_offset().abs() < 1e-13 * r);
+    assert_relative_eq!(
+        i1,
+        2.0 * (i0 + m * r * r),
+        epsilon = 0.0,
+        max_relative = 1e-13
+    );
+    assert_eq!(i1, i2);
+    assert_abs_diff_eq!(p.cm_offset(), 0.0, epsilon = 1e-13 * r);
     let c = p.sphere_centres_from_cm();
-    assert!((c[0] + r).abs() < 1e-13 * r && (c[1] - r).abs() < 1e-13 * r);
-    // Seed Fig. 5.2: S = 0.63 (printed to 2 s.f.); exact value (1/2)^(2/3).
-    assert!((p.sphericity() - 0.63).abs() < 0.005);
-    assert!((p.sphericity() - 0.5f64.powf(2.0 / 3.0)).abs() < 1e-14);
-    assert!(rel(p.projected_area_max(), 2.0 * s.projected_area()) < 1e-13);
+    assert_abs_diff_eq!(c[0], -r, epsilon = 1e-13 * r);
+    assert_abs_diff_eq!(c[1], r, epsilon = 1e-13 * r);
+    // Exact value (1/2)^(2/3) = 0.6299605249474366 (V = 2 spheres, L = 4R); seed Fig. 5.2
+    // prints 0.63 (2 s.f.), asserted separately within its rounding ±0.005.
+    assert_abs_diff_eq!(p.sphericity(), 0.5f64.powf(2.0 / 3.0), epsilon = 1e-14);
+    assert_abs_diff_eq!(p.sphericity(), 0.63, epsilon = 0.005);
+    assert_relative_eq!(
+        p.projected_area_max(),
+        2.0 * s.projected_area(),
+        epsilon = 0.0,
+        max_relative = 1e-13
+    );
 }
 
 #[test]
 fn fig_5_3_sphericity_ratio_half() {
-    // Seed Fig. 5.3 and §5.5.1, printed to 2 s.f.: a rounding tolerance of ±0.005.
-    let printed = [
-        (PI / 4.0, 0.96),
-        (PI / 2.0, 0.86),
-        (3.0 * PI / 4.0, 0.74),
-        (PI, 0.69),
-        (5.0 * PI / 8.0, 0.80),
+    // Exact S = (6V/π)^(1/3) / L with V from eq 5.2 and L = R1(1 + cos γ1) + R2(1 − cos γ2),
+    // cos γ1 = √(1 − (R2/R1)² sin² γ2), evaluated with mpmath at 30 digits (independently of the
+    // library's code). The library's f64 route is a few dozen roundings and a cube root, so
+    // 1e-13 relative has two orders of magnitude of headroom. Seed Fig. 5.3 and §5.5.1 print
+    // S to 2 s.f.: the printed value must be within ±0.005 (its rounding) of the result.
+    let cases = [
+        (PI / 4.0, 0.962_020_795_226_455_9, 0.96),
+        (PI / 2.0, 0.859_060_898_554_186_9, 0.86),
+        (3.0 * PI / 4.0, 0.743_538_477_717_635_8, 0.74),
+        (PI, 0.693_361_274_350_634_7, 0.69),
+        (5.0 * PI / 8.0, 0.797_688_947_683_783_2, 0.80),
     ];
-    for (gamma2, s) in printed {
+    for (gamma2, exact, printed) in cases {
         let got = Composite::new(2.5e-3, 0.5, gamma2).unwrap().sphericity();
         println!(
-            "ratio 0.5, gamma2/pi = {}: S = {got:.4} (seed {s})",
-            gamma2 / PI
+            "ratio 0.5, gamma2/pi = {}: S = {got:.16} (exact {exact}, seed {printed}), relative deviation {:.1e}",
+            gamma2 / PI,
+            got / exact - 1.0
         );
-        assert!((got - s).abs() < 0.005);
+        assert_relative_eq!(got, exact, epsilon = 0.0, max_relative = 1e-13);
+        assert_abs_diff_eq!(got, printed, epsilon = 0.005);
     }
 }
 
@@ -207,11 +247,7 @@ fn assert_axial_length_is_circumscribed_diameter(r1: f64, ratio: f64, gamma2: f6
     let b = Balls::new(r1, ratio, gamma2);
     let (lo, hi) = b.extent();
     let l = p.axial_length();
-    assert!(
-        (hi - lo - l).abs() < 1e-13 * l,
-        "{ratio} {gamma2}: {} vs {l}",
-        hi - lo
-    );
+    assert_relative_eq!(hi - lo, l, epsilon = 0.0, max_relative = 1e-13);
     let mid = (lo + hi) / 2.0;
     for (r, c) in b.r.iter().zip(b.c) {
         for k in 0..=720 {
@@ -274,12 +310,20 @@ fn eqs_5_2_5_5_5_7_match_printed_polynomials() {
         let m2z2 = r2.powi(4) * (0.25 - 2.0 / 3.0 * c2 + 0.5 * c2 * c2 - c2.powi(4) / 12.0);
         let zcm = PI * (m1z1 + m2z2) / v;
         // Expanded vs factorised polynomials differ only by rounding: 1e-12.
-        assert!(rel(p.volume(), v) < 1e-12);
+        assert_relative_eq!(p.volume(), v, epsilon = 0.0, max_relative = 1e-12);
         let io = p.inertia_origin(QUARTZ);
-        assert!(rel(io[0], i1) < 1e-12 && rel(io[1], i1) < 1e-12 && rel(io[2], i3) < 1e-12);
-        assert!((p.cm_offset() - zcm).abs() < 1e-12 * r1);
+        for (got, want) in [(io[0], i1), (io[1], i1), (io[2], i3)] {
+            assert_relative_eq!(got, want, epsilon = 0.0, max_relative = 1e-12);
+        }
+        assert_abs_diff_eq!(p.cm_offset(), zcm, epsilon = 1e-12 * r1);
         let ic = p.inertia_cm(QUARTZ);
-        assert!(rel(ic[0], i1 - QUARTZ * v * zcm * zcm) < 1e-12 && ic[2] == io[2]);
+        assert_relative_eq!(
+            ic[0],
+            i1 - QUARTZ * v * zcm * zcm,
+            epsilon = 0.0,
+            max_relative = 1e-12
+        );
+        assert_eq!(ic[2], io[2]);
     }
 }
 
@@ -340,7 +384,12 @@ fn projected_areas_match_strip_integration() {
         let widest = (0..=100_000)
             .map(|k| b.section2(lo + (hi - lo) * k as f64 / 1e5))
             .fold(0.0, f64::max);
-        assert!(rel(p.projected_area_min(), PI * widest) < 1e-8);
+        assert_relative_eq!(
+            p.projected_area_min(),
+            PI * widest,
+            epsilon = 0.0,
+            max_relative = 1e-8
+        );
         assert!(p.projected_area_min() <= p.projected_area_max());
     }
 }
@@ -384,16 +433,18 @@ proptest! {
         let (v, zcm, i1, i3) = quadrature(&b, QUARTZ);
         // Exact quadrature of piecewise polynomials: only rounding remains (~1e-15 per
         // operation over a few hundred operations, plus the I − M z² subtraction): 1e-10.
-        prop_assert!(rel(p.volume(), v) < 1e-10);
-        prop_assert!((p.cm_offset() - zcm).abs() < 1e-10 * r1);
+        prop_assert!(relative_eq!(p.volume(), v, epsilon = 0.0, max_relative = 1e-10));
+        prop_assert!(abs_diff_eq!(p.cm_offset(), zcm, epsilon = 1e-10 * r1));
         let ic = p.inertia_cm(QUARTZ);
-        prop_assert!(rel(ic[0], i1) < 1e-10 && rel(ic[1], i1) < 1e-10 && rel(ic[2], i3) < 1e-10);
+        for (got, want) in [(ic[0], i1), (ic[1], i1), (ic[2], i3)] {
+            prop_assert!(relative_eq!(got, want, epsilon = 0.0, max_relative = 1e-10));
+        }
         // Centres seen from the CM, and their separation (the centre distance).
         let c = p.sphere_centres_from_cm();
         for (got, centre) in c.iter().zip(b.c) {
-            prop_assert!((got - (centre - zcm)).abs() < 1e-10 * r1);
+            prop_assert!(abs_diff_eq!(*got, centre - zcm, epsilon = 1e-10 * r1));
         }
-        prop_assert!((c[1] - c[0] - (b.c[1] - b.c[0])).abs() < 1e-12 * r1);
+        prop_assert!(abs_diff_eq!(c[1] - c[0], b.c[1] - b.c[0], epsilon = 1e-12 * r1));
     }
 
     #[test]
@@ -410,7 +461,7 @@ proptest! {
         let (v2, d2) = cap(p.r2, (c2 + p.r2) - plane);
         let moment = v1 * (c1 - d1) + v2 * (c2 + d2);
         // Rounding on terms of size V·R1, and the heights are differences of lengths ~R1: 1e-12.
-        prop_assert!(moment.abs() < 1e-12 * p.volume() * r1, "{moment}");
-        prop_assert!(rel(v1 + v2, p.volume()) < 1e-12);
+        prop_assert!(abs_diff_eq!(moment, 0.0, epsilon = 1e-12 * p.volume() * r1), "{}", moment);
+        prop_assert!(relative_eq!(v1 + v2, p.volume(), epsilon = 0.0, max_relative = 1e-12));
     }
 }
