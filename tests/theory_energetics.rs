@@ -1,6 +1,7 @@
 //! Energetics laws (seed eqs 2.2, 2.3, 3.1, 3.2, 3.18, 3.19): seed numbers, limits and
 //! conservation-style identities.
 
+use approx::{assert_abs_diff_eq, assert_relative_eq};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4};
 use surfdem::theory::energetics::{
     bailard_flux, bailard_inman_slope, bailard_oscillatory, inman_bagnold_slope, modified_bailard,
@@ -30,35 +31,103 @@ fn seed_constants(rho: f64, g: f64, tan_phi: f64) -> Energetics {
     }
 }
 
+// β of eq 2.3 computed independently in mpmath (30 digits) from the same series
+// u = Σ A_k cos(kωt + p_k): `exact` with ⟨u³⟩ and ⟨|u|³⟩ as integrals over the period (split at
+// the zeros of u), `trap256` with the 256-sample means that `beta_deg` takes. The f64 result must
+// equal `trap256` to round-off (a 256-term sum and an atan: 1e-10° is ~1e-12 relative, far above
+// it); its distance from `exact` is the 256-sample rule's error on ⟨|u|³⟩ (|u|³ is not smooth
+// where u = 0), −4.26e-7° at worst (eq 2.1, φ = π/4) and asserted to 1e-6°.
+struct Beta {
+    phi: f64,
+    exact: f64,
+    trap256: f64,
+}
+
+const EQ_2_1_BETA: [Beta; 2] = [
+    Beta {
+        phi: 0.0,
+        exact: 25.196_367_511_256_847,
+        trap256: 25.196_367_569_400_88,
+    },
+    Beta {
+        phi: FRAC_PI_4,
+        exact: 20.124_425_170_398,
+        trap256: 20.124_424_744_879_814,
+    },
+];
+
+const EQ_3_14_LITERAL_BETA: [Beta; 2] = [
+    Beta {
+        phi: 0.0,
+        exact: -15.342_417_293_369_762,
+        trap256: -15.342_417_280_320_794,
+    },
+    Beta {
+        phi: FRAC_PI_4,
+        exact: -11.444_049_586_979_334,
+        trap256: -11.444_049_617_514_218,
+    },
+];
+
+fn assert_beta(got: f64, b: &Beta) {
+    assert_abs_diff_eq!(got, b.trap256, epsilon = 1e-10);
+    assert_abs_diff_eq!(got, b.exact, epsilon = 1e-6);
+}
+
 #[test]
 fn eq_2_3_with_eq_2_1_gives_25_20_0_degrees() {
-    // Seed §2.3: 25°, 20°, 0° for φ = 0, π/4, π/2 (printed to the degree: tolerance ±0.5°).
-    for (phi, seed) in [(0.0, 25.0), (FRAC_PI_4, 20.0), (FRAC_PI_2, 0.0)] {
-        let beta = beta_deg(&Waveform::eq_2_1(T, phi, 1.0).unwrap());
-        println!("eq 2.3 with eq 2.1, phi = {phi:.4}: beta = {beta:.4} deg (seed {seed})");
-        assert!((beta - seed).abs() <= 0.5);
+    for (b, seed) in EQ_2_1_BETA.iter().zip([25.0, 20.0]) {
+        let beta = beta_deg(&Waveform::eq_2_1(T, b.phi, 1.0).unwrap());
+        println!(
+            "eq 2.3 with eq 2.1, phi = {:.4}: beta = {beta:.12} deg (exact {}, 256 samples {}, seed {seed})",
+            b.phi, b.exact, b.trap256
+        );
+        assert_beta(beta, b);
+        // Seed §2.3 prints 25° and 20° (to the degree): within ±0.5° of them.
+        assert_abs_diff_eq!(beta, seed, epsilon = 0.5);
     }
+    // φ = π/2: ⟨u³⟩ = 0 by symmetry (theory_waveform), so β = 0 up to round-off; seed 0°.
+    let beta = beta_deg(&Waveform::eq_2_1(T, FRAC_PI_2, 1.0).unwrap());
+    println!("eq 2.3 with eq 2.1, phi = pi/2: beta = {beta:e} deg (exact 0, seed 0)");
+    assert_abs_diff_eq!(beta, 0.0, epsilon = 1e-10);
 }
 
 #[test]
 fn eq_2_3_with_eq_3_14_literal_flips_the_sign() {
-    // Eq 3.14 integrated literally is offshore-skewed: β < 0 where eq 2.1 gives β > 0. The magnitudes
-    // −15.3°, −11.4° are those of shared/notes/physics-references.md (an independent numpy check),
-    // printed to 0.1°: tolerance ±0.05°.
-    for (phi, note) in [(0.0, -15.3), (FRAC_PI_4, -11.4)] {
-        let beta = beta_deg(&Waveform::eq_3_14_literal(T, phi, 1.0).unwrap());
-        println!("eq 2.3 with eq 3.14 literal, phi = {phi:.4}: beta = {beta:.4} deg");
-        assert!(beta < 0.0 && (beta - note).abs() <= 0.05);
+    // Eq 3.14 integrated literally is offshore-skewed: β < 0 where eq 2.1 gives β > 0. The notes
+    // (shared/notes/physics-references.md, an independent numpy check) print −15.3°, −11.4°, to
+    // 0.1°: within ±0.05° of them, besides the exact values.
+    for (b, note) in EQ_3_14_LITERAL_BETA.iter().zip([-15.3, -11.4]) {
+        let beta = beta_deg(&Waveform::eq_3_14_literal(T, b.phi, 1.0).unwrap());
+        println!(
+            "eq 2.3 with eq 3.14 literal, phi = {:.4}: beta = {beta:.12} deg (exact {}, 256 samples {})",
+            b.phi, b.exact, b.trap256
+        );
+        assert!(beta < 0.0);
+        assert_beta(beta, b);
+        assert_abs_diff_eq!(beta, note, epsilon = 0.05);
     }
-    assert!(beta_deg(&Waveform::eq_3_14_literal(T, FRAC_PI_2, 1.0).unwrap()).abs() < 1e-10);
+    assert_abs_diff_eq!(
+        beta_deg(&Waveform::eq_3_14_literal(T, FRAC_PI_2, 1.0).unwrap()),
+        0.0,
+        epsilon = 1e-10
+    );
 }
 
 #[test]
 fn eq_2_3_steady_flow_limit_is_the_friction_angle() {
     // u = U > 0: ⟨u³⟩ = ⟨|u|³⟩, so tan β = tan φ_r; reversed flow gives −tan φ_r.
     let s = WaveStats::of_waveform(&Waveform::steady(T, 0.8).unwrap(), 16).unwrap();
-    assert!((bailard_inman_slope(s.u3, s.abs_u3, 0.63).unwrap() - 0.63).abs() < 1e-15);
-    assert!((bailard_inman_slope(-s.u3, s.abs_u3, 0.63).unwrap() + 0.63).abs() < 1e-15);
+    assert_abs_diff_eq!(
+        bailard_inman_slope(s.u3, s.abs_u3, 0.63).unwrap(),
+        0.63,
+        epsilon = 1e-15
+    );
+    assert_abs_diff_eq!(
+        bailard_inman_slope(-s.u3, s.abs_u3, 0.63).unwrap(),
+        -0.63,
+        epsilon = 1e-15
+    );
 }
 
 #[test]
@@ -66,8 +135,16 @@ fn eq_2_2_limits() {
     // c = 1 (equal dissipation) → flat; c = 0 → tan φ_r; c = 1/3 → tan φ_r/2; c → ∞ → −tan φ_r.
     assert_eq!(inman_bagnold_slope(1.0, TAN_PHI_R).unwrap(), 0.0);
     assert_eq!(inman_bagnold_slope(0.0, TAN_PHI_R).unwrap(), TAN_PHI_R);
-    assert!((inman_bagnold_slope(1.0 / 3.0, TAN_PHI_R).unwrap() - TAN_PHI_R / 2.0).abs() < 1e-15);
-    assert!((inman_bagnold_slope(1e12, TAN_PHI_R).unwrap() + TAN_PHI_R).abs() < 1e-11);
+    assert_abs_diff_eq!(
+        inman_bagnold_slope(1.0 / 3.0, TAN_PHI_R).unwrap(),
+        TAN_PHI_R / 2.0,
+        epsilon = 1e-15
+    );
+    assert_abs_diff_eq!(
+        inman_bagnold_slope(1e12, TAN_PHI_R).unwrap(),
+        -TAN_PHI_R,
+        epsilon = 1e-11
+    );
     assert!(inman_bagnold_slope(-0.1, TAN_PHI_R)
         .unwrap_err()
         .to_string()
@@ -88,7 +165,11 @@ fn eq_3_19_k_closed_form_and_inverse() {
     let c = seed_constants(1024.76, 9.81, 0.47);
     for e_b in [0.12, 0.5, 1.03] {
         // Round trip through eq 3.19 and its inverse: a few ulps.
-        assert!((c.bedload_efficiency(c.k(e_b).unwrap()).unwrap() - e_b).abs() < 1e-14);
+        assert_abs_diff_eq!(
+            c.bedload_efficiency(c.k(e_b).unwrap()).unwrap(),
+            e_b,
+            epsilon = 1e-14
+        );
     }
 }
 
@@ -124,8 +205,9 @@ fn eq_3_2_is_eq_3_1_for_zero_mean_flow_on_a_flat_bed() {
     let k = c.k(1.03).unwrap();
     let expected = bailard_oscillatory(k, WaveStats::of_waveform(&w, 256).unwrap().u3).unwrap();
     // 1e-14 relative: the zero-mean series makes ⟨|u|²ũ⟩ = ⟨u³⟩ up to round-off of ū ≈ 1e-17.
-    assert!((q.total[0] - expected).abs() < 1e-14 * expected.abs() + 1e-16);
-    assert!(q.mean[0].abs() < 1e-15 && q.slope[0] == 0.0);
+    assert_relative_eq!(q.total[0], expected, epsilon = 1e-16, max_relative = 1e-14);
+    assert_abs_diff_eq!(q.mean[0], 0.0, epsilon = 1e-15);
+    assert_eq!(q.slope[0], 0.0);
 }
 
 #[test]
@@ -158,7 +240,8 @@ fn eq_3_1_steady_current_is_the_mean_term() {
     let c = seed_constants(1000.0, 9.81, 0.63);
     let q = bailard_flux(&c, 0.5, &[[0.9]; 10], 0.0).unwrap();
     let k = c.k(0.5).unwrap();
-    assert!(q.oscillatory[0].abs() < 1e-15 && (q.mean[0] - k * 0.729).abs() < 1e-14);
+    assert_abs_diff_eq!(q.oscillatory[0], 0.0, epsilon = 1e-15);
+    assert_abs_diff_eq!(q.mean[0], k * 0.729, epsilon = 1e-14);
 }
 
 #[test]
@@ -188,7 +271,8 @@ fn eq_3_1_rotates_with_the_velocity_field() {
     ] {
         let expected = [cos * a[0] - sin * a[1], sin * a[0] + cos * a[1]];
         // 1e-14 relative: the rotation changes only the summation round-off.
-        assert!((b[0] - expected[0]).abs() < 1e-14 && (b[1] - expected[1]).abs() < 1e-14);
+        assert_abs_diff_eq!(b[0], expected[0], epsilon = 1e-14);
+        assert_abs_diff_eq!(b[1], expected[1], epsilon = 1e-14);
     }
 }
 
@@ -203,7 +287,7 @@ fn eq_3_18_branches() {
     }
     // At a_crit the law is continuous; above, it adds K_a (a_spike − a_crit): 0.07·0.5 = 0.035.
     assert_eq!(q(SEED_A_CRIT), base);
-    assert!((q(1.5) - (0.072 + 0.035)).abs() < 1e-15);
+    assert_abs_diff_eq!(q(1.5), 0.072 + 0.035, epsilon = 1e-15);
     assert!(modified_bailard(SEED_K, u3, 1.0, -1.0, 1.0)
         .unwrap_err()
         .to_string()
