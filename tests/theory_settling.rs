@@ -1,5 +1,6 @@
 //! Drag coefficient (seed eq 3.13) and terminal settling velocity of a sphere.
 
+use approx::{assert_abs_diff_eq, assert_relative_eq};
 use proptest::prelude::*;
 use std::f64::consts::PI;
 use surfdem::constants::{GRAVITY, QUARTZ_DENSITY, SEAWATER_DENSITY, SEAWATER_KINEMATIC_VISCOSITY};
@@ -29,9 +30,9 @@ fn force_balance_error(s: &Settler, w: f64) -> f64 {
 #[test]
 fn eq_3_13_drag_coefficient_values() {
     // 24 + 4 + 0.4 at Re = 1; 0.24 + 0.4 + 0.4 at Re = 100: exact decimal arithmetic to rounding.
-    assert!((drag_coefficient(1.0) - 28.4).abs() <= 1e-14);
-    assert!((drag_coefficient(100.0) - 1.04).abs() <= 1e-15);
-    assert!((particle_reynolds(-0.2, 1e-3, 1e-6) - 200.0).abs() <= 1e-12);
+    assert_abs_diff_eq!(drag_coefficient(1.0), 28.4, epsilon = 1e-14);
+    assert_abs_diff_eq!(drag_coefficient(100.0), 1.04, epsilon = 1e-15);
+    assert_abs_diff_eq!(particle_reynolds(-0.2, 1e-3, 1e-6), 200.0, epsilon = 1e-12);
 }
 
 #[test]
@@ -51,9 +52,20 @@ fn eq_3_13_settling_of_1_1_mm_quartz_in_fresh_water_is_0_170() {
         "fresh: w = {:.5} m/s, Re = {:.2}, C_d = {:.4}, {} iterations; seawater: w = {:.5}, Re = {:.2}",
         t.velocity, t.reynolds, t.drag_coefficient, t.iterations, sea.velocity, sea.reynolds
     );
+    println!(
+        "fresh: w = {:.17} m/s, Re = {:.14}; seawater: w = {:.17} m/s",
+        t.velocity, t.reynolds, sea.velocity
+    );
+    // Exact root of the same balance (mpmath findroot, 30 digits, same inputs): fresh w =
+    // 0.17023469218513329 m/s, Re = 186.51211295183926; seawater w = 0.16439804133727981 m/s.
+    // The solver stops at a force-balance residual ≤ 1e-10 relative (property test below), and the
+    // balance's logarithmic slope in w is between 1 and 2, so w is within 1e-10 relative.
+    assert_relative_eq!(t.velocity, 0.170_234_692_185_133_3, max_relative = 1e-10);
+    assert_relative_eq!(t.reynolds, 186.512_112_951_839_26, max_relative = 1e-10);
+    assert_relative_eq!(sea.velocity, 0.164_398_041_337_279_8, max_relative = 1e-10);
     // Notes (and Dietrich 1982): 0.170 m/s, Re ≈ 187; half a unit in the last printed place.
-    assert!((t.velocity - 0.170).abs() <= 5e-4, "w {}", t.velocity);
-    assert!((t.reynolds - 187.0).abs() <= 0.5, "Re {}", t.reynolds);
+    assert_abs_diff_eq!(t.velocity, 0.170, epsilon = 5e-4);
+    assert_abs_diff_eq!(t.reynolds, 187.0, epsilon = 0.5);
     // Seawater: denser, more viscous fluid → slower settling.
     assert!(sea.velocity < t.velocity);
     // Quadratic convergence from the bracket's end: a handful of steps.
@@ -67,7 +79,7 @@ fn settling_approaches_stokes_law_at_20_microns() {
     let stokes = s.stokes_velocity();
     // Stokes' law by hand: (s − 1) g D² / (18 ν).
     let by_hand = (QUARTZ_DENSITY / FRESH_DENSITY - 1.0) * GRAVITY * 4e-10 / (18.0 * FRESH_NU);
-    assert!((stokes - by_hand).abs() <= 1e-14 * by_hand);
+    assert_relative_eq!(stokes, by_hand, epsilon = 0.0, max_relative = 1e-14);
     // Eq 3.13 makes w_St / w = 1 + √Re/6 + Re/60 exactly, so the relative deficit is below
     // √Re_St/6 + Re_St/60 (Re_St from the Stokes speed is an upper bound on Re).
     let re = particle_reynolds(stokes, 20e-6, FRESH_NU);
@@ -87,9 +99,13 @@ fn ferguson_church_2004_for_1_1_mm_in_fresh_water() {
     let sphere = s.ferguson_church(FergusonChurchShape::Sphere);
     let natural = s.ferguson_church(FergusonChurchShape::NaturalSand);
     println!("Ferguson & Church: sphere {sphere:.4} m/s, natural sand {natural:.4} m/s");
+    // Exact closed form (mpmath, same inputs): 0.19924762509875762 and 0.13511926286933278 m/s;
+    // a square root and a few operations: 1e-14 relative.
+    assert_relative_eq!(sphere, 0.199_247_625_098_757_6, max_relative = 1e-14);
+    assert_relative_eq!(natural, 0.135_119_262_869_332_8, max_relative = 1e-14);
     // Notes: 0.199 and 0.135 m/s (three decimals: ±5e-4).
-    assert!((sphere - 0.199).abs() <= 5e-4);
-    assert!((natural - 0.135).abs() <= 5e-4);
+    assert_abs_diff_eq!(sphere, 0.199, epsilon = 5e-4);
+    assert_abs_diff_eq!(natural, 0.135, epsilon = 5e-4);
 }
 
 #[test]
