@@ -320,7 +320,8 @@ proptest! {
         let c_f = grain.friction_factor(theta, u).unwrap();
         let back = grain.shields_number(c_f, u).unwrap();
         // Two multiplications and divisions each way: a few ulps.
-        prop_assert!((back - theta).abs() <= 1e-14 * (1.0 + theta));
+        // max(1e-14, 1e-14 θ): at most the former 1e-14 (1 + θ) bound.
+        prop_assert!(relative_eq!(back, theta, epsilon = 1e-14, max_relative = 1e-14));
         if theta > 0.0 {
             prop_assert!(relative_eq!(grain.velocity(theta, c_f).unwrap(), u, epsilon = 0.0, max_relative = 1e-13));
         }
