@@ -176,22 +176,33 @@ fn eq_3_19_k_closed_form_and_inverse() {
 #[test]
 fn eq_3_19_seed_values_give_e_b_1_03_only_with_fresh_water_and_tan_phi_0_63() {
     // Seed §3.4.2: k = 0.8 kg s² m⁻⁴, c_f = 0.003, tan φ = 0.47 stated, e_b = 1.03 printed (±0.01).
-    for g in [9.81, 9.8] {
-        for rho in [1000.0, 1024.76] {
-            for tan_phi in [0.47, 0.63] {
-                let e_b = seed_constants(rho, g, tan_phi)
-                    .bedload_efficiency(SEED_K)
-                    .unwrap();
-                println!("eq 3.19: rho = {rho}, g = {g}, tan phi = {tan_phi}: e_b = {e_b:.4}");
-                let reproduces = (e_b - 1.03).abs() <= 0.01;
-                // Only ρ = 1000 (fresh) with tan φ = 0.63 reproduces 1.03; tan φ = 0.47 gives 0.74–0.77.
-                assert_eq!(
-                    reproduces,
-                    rho == 1000.0 && tan_phi == 0.63,
-                    "rho = {rho}, g = {g}, tan phi = {tan_phi}: {e_b}"
-                );
-            }
-        }
+    // Exact e_b = k g (ρs − ρ) tan φ / (ρs ρ c_f) in rational arithmetic (Python fractions) of the
+    // decimal inputs, rounded to f64; six roundings: 1e-14 relative.
+    let exact = [
+        (9.81, 1000.0, 0.47, 0.765_550_188_679_245_3),
+        (9.81, 1000.0, 0.63, 1.026_163_018_867_924_5),
+        (9.81, 1024.76, 0.47, 0.735_842_827_736_195_2),
+        (9.81, 1024.76, 0.63, 0.986_342_513_774_048_9),
+        (9.8, 1000.0, 0.47, 0.764_769_811_320_754_7),
+        (9.8, 1000.0, 0.63, 1.025_116_981_132_075_5),
+        (9.8, 1024.76, 0.47, 0.735_092_733_110_572_2),
+        (9.8, 1024.76, 0.63, 0.985_337_067_786_511_6),
+    ];
+    for (g, rho, tan_phi, e_exact) in exact {
+        let e_b = seed_constants(rho, g, tan_phi)
+            .bedload_efficiency(SEED_K)
+            .unwrap();
+        println!(
+            "eq 3.19: rho = {rho}, g = {g}, tan phi = {tan_phi}: e_b = {e_b:.4} (exact {e_exact})"
+        );
+        assert_relative_eq!(e_b, e_exact, epsilon = 0.0, max_relative = 1e-14);
+        let reproduces = (e_b - 1.03).abs() <= 0.01;
+        // Only ρ = 1000 (fresh) with tan φ = 0.63 reproduces 1.03; tan φ = 0.47 gives 0.74–0.77.
+        assert_eq!(
+            reproduces,
+            rho == 1000.0 && tan_phi == 0.63,
+            "rho = {rho}, g = {g}, tan phi = {tan_phi}: {e_b}"
+        );
     }
 }
 
