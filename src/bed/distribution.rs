@@ -161,7 +161,10 @@ impl SizeDistribution {
                 diameters,
                 mass_fractions,
             } => {
-                let weight = |i: usize| mass_fractions[i] / diameters[i].powi(3);
+                let weight = |i: usize| {
+                    let d = diameters[i];
+                    mass_fractions[i] / (d * d * d)
+                };
                 let total: f64 = (0..diameters.len()).map(weight).sum();
                 let mut pick = rng.random::<f64>() * total;
                 for (i, &d) in diameters.iter().enumerate() {

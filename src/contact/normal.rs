@@ -20,7 +20,7 @@ impl WaltonBraun {
         Self::new(k1, k1 / (e * e), 0.0)
     }
 
-    /// Law from k1 > 0, k2 ≥ k1, 0 ≤ k3 < k1.
+    /// Law from k1 > 0, k2 ≥ k1, 0 ≤ k3 ≤ k1.
     pub fn new(k1: f64, k2: f64, k3: f64) -> Result<Self, ContactError> {
         let k1 = check_range("k1", k1, 0.0, f64::MAX, false, "finite and > 0 N/m")?;
         let k2 = check_range("k2", k2, k1, f64::MAX, true, "finite and >= k1")?;

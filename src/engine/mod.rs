@@ -377,6 +377,45 @@ impl World {
         self.torque[b]
     }
 
+    /// Visits every value of the physical state in a fixed order: per body its stored
+    /// position, velocity, spin, angular momentum and orientation (w, i, j, k); per live
+    /// grain–grain contact (a_max > 0, in (i, j) order) its element pair, a_max and ξ;
+    /// per element its plane-contact a_max and ξ. Scratch (forces, candidate pairs that
+    /// do not touch) is left out, so two engines that agree on the physics agree here.
+    pub fn for_each_state_value(&self, mut eat: impl FnMut(f64)) {
+        let b = &self.bodies;
+        for k in 0..self.len() {
+            let q = b.orientation[k].quaternion();
+            let vectors = [
+                b.position[k],
+                b.velocity[k],
+                b.omega[k],
+                b.angular_momentum[k],
+            ];
+            vectors.iter().flat_map(|v| v.iter()).for_each(|&x| eat(x));
+            [q.w, q.i, q.j, q.k].into_iter().for_each(&mut eat);
+        }
+        let c = &self.contacts;
+        for k in (0..c.len()).filter(|&k| c.a_max[k] > 0.0) {
+            [c.i[k] as f64, c.j[k] as f64, c.a_max[k]]
+                .into_iter()
+                .chain(c.xi[k].iter().copied())
+                .for_each(&mut eat);
+        }
+        let p = &self.plane;
+        for (a, xi) in p.a_max.iter().zip(&p.xi) {
+            std::iter::once(*a)
+                .chain(xi.iter().copied())
+                .for_each(&mut eat);
+        }
+    }
+
+    /// Number of touching pairs: grain–grain contacts with a_max > 0 (a live contact,
+    /// eq 3.8 history) plus elements touching the plane.
+    pub fn active_contacts(&self) -> usize {
+        self.contacts.active() + self.plane.a_max.iter().filter(|&&a| a > 0.0).count()
+    }
+
     /// Translational + rotational kinetic energy (J).
     pub fn kinetic_energy(&self) -> f64 {
         let b = &self.bodies;

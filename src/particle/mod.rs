@@ -100,9 +100,10 @@ pub fn sphere_inertia(mass: f64, radius: f64) -> f64 {
     0.4 * mass * radius * radius
 }
 
-/// Mass of a homogeneous sphere, m = (4/3) π r³ ρ.
+/// Mass of a homogeneous sphere, m = (4/3) π r³ ρ. r³ is written as products: `powi`'s
+/// rounding is unspecified and may change with the optimisation level (spec/golden.md).
 pub fn sphere_mass(radius: f64, density: f64) -> f64 {
-    4.0 / 3.0 * std::f64::consts::PI * radius.powi(3) * density
+    4.0 / 3.0 * std::f64::consts::PI * (radius * radius * radius) * density
 }
 
 impl ParticleSet {

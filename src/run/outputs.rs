@@ -10,7 +10,7 @@ use std::fs::{File, OpenOptions};
 use std::io::{BufWriter, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
 
-const FLUX_HEADER: &str = "t_s,u_inf_m_s,v_inf_m_s,a_inf_x_m_s2,a_inf_y_m_s2,q_x_kg_m_s,q_y_kg_m_s,bed_level_m,sheet_thickness_m,max_overlap_fraction";
+const FLUX_HEADER: &str = "t_s,u_inf_m_s,v_inf_m_s,a_inf_x_m_s2,a_inf_y_m_s2,q_x_kg_m_s,q_y_kg_m_s,bed_level_m,sheet_thickness_m,max_overlap_fraction,active_contacts";
 const PROFILE_HEADER: &str =
     "t_s,z_m,u_fluid_m_s,v_fluid_m_s,concentration,grain_u_m_s,grain_v_m_s,eddy_viscosity_m2_s";
 const TRACE_HEADER: &str =
@@ -202,12 +202,12 @@ impl Outputs {
                 (Some(c), Some(_)) => sheet_thickness(c.concentration(), c.thickness(), z0),
                 _ => 0.0,
             };
-            let overlap = model
-                .world()
-                .map_or(0.0, |w| w.stats().max_overlap_fraction);
+            let (overlap, contacts) = model.world().map_or((0.0, 0), |w| {
+                (w.stats().max_overlap_fraction, w.active_contacts())
+            });
             w!(
                 self.flux,
-                "{t},{},{},{},{},{},{},{z0},{thickness},{overlap}",
+                "{t},{},{},{},{},{},{},{z0},{thickness},{overlap},{contacts}",
                 u[0],
                 u[1],
                 a[0],

@@ -9,8 +9,12 @@ use crate::scene::model::Model;
 use crate::scene::Scene;
 use serde_json::json;
 
-/// FNV-1a over the bits of the final positions, velocities, spins and slab velocities:
-/// equal hashes mean bitwise-equal states.
+/// FNV-1a over the bits of the whole physical state: every body's position, velocity,
+/// spin, angular momentum and orientation, the history (a_max, ξ) of every live contact
+/// ([`World::for_each_state_value`]), and the slab velocities and accelerations. Equal
+/// hashes mean bitwise-equal states; any change to the physics changes it.
+///
+/// [`World::for_each_state_value`]: crate::engine::World::for_each_state_value
 pub fn state_hash(model: &Model) -> String {
     let mut h: u64 = 0xcbf2_9ce4_8422_2325;
     let mut eat = |x: f64| {
@@ -19,15 +23,11 @@ pub fn state_hash(model: &Model) -> String {
         }
     };
     if let Some(w) = model.world() {
-        let b = w.bodies();
-        for v in b.position.iter().chain(&b.velocity).chain(&b.omega) {
-            v.iter().for_each(|&c| eat(c));
-        }
+        w.for_each_state_value(&mut eat);
     }
     if let Some(c) = model.column() {
-        c.velocity(0)
-            .iter()
-            .chain(c.velocity(1))
+        (0..2)
+            .flat_map(|k| c.velocity(k).iter().chain(c.acceleration(k)))
             .for_each(|&u| eat(u));
     }
     format!("{h:016x}")

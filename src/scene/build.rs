@@ -679,24 +679,35 @@ fn particle_set(
     Ok(set)
 }
 
+/// Largest overlap allowed between explicit bodies, or of one with the plane, as a
+/// fraction of the smaller diameter: a settled packing copied into `[[grains]]` keeps
+/// its contact overlaps (the seed keeps them below 1 %, §3.3.2), while a grain placed
+/// inside another is refused.
+pub const EXPLICIT_OVERLAP_LIMIT: f64 = 0.01;
+
 /// Refuses explicit bodies (the last `[[grains]]` entries of `set`) that overlap each
-/// other, a bed sphere or (their lowest point) the plane z = 0.
+/// other, a bed sphere or (their lowest point) the plane z = 0 by more than
+/// [`EXPLICIT_OVERLAP_LIMIT`] of the smaller diameter.
 fn check_explicit_overlaps(s: &LoadedScene, set: &ParticleSet) -> Result<(), SceneError> {
     let n_explicit = s.file.grains.len();
     let first_explicit = set.bodies.mass.len() - n_explicit;
     let e = &set.elements;
     let [lx, ly] = [s.file.domain.lx_m, s.file.domain.ly_m];
     let wrap = |d: f64, l: f64| d - l * (d / l).round();
+    let limit = |r: f64| EXPLICIT_OVERLAP_LIMIT * 2.0 * r;
     for a in 0..e.radius.len() {
         let body_a = e.body[a] as usize;
         if body_a < first_explicit {
             continue;
         }
         let k = body_a - first_explicit;
-        if e.position[a].z < e.radius[a] * (1.0 - 1e-9) {
+        if e.radius[a] - e.position[a].z > limit(e.radius[a]) {
             return Err(s.error(
                 &format!("grains[{k}].position_m"),
-                format!("grains[{k}] reaches below the bottom plane z = 0"),
+                format!(
+                    "grains[{k}] reaches below the bottom plane z = 0 by more than {} % of its diameter",
+                    100.0 * EXPLICIT_OVERLAP_LIMIT
+                ),
             ));
         }
         for b in 0..e.radius.len() {
@@ -705,7 +716,7 @@ fn check_explicit_overlaps(s: &LoadedScene, set: &ParticleSet) -> Result<(), Sce
             }
             let d = e.position[a] - e.position[b];
             let dist = Vector3::new(wrap(d.x, lx), wrap(d.y, ly), d.z).norm();
-            if dist < e.radius[a] + e.radius[b] {
+            if e.radius[a] + e.radius[b] - dist > limit(e.radius[a].min(e.radius[b])) {
                 let other = e.body[b] as usize;
                 let who = if other >= first_explicit {
                     format!("grains[{}]", other - first_explicit)
@@ -715,7 +726,9 @@ fn check_explicit_overlaps(s: &LoadedScene, set: &ParticleSet) -> Result<(), Sce
                 return Err(s.error(
                     &format!("grains[{k}].position_m"),
                     format!(
-                        "grains[{k}] overlaps {who} (centre distance {dist:e} m < sum of radii)"
+                        "grains[{k}] overlaps {who} by more than {} % of the smaller diameter (centre distance {dist:e} m, sum of radii {:e} m)",
+                        100.0 * EXPLICIT_OVERLAP_LIMIT,
+                        e.radius[a] + e.radius[b]
                     ),
                 ));
             }

@@ -35,25 +35,26 @@ struct Cap {
 impl Cap {
     /// Volume π r³ (1 − c)² (2 + c) / 3: one term of eq 5.2.
     fn volume(&self) -> f64 {
-        let u = 1.0 - self.cos;
-        PI * self.r.powi(3) * u * u * (2.0 + self.cos) / 3.0
+        let (r, u) = (self.r, 1.0 - self.cos);
+        PI * (r * r * r) * u * u * (2.0 + self.cos) / 3.0
     }
 
     /// ∫ z dV = π r⁴ (1 − c)³ (3 + c) / 12: M2 z'2 / ρ2 of eq 5.7b.
     fn first_moment(&self) -> f64 {
-        PI * self.r.powi(4) * (1.0 - self.cos).powi(3) * (3.0 + self.cos) / 12.0
+        let (r2, u) = (self.r * self.r, 1.0 - self.cos);
+        PI * (r2 * r2) * (u * u * u) * (3.0 + self.cos) / 12.0
     }
 
     /// ∫ (y² + z²) dV = π r⁵ (1 − c)³ (c² + 3c + 16) / 60: one term of eq 5.5a.
     fn inertia_perpendicular(&self) -> f64 {
-        let c = self.cos;
-        PI * self.r.powi(5) * (1.0 - c).powi(3) * (c * c + 3.0 * c + 16.0) / 60.0
+        let (c, r2, u) = (self.cos, self.r * self.r, 1.0 - self.cos);
+        PI * (r2 * r2 * self.r) * (u * u * u) * (c * c + 3.0 * c + 16.0) / 60.0
     }
 
     /// ∫ (x² + y²) dV = π r⁵ (1 − c)³ (3c² + 9c + 8) / 30: one term of eq 5.5c.
     fn inertia_axial(&self) -> f64 {
-        let c = self.cos;
-        PI * self.r.powi(5) * (1.0 - c).powi(3) * (3.0 * c * c + 9.0 * c + 8.0) / 30.0
+        let (c, r2, u) = (self.cos, self.r * self.r, 1.0 - self.cos);
+        PI * (r2 * r2 * self.r) * (u * u * u) * (3.0 * c * c + 9.0 * c + 8.0) / 30.0
     }
 
     /// Area of the cap's silhouette seen perpendicular to the axis: the circular
@@ -83,14 +84,15 @@ impl Composite {
                 allowed: "[0, π] rad (π = 3.141592653589793)",
             });
         }
+        // asin(ratio·sin γ2) written as an atan2 whose cosine argument
+        // 1 − ratio² sin² γ2 = (1 − ratio)(1 + ratio) + ratio² cos² γ2 has no
+        // cancellation: asin loses ~√ε near ratio = 1, γ2 = π/2.
+        let rc = ratio * gamma2.cos();
+        let cos_gamma1 = ((1.0 - ratio) * (1.0 + ratio) + rc * rc).sqrt();
         Ok(Composite {
             r1,
             r2: ratio * r1,
-            // asin(ratio·sin γ2) written as an atan2 whose cosine argument
-            // 1 − ratio² sin² γ2 = (1 − ratio)(1 + ratio) + ratio² cos² γ2 has no
-            // cancellation: asin loses ~√ε near ratio = 1, γ2 = π/2.
-            gamma1: (ratio * gamma2.sin())
-                .atan2(((1.0 - ratio) * (1.0 + ratio) + (ratio * gamma2.cos()).powi(2)).sqrt()),
+            gamma1: (ratio * gamma2.sin()).atan2(cos_gamma1),
             gamma2,
         })
     }

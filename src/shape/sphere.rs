@@ -18,7 +18,8 @@ impl Sphere {
 
     /// Volume V = (4/3) π R³ (m³); eq 5.2 with γ1 = γ2 = 0.
     pub fn volume(&self) -> f64 {
-        4.0 / 3.0 * PI * self.radius.powi(3)
+        let r = self.radius;
+        4.0 / 3.0 * PI * (r * r * r)
     }
 
     /// Mass m = ρ V (kg) for a density ρ in kg m⁻³.
