@@ -83,8 +83,48 @@ fn sphere_on_three_fixed_spheres_stays_at_rest_1e5_steps() {
     assert!(ov < 0.01, "overlap {ov}");
 }
 
+/// Recoverable elastic energy stored in the contacts, bounded from above: a contact
+/// carrying force F stores F_n²/(2 k2) in its normal spring on the k2 line of eq 3.8
+/// (F_n²/(2 k2) also at virgin loading, where F_n = k1 a = k2 (a − a0)) and F_t²/(2 k_t)
+/// in its tangential spring (eq 3.10); both are ≤ |F|²/(2 k_t) since k_t = (2/7) k1 < k2.
+/// Plane forces come from each body's force balance: total force − weight − pair forces.
+fn elastic_energy_bound(w: &World) -> f64 {
+    let kt = w.config().contact.tangential.kt;
+    let (c, e) = (w.contacts(), w.elements());
+    let g = w.config().effects.gravity.unwrap();
+    let mut plane: Vec<Vector3<f64>> = (0..w.len())
+        .map(|b| w.force(b) - g * w.bodies().mass[b])
+        .collect();
+    let mut u = 0.0;
+    for k in 0..c.len() {
+        let f = c.force[k];
+        u += f.norm_squared() / (2.0 * kt);
+        plane[e.body[c.i[k] as usize] as usize] -= f;
+        plane[e.body[c.j[k] as usize] as usize] += f;
+    }
+    u + plane
+        .iter()
+        .map(|f| f.norm_squared() / (2.0 * kt))
+        .sum::<f64>()
+}
+
+/// Kinetic plus gravitational potential energy (J), z measured in user coordinates.
+fn kinetic_and_potential(w: &World) -> f64 {
+    let g = GRAVITY;
+    w.kinetic_energy()
+        + (0..w.len())
+            .map(|b| w.bodies().mass[b] * g * w.position(b).z)
+            .sum::<f64>()
+}
+
 /// ~64 grains dropped in a 4×4-cell periodic box, settled, then watched for 10⁵ steps.
 /// A softer k1 = 10³ N/m keeps the settling short; overlaps stay far below 1 %.
+///
+/// What "at rest" means here does not depend on the chaotic details of one trajectory:
+/// the pile rings elastically along the k2 lines (spec/contact-normal.md), so its energy
+/// KE + PE + U_elastic can only fall (hysteresis and Coulomb slip dissipate, eqs 3.8,
+/// 3.10). Hence KE + PE never exceeds its start value plus the elastic energy stored at
+/// the start, grains do not creep, and the ringing stays at the m g / k1 scale.
 #[test]
 fn small_settled_pile_stays_at_rest_1e5_steps() {
     let r = 0.5e-3;
@@ -119,23 +159,39 @@ fn small_settled_pile_stays_at_rest_1e5_steps() {
     let mut w = World::new(gravity_config(dt, k1, l), p).unwrap();
     // Settle: 0.3 s of free fall and rattling.
     w.run((0.3 / dt) as u64);
-    let ke0 = w.kinetic_energy();
+    let (ke0, e0, u0) = (
+        w.kinetic_energy(),
+        kinetic_and_potential(&w),
+        elastic_energy_bound(&w),
+    );
     let start: Vec<_> = (0..w.len()).map(|k| w.position(k)).collect();
+    let mut excess = f64::MIN;
     let mut ke_max = ke0;
     for _ in 0..100 {
         w.run(1000);
+        excess = excess.max(kinetic_and_potential(&w) - e0);
         ke_max = ke_max.max(w.kinetic_energy());
     }
     let ke = w.kinetic_energy();
     let disp = max_displacement(&w, &start);
     let ov = w.stats().max_overlap_fraction;
-    let mg_r = m * GRAVITY * r;
-    println!("pile of {}: KE after settling {ke0:e} J, max {ke_max:e} J, final {ke:e} J (m g r = {mg_r:e} J); max displacement {disp:e} m; max overlap {ov:e} d", w.len());
-    // At rest: KE never exceeds its value after settling (no explosion) and ends below
-    // 1e-3 m g r (mm/s-scale residual elastic ringing, see the test above); displacements
-    // stay a few percent of a radius (no creep).
-    assert!(ke < 1e-3 * mg_r, "final KE {ke}");
-    assert!(ke_max <= ke0, "KE grew to {ke_max}");
+    let n = w.len() as f64;
+    let ringing = n * m * m * GRAVITY * GRAVITY / k1;
+    println!("pile of {n}: KE after settling {ke0:e} J, max {ke_max:e} J, final {ke:e} J; elastic energy bound {u0:e} J; largest rise of KE + PE {excess:e} J; N m² g²/k1 = {ringing:e} J; max displacement {disp:e} m; max overlap {ov:e} d");
+    // Energy: KE + PE rises by at most the elastic energy stored at the start. Velocity
+    // Verlet's energy error at ω dt = π/40 is ~(ω dt)²/8 ≈ 1e-3 of the ringing energy:
+    // 1 % of u0 covers it.
+    assert!(
+        excess <= 1.01 * u0,
+        "KE + PE rose by {excess} > stored elastic {u0}"
+    );
+    // Ringing amplitude: a grain released from its static overlap m g/k1 oscillates with
+    // energy ~ m² g²/k1; the pile as a whole stays within a few times N of that.
+    assert!(
+        ke_max < 10.0 * ringing,
+        "KE max {ke_max} vs N m² g²/k1 = {ringing}"
+    );
+    // No creep: displacements stay a few percent of a radius.
     assert!(disp < 0.05 * r, "creep {disp}");
     assert!(ov < 0.01, "overlap {ov}");
 }

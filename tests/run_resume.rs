@@ -3,10 +3,6 @@
 mod scene_support;
 use scene_support::*;
 
-fn read(path: &std::path::Path) -> String {
-    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
-}
-
 /// Runs `dir/s.toml` whole (into `whole/`) and stopped after `stop` steps then resumed
 /// (into `part/`), both with --trace, calling `between` on the stopped folder before
 /// resuming; returns (whole, stopped, resumed) summaries.
@@ -196,4 +192,42 @@ fn resume_with_gear_and_a_composite_equals_uninterrupted() {
         .collect();
     let turned: f64 = (0..4).map(|k| (q[0][k] - q[q.len() - 1][k]).abs()).sum();
     assert!(turned > 1e-3, "orientation change {turned}");
+}
+
+/// Resume with live contact history: the settled golden bed (golden/beds/spheres.csv)
+/// under eq 2.1 (φ = 90°) stopped after 1 ms, when ~70 pairs touch (a_max > 0, eq 3.8)
+/// and ~45 of them carry a tangential spring ξ ≠ 0 (eq 3.10), then resumed: the outputs and the
+/// final state (hash over positions, spins, a_max, ξ, slab velocities) equal those of the
+/// uninterrupted run byte for byte.
+#[test]
+fn resume_with_live_contact_history_equals_uninterrupted() {
+    use surfdem::run::checkpoint::Checkpoint;
+    use surfdem::scene::model::Model;
+    let dir = scratch("resume_contacts");
+    let text = settled_scene(90.0, 0.0, Bed::Spheres, MATERIAL)
+        .replace("duration_s = 0.01", "duration_s = 0.004");
+    std::fs::write(dir.join("s.toml"), text).unwrap();
+    let [whole, _, resumed] = whole_and_resumed(&dir, "2000", |part| {
+        let cp = Checkpoint::read(part).unwrap();
+        let model = Model::from_state(cp.model.clone().unwrap(), &cp.scene().unwrap());
+        let c = model.world().unwrap().contacts();
+        let live = c.a_max.iter().filter(|&&a| a > 0.0).count();
+        let sheared = c.xi.iter().filter(|x| x.norm() > 0.0).count();
+        println!(
+            "checkpoint at step {}: {live} live contacts, {sheared} with |xi| > 0",
+            cp.step
+        );
+        // Floors well below the measured 70 and 46: the point is that the checkpoint
+        // carries many live springs, whatever a change to the bed does to the count.
+        assert!(live >= 40, "only {live} live contacts at the checkpoint");
+        assert!(sheared >= 20, "only {sheared} of {live} contacts carry xi");
+    });
+    assert_eq!(whole["final_state_hash"], resumed["final_state_hash"]);
+    for f in ["flux.csv", "profiles.csv", "trace.csv"] {
+        assert_eq!(
+            read(&dir.join("whole").join(f)),
+            read(&dir.join("part").join(f)),
+            "{f}"
+        );
+    }
 }

@@ -90,3 +90,75 @@ fixed = {{ diameter_m = 0.002, spacing_x_m = 0.003, spacing_y_m = 0.005 }}
 "#
     )
 }
+
+pub const ROOT: &str = env!("CARGO_MANIFEST_DIR");
+/// The seed's material at the project's transport stiffness (scenes/quickstart.toml).
+pub const MATERIAL: &str = "k1_n_m = 1e4\nrestitution = 0.6\nfriction = 1.0\n";
+
+/// Which settled bed a snapshot runs on.
+#[derive(Clone, Copy)]
+pub enum Bed {
+    /// golden/beds/spheres.csv: 80 spheres of 0.9–1.3 mm on fixed 2 mm spheres.
+    Spheres,
+    /// golden/beds/composites.toml: R2:R1 = 0.5, γ2 = 5π/8 composites (S = 0.80).
+    Composites,
+}
+
+/// The composite shape of the composite bed (seed §5.5.1: sphericity 0.8).
+pub const COMPOSITE: &str = "{ r1_m = 0.00055, ratio = 0.5, gamma2_rad = 1.9634954084936207 }";
+
+/// A snapshot scene: eq 2.1 at phase `phi_deg` (T = 6 s, U_max = 1 m/s) over a bed on
+/// slope `beta_deg`, 10 ms from the settled bed, in a 6 mm × 5 mm box with 20 slabs.
+/// dt is given, so that a change of k1 changes the physics and not the step count: the
+/// smallest pair (0.9 mm) collides in 2.2e-5 s at k1 = 1e4 N/m, 45 steps of 5e-7 s.
+pub fn settled_scene(phi_deg: f64, beta_deg: f64, bed: Bed, material: &str) -> String {
+    let bed = match bed {
+        Bed::Spheres => format!("[bed]\nfile = \"{ROOT}/golden/beds/spheres.csv\"\n"),
+        Bed::Composites => read(&Path::new(ROOT).join("golden/beds/composites.toml")),
+    };
+    let forcing =
+        format!("[forcing.eq_2_1]\nperiod_s = 6.0\nphi_deg = {phi_deg}\nu_max_m_s = 1.0\n");
+    scene_with(beta_deg, material, &forcing, &bed)
+}
+
+/// The snapshot scene with its forcing and bed sections given.
+pub fn scene_with(beta_deg: f64, material: &str, forcing: &str, bed: &str) -> String {
+    format!(
+        r#"[run]
+duration_s = 0.01
+dt_s = 5e-7
+output_interval_s = 0.002
+profile_interval_s = 0.005
+checkpoint_interval_s = 0.005
+seed = 7
+
+[domain]
+lx_m = 0.006
+ly_m = 0.005
+beta_deg = {beta_deg}
+
+[effects]
+gravity = true
+contacts = true
+plane = true
+rotation = true
+fluid = true
+eddy_viscosity = true
+buoyancy = true
+drag = true
+added_mass = true
+fluid_acceleration = true
+
+[material]
+{material}
+[fluid]
+slabs = 20
+
+{forcing}
+{bed}"#
+    )
+}
+
+pub fn read(path: &Path) -> String {
+    std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
