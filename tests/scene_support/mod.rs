@@ -43,19 +43,10 @@ pub fn error(dir: &Path, args: &[&str]) -> String {
     err.trim_end().to_string()
 }
 
-/// A small coupled scene: `grains` King-like grains on a lattice (no settle) in a
-/// 6 mm x 5 mm box under eq 2.1 with phase `phi_deg`, for `duration` s.
-pub fn coupled_scene(grains: usize, duration: f64, phi_deg: f64, beta_deg: f64) -> String {
+/// The 6 mm × 5 mm box on slope `beta_deg` with every effect of a coupled scene on.
+fn box_and_effects(beta_deg: f64) -> String {
     format!(
-        r#"[run]
-duration_s = {duration}
-output_interval_s = 2e-4
-profile_interval_s = 1e-3
-checkpoint_interval_s = 1e-3
-trace_interval_s = 1e-3
-seed = 7
-
-[domain]
+        r#"[domain]
 lx_m = 0.006
 ly_m = 0.005
 beta_deg = {beta_deg}
@@ -71,7 +62,24 @@ buoyancy = true
 drag = true
 added_mass = true
 fluid_acceleration = true
+"#
+    )
+}
 
+/// A small coupled scene: `grains` King-like grains on a lattice (no settle) in a
+/// 6 mm x 5 mm box under eq 2.1 with phase `phi_deg`, for `duration` s.
+pub fn coupled_scene(grains: usize, duration: f64, phi_deg: f64, beta_deg: f64) -> String {
+    let box_and_effects = box_and_effects(beta_deg);
+    format!(
+        r#"[run]
+duration_s = {duration}
+output_interval_s = 2e-4
+profile_interval_s = 1e-3
+checkpoint_interval_s = 1e-3
+trace_interval_s = 1e-3
+seed = 7
+
+{box_and_effects}
 [material]
 k1_n_m = 1e4
 
@@ -123,6 +131,7 @@ pub fn settled_scene(phi_deg: f64, beta_deg: f64, bed: Bed, material: &str) -> S
 
 /// The snapshot scene with its forcing and bed sections given.
 pub fn scene_with(beta_deg: f64, material: &str, forcing: &str, bed: &str) -> String {
+    let box_and_effects = box_and_effects(beta_deg);
     format!(
         r#"[run]
 duration_s = 0.01
@@ -132,23 +141,7 @@ profile_interval_s = 0.005
 checkpoint_interval_s = 0.005
 seed = 7
 
-[domain]
-lx_m = 0.006
-ly_m = 0.005
-beta_deg = {beta_deg}
-
-[effects]
-gravity = true
-contacts = true
-plane = true
-rotation = true
-fluid = true
-eddy_viscosity = true
-buoyancy = true
-drag = true
-added_mass = true
-fluid_acceleration = true
-
+{box_and_effects}
 [material]
 {material}
 [fluid]
