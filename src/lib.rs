@@ -13,6 +13,7 @@ pub mod coupling;
 pub mod engine;
 pub mod fluid;
 pub mod forcing;
+pub mod memory;
 pub mod observe;
 pub mod particle;
 pub mod repose;

@@ -2,6 +2,7 @@
 //! module per sub-command; every failure becomes a one-line message and a
 //! non-zero exit code, never a panic.
 
+mod bench;
 mod composite;
 mod formula;
 mod plot;
@@ -38,6 +39,8 @@ enum Command {
     Plot(plot::Args),
     /// Angle of repose of a bed tilted by rotating gravity (seed §5.5); writes CSV + JSON to --out.
     Repose(repose::Args),
+    /// Particle-steps per second and heap bytes per grain of a benchmark bed or a scene, as JSON.
+    Bench(bench::Args),
 }
 
 /// A user-facing failure: printed as `surfdem: <message>` and exit code 2.
@@ -56,6 +59,7 @@ pub fn main() -> ExitCode {
         Command::Settle(args) => simulate::settle(&args),
         Command::Plot(args) => plot::run(&args),
         Command::Repose(args) => repose::run(&args),
+        Command::Bench(args) => bench::run(&args),
     };
     match result {
         Ok(json) => {

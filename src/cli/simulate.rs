@@ -47,7 +47,7 @@ pub struct SettleArgs {
     pub out: PathBuf,
 }
 
-fn load(path: &std::path::Path) -> Result<Scene, CliError> {
+pub(super) fn load(path: &std::path::Path) -> Result<Scene, CliError> {
     let loaded = scene::load(path).map_err(|e| CliError(e.to_string()))?;
     Scene::new(loaded).map_err(|e| CliError(e.to_string()))
 }

@@ -4,6 +4,7 @@
 //! list is merged with the old one, so the history (a_max of eq 3.8 and the tangential
 //! displacement of eq 3.10) survives without hashing.
 
+use crate::memory::HeapBytes;
 use nalgebra::Vector3;
 
 /// Candidate pairs (from the neighbour search) and their contact state.
@@ -25,6 +26,23 @@ pub struct ContactList {
     old_j: Vec<u32>,
     old_a_max: Vec<f64>,
     old_xi: Vec<Vector3<f64>>,
+}
+
+impl HeapBytes for ContactList {
+    /// The current and the previous (merge buffer) pair arrays.
+    fn heap_bytes(&self) -> usize {
+        self.i.heap_bytes()
+            + self.j.heap_bytes()
+            + self.a_max.heap_bytes()
+            + self.xi.heap_bytes()
+            + self.force.heap_bytes()
+            + self.torque_i.heap_bytes()
+            + self.torque_j.heap_bytes()
+            + self.old_i.heap_bytes()
+            + self.old_j.heap_bytes()
+            + self.old_a_max.heap_bytes()
+            + self.old_xi.heap_bytes()
+    }
 }
 
 impl ContactList {

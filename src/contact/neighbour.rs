@@ -10,6 +10,7 @@
 
 use super::periodic::PeriodicBox;
 use super::{check_range, ContactError};
+use crate::memory::HeapBytes;
 use crate::particle::{BodyKind, Elements};
 use nalgebra::Vector3;
 
@@ -50,6 +51,18 @@ fn stencil(c: usize, n: usize, periodic: bool) -> ([usize; 3], usize) {
         }
     }
     (out, len)
+}
+
+impl HeapBytes for NeighbourSearch {
+    /// Cell arrays, reference positions and the pair list.
+    fn heap_bytes(&self) -> usize {
+        self.cell_start.heap_bytes()
+            + self.cell_items.heap_bytes()
+            + self.cell_of.heap_bytes()
+            + self.fill.heap_bytes()
+            + self.reference.heap_bytes()
+            + self.pairs.heap_bytes()
+    }
 }
 
 impl NeighbourSearch {

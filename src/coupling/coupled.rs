@@ -27,6 +27,7 @@ use super::grain_force::{fluid_force, FluidAtGrain, FluidForce, ForceTerms, Grai
 use super::slab_volume::{for_each_body_slab, BallPair, SlabBody};
 use crate::engine::World;
 use crate::fluid::column::SlabColumn;
+use crate::memory::HeapBytes;
 use crate::particle::{Bodies, BodyKind, Elements};
 use nalgebra::Vector3;
 use thiserror::Error;
@@ -115,6 +116,19 @@ fn grain_shape(bodies: &Bodies, elements: &Elements, b: usize, area_weight: f64)
         GrainShape::ball_pair(elements.radius[e], elements.radius[e + 1], d, area_weight)
     } else {
         GrainShape::sphere(elements.radius[e])
+    }
+}
+
+impl HeapBytes for CoupledWorld {
+    /// The world, the column, and the coupling's shapes, slab weights and per-grain
+    /// scratch. The free-stream closure (e.g. a time-series forcing's table) is not counted.
+    fn heap_bytes(&self) -> usize {
+        self.state.world.heap_bytes()
+            + self.state.column.heap_bytes()
+            + self.shapes.heap_bytes()
+            + self.slab_weights.heap_bytes()
+            + self.weight_start.heap_bytes()
+            + self.grains.capacity() * std::mem::size_of::<GrainStep>()
     }
 }
 

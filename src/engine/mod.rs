@@ -19,6 +19,7 @@ use crate::contact::normal::WaltonBraun;
 use crate::contact::periodic::PeriodicBox;
 use crate::contact::tangential::TangentialSpring;
 use crate::contact::ContactError;
+use crate::memory::HeapBytes;
 use crate::particle::{Bodies, BodyKind, Elements, ParticleError, ParticleSet};
 use nalgebra::{UnitQuaternion, Vector3};
 use thiserror::Error;
@@ -144,6 +145,29 @@ pub struct World {
     external: Option<External>,
     report: Option<TimeStepReport>,
     stats: Stats,
+}
+
+impl HeapBytes for World {
+    /// Bodies, elements, force and torque arrays, the contact list, the neighbour
+    /// search, the plane contacts, the Gear state and the external arrays (if any).
+    fn heap_bytes(&self) -> usize {
+        let p = &self.plane;
+        let plane =
+            p.a_max.heap_bytes() + p.xi.heap_bytes() + p.force.heap_bytes() + p.torque.heap_bytes();
+        let external = self
+            .external
+            .as_ref()
+            .map_or(0, |x| x.force.heap_bytes() + x.added_mass.heap_bytes());
+        self.bodies.heap_bytes()
+            + self.elements.heap_bytes()
+            + self.force.heap_bytes()
+            + self.torque.heap_bytes()
+            + self.contacts.heap_bytes()
+            + self.neighbours.heap_bytes()
+            + plane
+            + self.gear.heap_bytes()
+            + external
+    }
 }
 
 impl World {

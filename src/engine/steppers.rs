@@ -8,6 +8,7 @@
 //! by Euler's equations for composites) and on the quaternion.
 
 use super::{External, World};
+use crate::memory::HeapBytes;
 use crate::particle::BodyKind;
 use crate::rigid_body::{angular_velocity_space, euler_rhs, free_rotation_step, quaternion_rate};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
@@ -70,6 +71,12 @@ pub(super) struct GearState {
     trans: Vec<[Vector3<f64>; 5]>,
     rot: Vec<[Vector3<f64>; 4]>,
     quat: Vec<[Quaternion<f64>; 4]>,
+}
+
+impl HeapBytes for GearState {
+    fn heap_bytes(&self) -> usize {
+        self.trans.heap_bytes() + self.rot.heap_bytes() + self.quat.heap_bytes()
+    }
 }
 
 impl GearState {

@@ -18,6 +18,7 @@
 
 use super::eddy_viscosity::MixingLength;
 use super::tridiagonal;
+use crate::memory::HeapBytes;
 
 /// Smallest fluid fraction 1 − N used in a slab's mass (a guard: packed
 /// spheres never exceed N ≈ 0.74, so this only acts on corrupted input).
@@ -97,6 +98,24 @@ pub struct SlabColumn {
     upper: Vec<f64>,
     sweep: Vec<f64>,
     rhs: Vec<f64>,
+}
+
+impl HeapBytes for SlabColumn {
+    /// Slab fields and the tridiagonal scratch.
+    fn heap_bytes(&self) -> usize {
+        self.velocity.heap_bytes()
+            + self.acceleration.heap_bytes()
+            + self.concentration.heap_bytes()
+            + self.grain_force.heap_bytes()
+            + self.nu_eff.heap_bytes()
+            + self.conductance.heap_bytes()
+            + self.stiffness.heap_bytes()
+            + self.lower.heap_bytes()
+            + self.diag.heap_bytes()
+            + self.upper.heap_bytes()
+            + self.sweep.heap_bytes()
+            + self.rhs.heap_bytes()
+    }
 }
 
 impl SlabColumn {

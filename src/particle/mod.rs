@@ -6,6 +6,7 @@
 //! Positions given here are user coordinates; the engine moves x and y into its
 //! exact periodic representation when a [`crate::engine::World`] is built.
 
+use crate::memory::HeapBytes;
 use crate::shape::composite::Composite;
 use nalgebra::{UnitQuaternion, Vector3};
 use thiserror::Error;
@@ -70,6 +71,31 @@ pub struct Elements {
     pub arm: Vec<Vector3<f64>>,
     /// Centre in space (m); updated each step.
     pub position: Vec<Vector3<f64>>,
+}
+
+impl HeapBytes for Bodies {
+    fn heap_bytes(&self) -> usize {
+        self.position.heap_bytes()
+            + self.velocity.heap_bytes()
+            + self.omega.heap_bytes()
+            + self.angular_momentum.heap_bytes()
+            + self.orientation.heap_bytes()
+            + self.mass.heap_bytes()
+            + self.inv_mass.heap_bytes()
+            + self.inertia.heap_bytes()
+            + self.kind.heap_bytes()
+            + self.first_element.heap_bytes()
+    }
+}
+
+impl HeapBytes for Elements {
+    fn heap_bytes(&self) -> usize {
+        self.body.heap_bytes()
+            + self.radius.heap_bytes()
+            + self.offset_body.heap_bytes()
+            + self.arm.heap_bytes()
+            + self.position.heap_bytes()
+    }
 }
 
 /// Bodies and their elements, built by the `add_*` methods.

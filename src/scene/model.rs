@@ -10,6 +10,8 @@ use crate::coupling::coupled::{CoupledState, CoupledWorld, FreeStream};
 use crate::engine::{EngineError, World};
 use crate::fluid::column::SlabColumn;
 use crate::forcing::Forcing;
+use crate::memory::HeapBytes;
+use crate::particle::BodyKind;
 use serde::{Deserialize, Serialize};
 
 /// The column stepped on its own: a fluid-only scene.
@@ -41,6 +43,16 @@ pub enum ModelState {
 fn free_stream(forcing: &Forcing) -> FreeStream {
     let f = forcing.clone();
     Box::new(move |t| f.acceleration(t))
+}
+
+impl HeapBytes for Model {
+    fn heap_bytes(&self) -> usize {
+        match self {
+            Model::Grains(w) => w.heap_bytes(),
+            Model::Coupled(c) => c.heap_bytes(),
+            Model::Fluid(f) => f.column.heap_bytes(),
+        }
+    }
 }
 
 impl Model {
@@ -154,6 +166,15 @@ impl Model {
             Model::Coupled(c) => c.world().stats().steps,
             Model::Fluid(f) => f.steps,
         }
+    }
+
+    /// (mobile, fixed) bodies; (0, 0) for a fluid-only model.
+    pub fn grain_counts(&self) -> (usize, usize) {
+        self.world().map_or((0, 0), |w| {
+            let kinds = &w.bodies().kind;
+            let fixed = kinds.iter().filter(|&&k| k == BodyKind::Fixed).count();
+            (kinds.len() - fixed, fixed)
+        })
     }
 
     pub fn world(&self) -> Option<&World> {

@@ -1,0 +1,144 @@
+//! `surfdem bench`: particle-steps per second of a benchmark bed under the dry protocol
+//! (`bed::benchmark`) or of a scene's model, and its heap footprint per grain.
+//! Spec: spec/cli.md ("surfdem bench").
+
+use super::simulate::load;
+use super::CliError;
+use crate::bed::benchmark;
+use crate::memory::HeapBytes;
+use crate::run::settle;
+use crate::scene::model::Model;
+use serde_json::{json, Value};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// The engines `--engine` accepts.
+pub const ENGINES: [&str; 1] = ["reference"];
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// Scene file (TOML): time its model's step, after its settle phase if it has one.
+    pub scene: Option<PathBuf>,
+    /// Benchmark bed file (`id,x,y,z,diameter` rows and a `# box (m): x 0 LX, y 0 LY`
+    /// line): time the dry protocol of ../shared/benchmarks/README.md on it.
+    #[arg(long)]
+    pub bed: Option<PathBuf>,
+    /// Timed steps (at least 1).
+    #[arg(long, default_value_t = 2000)]
+    pub steps: u64,
+    /// Untimed steps before the timing (neighbour lists built, contacts formed).
+    #[arg(long, default_value_t = 200)]
+    pub warmup: u64,
+    /// Engine to time (only "reference" for now).
+    #[arg(long, default_value = "reference")]
+    pub engine: String,
+}
+
+/// What is being timed: a model and the forcing its step takes.
+struct Subject {
+    kind: &'static str,
+    source: PathBuf,
+    model: Model,
+    forcing: Option<crate::forcing::Forcing>,
+    dt: f64,
+    settle: Option<Value>,
+}
+
+fn bed_subject(path: &Path) -> Result<Subject, CliError> {
+    let bed = benchmark::read(path).map_err(|e| CliError(e.to_string()))?;
+    let world = bed
+        .world()
+        .map_err(|e| CliError(format!("{}: cannot build the bed: {e}", path.display())))?;
+    Ok(Subject {
+        kind: "bed",
+        source: path.to_path_buf(),
+        model: Model::Grains(world),
+        forcing: None,
+        dt: benchmark::DT,
+        settle: None,
+    })
+}
+
+/// The scene's model as `surfdem run` builds it: a generated bed is settled first
+/// (untimed; its report and wall time are printed under "settle").
+fn scene_subject(path: &Path) -> Result<Subject, CliError> {
+    let scene = load(path)?;
+    let err = |e: &dyn std::fmt::Display| CliError(e.to_string());
+    let (scene, settle) = match &scene.settle {
+        Some(spec) => {
+            let start = Instant::now();
+            let (bed, report) = settle::settle(&scene, spec).map_err(|e| err(&e))?;
+            let wall = start.elapsed().as_secs_f64();
+            let mut v = json!(report);
+            v["wall_s"] = json!(wall);
+            (settle::with_bed(&scene, &bed), Some(v))
+        }
+        None => (scene, None),
+    };
+    let model = Model::new(&scene).map_err(|e| err(&e))?;
+    Ok(Subject {
+        kind: "scene",
+        source: path.to_path_buf(),
+        model,
+        forcing: scene.forcing.clone(),
+        dt: scene.dt,
+        settle,
+    })
+}
+
+pub fn run(args: &Args) -> Result<Value, CliError> {
+    if !ENGINES.contains(&args.engine.as_str()) {
+        return Err(CliError(format!(
+            "--engine {:?} is not available: allowed {}",
+            args.engine,
+            ENGINES.join(", ")
+        )));
+    }
+    if args.steps == 0 {
+        return Err(CliError(
+            "--steps 0 is out of range: allowed an integer >= 1".into(),
+        ));
+    }
+    let mut subject = match (&args.scene, &args.bed) {
+        (None, Some(bed)) => bed_subject(bed)?,
+        (Some(scene), None) => scene_subject(scene)?,
+        _ => {
+            return Err(CliError(
+                "give either SCENE.toml or --bed FILE.csv (one of them)".into(),
+            ))
+        }
+    };
+    let (grains, fixed) = subject.model.grain_counts();
+    if grains == 0 {
+        return Err(CliError(format!(
+            "{}: the model has no mobile grains: nothing to benchmark (allowed: a scene or bed with at least 1 mobile grain)",
+            subject.source.display()
+        )));
+    }
+    let forcing = subject.forcing.as_ref();
+    for _ in 0..args.warmup {
+        subject.model.step(forcing);
+    }
+    let start = Instant::now();
+    for _ in 0..args.steps {
+        subject.model.step(forcing);
+    }
+    let wall_s = start.elapsed().as_secs_f64();
+    let heap_bytes = subject.model.heap_bytes();
+    Ok(json!({
+        "engine": args.engine,
+        "kind": subject.kind,
+        "source": subject.source.display().to_string(),
+        "grains": grains,
+        "fixed_grains": fixed,
+        "dt_s": subject.dt,
+        "warmup_steps": args.warmup,
+        "steps": args.steps,
+        "wall_s": wall_s,
+        "seconds_per_step": wall_s / args.steps as f64,
+        "particle_steps_per_s": grains as f64 * args.steps as f64 / wall_s,
+        "heap_bytes": heap_bytes,
+        "bytes_per_grain": heap_bytes as f64 / grains as f64,
+        "settle": subject.settle,
+    }))
+}
