@@ -4,7 +4,6 @@
 
 use super::checkpoint::Checkpoint;
 use crate::observe::periods::period_stats;
-use crate::particle::BodyKind;
 use crate::scene::model::Model;
 use crate::scene::Scene;
 use serde_json::json;
@@ -41,15 +40,7 @@ pub fn summary(
     wall_s: f64,
     output_every: u64,
 ) -> serde_json::Value {
-    let (grains, fixed) = model.world().map_or((0, 0), |w| {
-        let fixed = w
-            .bodies()
-            .kind
-            .iter()
-            .filter(|&&k| k == BodyKind::Fixed)
-            .count();
-        (w.len() - fixed, fixed)
-    });
+    let (grains, fixed) = model.grain_counts();
     let steps = model.steps();
     let dt_out = output_every as f64 * scene.dt;
     let q: Vec<f64> = cp.samples.iter().map(|s| s.q).collect();
