@@ -269,22 +269,30 @@ impl CoupledWorld {
         let dt = self.state.world.config().dt;
         let a_inf = (self.free_stream)(self.state.world.time() + 0.5 * dt);
         self.update_concentration();
-        self.grain_forces(Vector3::new(a_inf[0], a_inf[1], 0.0));
-        let (force, added_mass) = self
-            .state
-            .world
-            .external_mut()
-            .expect("CoupledWorld::new enables the external arrays");
-        for g in &self.grains {
-            force[g.body] = g.force.on_grain;
-            added_mass[g.body] = g.force.added_mass;
+        // With every eq 3.12 term off the grains and the slabs exchange nothing: the
+        // external arrays and the slab forces stay at their initial zeros, so skipping
+        // (c) and (e) gives the same numbers at no cost.
+        let exchange = self.state.terms.any();
+        if exchange {
+            self.grain_forces(Vector3::new(a_inf[0], a_inf[1], 0.0));
+            let (force, added_mass) = self
+                .state
+                .world
+                .external_mut()
+                .expect("CoupledWorld::new enables the external arrays");
+            for g in &self.grains {
+                force[g.body] = g.force.on_grain;
+                added_mass[g.body] = g.force.added_mass;
+            }
         }
         self.state.world.step();
-        for g in &mut self.grains {
-            let du_dt = (self.state.world.velocity(g.body) - g.velocity) / dt;
-            g.reaction = g.force.on_fluid(&du_dt);
+        if exchange {
+            for g in &mut self.grains {
+                let du_dt = (self.state.world.velocity(g.body) - g.velocity) / dt;
+                g.reaction = g.force.on_fluid(&du_dt);
+            }
+            self.spread_reactions();
         }
-        self.spread_reactions();
         self.state.column.step(dt, a_inf);
     }
 
