@@ -81,7 +81,15 @@ fn render(name: &str, text: &str) -> String {
 }
 
 fn snapshot(name: &str, phi_deg: f64, beta_deg: f64, bed: Bed) {
-    let text = render(name, &settled_scene(phi_deg, beta_deg, bed, MATERIAL));
+    let mut scene = settled_scene(phi_deg, beta_deg, bed, MATERIAL);
+    if let Bed::Composites = bed {
+        // The composite coupled step costs ~60× a sphere's (the union slab volumes,
+        // spec/fast-path.md): 4 ms sampled every 1 ms keeps the run to seconds.
+        scene = scene
+            .replace("duration_s = 0.01", "duration_s = 0.004")
+            .replace("output_interval_s = 0.002", "output_interval_s = 0.001");
+    }
+    let text = render(name, &scene);
     golden().bind(|| insta::assert_snapshot!(name, text));
 }
 
