@@ -28,3 +28,16 @@ impl<T: HeapBytes> HeapBytes for Option<T> {
         self.as_ref().map_or(0, HeapBytes::heap_bytes)
     }
 }
+
+/// Implements [`HeapBytes`] for a struct as the sum over the listed fields (each a
+/// `HeapBytes` value: a Vec of plain data, an array or Option of them, or a struct).
+macro_rules! heap_bytes_of_fields {
+    ($ty:ty: $($($field:ident).+),+ $(,)?) => {
+        impl $crate::memory::HeapBytes for $ty {
+            fn heap_bytes(&self) -> usize {
+                0 $(+ $crate::memory::HeapBytes::heap_bytes(&self.$($field).+))+
+            }
+        }
+    };
+}
+pub(crate) use heap_bytes_of_fields;

@@ -4,7 +4,6 @@
 //! list is merged with the old one, so the history (a_max of eq 3.8 and the tangential
 //! displacement of eq 3.10) survives without hashing.
 
-use crate::memory::HeapBytes;
 use nalgebra::Vector3;
 
 /// Candidate pairs (from the neighbour search) and their contact state.
@@ -28,22 +27,9 @@ pub struct ContactList {
     old_xi: Vec<Vector3<f64>>,
 }
 
-impl HeapBytes for ContactList {
-    /// The current and the previous (merge buffer) pair arrays.
-    fn heap_bytes(&self) -> usize {
-        self.i.heap_bytes()
-            + self.j.heap_bytes()
-            + self.a_max.heap_bytes()
-            + self.xi.heap_bytes()
-            + self.force.heap_bytes()
-            + self.torque_i.heap_bytes()
-            + self.torque_j.heap_bytes()
-            + self.old_i.heap_bytes()
-            + self.old_j.heap_bytes()
-            + self.old_a_max.heap_bytes()
-            + self.old_xi.heap_bytes()
-    }
-}
+// The current and the previous (merge buffer) pair arrays.
+crate::memory::heap_bytes_of_fields!(ContactList: i, j, a_max, xi, force, torque_i, torque_j,
+    old_i, old_j, old_a_max, old_xi);
 
 impl ContactList {
     /// Number of candidate pairs.

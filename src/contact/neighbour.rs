@@ -10,7 +10,6 @@
 
 use super::periodic::PeriodicBox;
 use super::{check_range, ContactError};
-use crate::memory::HeapBytes;
 use crate::particle::{BodyKind, Elements};
 use nalgebra::Vector3;
 
@@ -53,17 +52,9 @@ fn stencil(c: usize, n: usize, periodic: bool) -> ([usize; 3], usize) {
     (out, len)
 }
 
-impl HeapBytes for NeighbourSearch {
-    /// Cell arrays, reference positions and the pair list.
-    fn heap_bytes(&self) -> usize {
-        self.cell_start.heap_bytes()
-            + self.cell_items.heap_bytes()
-            + self.cell_of.heap_bytes()
-            + self.fill.heap_bytes()
-            + self.reference.heap_bytes()
-            + self.pairs.heap_bytes()
-    }
-}
+// Cell arrays, reference positions and the pair list.
+crate::memory::heap_bytes_of_fields!(NeighbourSearch: cell_start, cell_items, cell_of, fill,
+    reference, pairs);
 
 impl NeighbourSearch {
     /// Search for elements up to `max_radius` (m) with Verlet `skin` (m) in `bx`.

@@ -19,7 +19,6 @@ use crate::contact::normal::WaltonBraun;
 use crate::contact::periodic::PeriodicBox;
 use crate::contact::tangential::TangentialSpring;
 use crate::contact::ContactError;
-use crate::memory::HeapBytes;
 use crate::particle::{Bodies, BodyKind, Elements, ParticleError, ParticleSet};
 use nalgebra::{UnitQuaternion, Vector3};
 use thiserror::Error;
@@ -147,28 +146,12 @@ pub struct World {
     stats: Stats,
 }
 
-impl HeapBytes for World {
-    /// Bodies, elements, force and torque arrays, the contact list, the neighbour
-    /// search, the plane contacts, the Gear state and the external arrays (if any).
-    fn heap_bytes(&self) -> usize {
-        let p = &self.plane;
-        let plane =
-            p.a_max.heap_bytes() + p.xi.heap_bytes() + p.force.heap_bytes() + p.torque.heap_bytes();
-        let external = self
-            .external
-            .as_ref()
-            .map_or(0, |x| x.force.heap_bytes() + x.added_mass.heap_bytes());
-        self.bodies.heap_bytes()
-            + self.elements.heap_bytes()
-            + self.force.heap_bytes()
-            + self.torque.heap_bytes()
-            + self.contacts.heap_bytes()
-            + self.neighbours.heap_bytes()
-            + plane
-            + self.gear.heap_bytes()
-            + external
-    }
-}
+crate::memory::heap_bytes_of_fields!(PlaneContacts: a_max, xi, force, torque);
+crate::memory::heap_bytes_of_fields!(External: force, added_mass);
+// Bodies, elements, force and torque arrays, the contact list, the neighbour search,
+// the plane contacts, the Gear state and the external arrays (if any).
+crate::memory::heap_bytes_of_fields!(World: bodies, elements, force, torque, contacts,
+    neighbours, plane, gear, external);
 
 impl World {
     /// Builds a world: checks dt, moves positions into the periodic representation,

@@ -8,7 +8,6 @@
 //! by Euler's equations for composites) and on the quaternion.
 
 use super::{External, World};
-use crate::memory::HeapBytes;
 use crate::particle::BodyKind;
 use crate::rigid_body::{angular_velocity_space, euler_rhs, free_rotation_step, quaternion_rate};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
@@ -73,11 +72,7 @@ pub(super) struct GearState {
     quat: Vec<[Quaternion<f64>; 4]>,
 }
 
-impl HeapBytes for GearState {
-    fn heap_bytes(&self) -> usize {
-        self.trans.heap_bytes() + self.rot.heap_bytes() + self.quat.heap_bytes()
-    }
-}
+crate::memory::heap_bytes_of_fields!(GearState: trans, rot, quat);
 
 impl GearState {
     /// Starts from the current state and forces; higher derivatives zero.

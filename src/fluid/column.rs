@@ -18,7 +18,6 @@
 
 use super::eddy_viscosity::MixingLength;
 use super::tridiagonal;
-use crate::memory::HeapBytes;
 
 /// Smallest fluid fraction 1 − N used in a slab's mass (a guard: packed
 /// spheres never exceed N ≈ 0.74, so this only acts on corrupted input).
@@ -100,23 +99,9 @@ pub struct SlabColumn {
     rhs: Vec<f64>,
 }
 
-impl HeapBytes for SlabColumn {
-    /// Slab fields and the tridiagonal scratch.
-    fn heap_bytes(&self) -> usize {
-        self.velocity.heap_bytes()
-            + self.acceleration.heap_bytes()
-            + self.concentration.heap_bytes()
-            + self.grain_force.heap_bytes()
-            + self.nu_eff.heap_bytes()
-            + self.conductance.heap_bytes()
-            + self.stiffness.heap_bytes()
-            + self.lower.heap_bytes()
-            + self.diag.heap_bytes()
-            + self.upper.heap_bytes()
-            + self.sweep.heap_bytes()
-            + self.rhs.heap_bytes()
-    }
-}
+// Slab fields and the tridiagonal scratch.
+crate::memory::heap_bytes_of_fields!(SlabColumn: velocity, acceleration, concentration,
+    grain_force, nu_eff, conductance, stiffness, lower, diag, upper, sweep, rhs);
 
 impl SlabColumn {
     /// A column of `n_slabs` slabs of `thickness` m, at rest.

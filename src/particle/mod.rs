@@ -6,7 +6,6 @@
 //! Positions given here are user coordinates; the engine moves x and y into its
 //! exact periodic representation when a [`crate::engine::World`] is built.
 
-use crate::memory::HeapBytes;
 use crate::shape::composite::Composite;
 use nalgebra::{UnitQuaternion, Vector3};
 use thiserror::Error;
@@ -73,30 +72,10 @@ pub struct Elements {
     pub position: Vec<Vector3<f64>>,
 }
 
-impl HeapBytes for Bodies {
-    fn heap_bytes(&self) -> usize {
-        self.position.heap_bytes()
-            + self.velocity.heap_bytes()
-            + self.omega.heap_bytes()
-            + self.angular_momentum.heap_bytes()
-            + self.orientation.heap_bytes()
-            + self.mass.heap_bytes()
-            + self.inv_mass.heap_bytes()
-            + self.inertia.heap_bytes()
-            + self.kind.heap_bytes()
-            + self.first_element.heap_bytes()
-    }
-}
+crate::memory::heap_bytes_of_fields!(Bodies: position, velocity, omega, angular_momentum,
+    orientation, mass, inv_mass, inertia, kind, first_element);
 
-impl HeapBytes for Elements {
-    fn heap_bytes(&self) -> usize {
-        self.body.heap_bytes()
-            + self.radius.heap_bytes()
-            + self.offset_body.heap_bytes()
-            + self.arm.heap_bytes()
-            + self.position.heap_bytes()
-    }
-}
+crate::memory::heap_bytes_of_fields!(Elements: body, radius, offset_body, arm, position);
 
 /// Bodies and their elements, built by the `add_*` methods.
 #[derive(Clone, Debug, Default)]
