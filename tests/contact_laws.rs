@@ -31,114 +31,75 @@ fn law(k3: f64) -> WaltonBraun {
 /// rounding and far below any branch mistake (the branches differ by ≥ 10 %).
 const LAW_EPS: f64 = 1e-12;
 
+/// Drives `walton_braun_force` along `path` from a fresh contact: at each overlap `a` (m)
+/// the force must be `f` (N; exactly 0 where 0 is expected) and a_max must then be
+/// `a_max` (m).
+fn follow(wb: &WaltonBraun, path: &[(f64, f64, f64)]) {
+    let mut a_max = 0.0;
+    for &(a, f, a_max_after) in path {
+        let got = walton_braun_force(wb, a, &mut a_max);
+        if f == 0.0 {
+            assert_eq!(got, 0.0, "F at a = {a:e}");
+        } else {
+            assert_relative_eq!(got, f, max_relative = LAW_EPS);
+        }
+        assert_eq!(a_max, a_max_after, "a_max after a = {a:e}");
+    }
+}
+
 #[test]
 fn eq_3_8_reload_below_a_max_follows_k2_line_then_k1_beyond() {
-    let wb = law(0.0);
-    let mut a_max = 0.0;
-    // eq 3.7, virgin loading to a_max = 1 µm: F = k1 a, a_max follows a.
-    for (a, f) in [(0.5e-6, 0.05), (1.0e-6, 0.1)] {
-        assert_relative_eq!(
-            walton_braun_force(&wb, a, &mut a_max),
-            f,
-            max_relative = LAW_EPS
-        );
-        assert_eq!(a_max, a);
-    }
-    // eq 3.8, partial unload to 0.9 µm: a0 = 0.75 µm, F = 4e5 × 0.15e-6 = 0.06 N
-    // (the loading line would give 0.09 N).
-    assert_relative_eq!(
-        walton_braun_force(&wb, 0.9e-6, &mut a_max),
-        0.06,
-        max_relative = LAW_EPS
+    follow(
+        &law(0.0),
+        &[
+            // eq 3.7, virgin loading to a_max = 1 µm: F = k1 a, a_max follows a.
+            (0.5e-6, 0.05, 0.5e-6),
+            (1.0e-6, 0.1, 1.0e-6),
+            // eq 3.8, partial unload to 0.9 µm: a0 = 0.75 µm, F = 4e5 × 0.15e-6 = 0.06 N
+            // (the loading line would give 0.09 N); a_max is kept.
+            (0.9e-6, 0.06, 1.0e-6),
+            // Reload below a_max: back up the same k2 line, not the k1 line (0.095 N).
+            (0.95e-6, 0.08, 1.0e-6),
+            // The k2 line meets the k1 line at a_max: k2 (a_max − a0) = k1 a_max = 0.1 N.
+            (1.0e-6, 0.1, 1.0e-6),
+            // Beyond a_max: virgin loading on k1 again, a_max updated to 1.2 µm.
+            (1.2e-6, 0.12, 1.2e-6),
+            // New unloading line: a0 = 0.9 µm; at 1.0 µm F = 4e5 × 0.1e-6 = 0.04 N.
+            (1.0e-6, 0.04, 1.2e-6),
+            // Below a0 the force is clipped at 0 (no attraction), a_max is kept (only
+            // geometric separation resets it, in the engine).
+            (0.8e-6, 0.0, 1.2e-6),
+            (1e-12, 0.0, 1.2e-6),
+            // Reload from inside the force-free gap: the same k2 line (elastic).
+            (1.0e-6, 0.04, 1.2e-6),
+        ],
     );
-    assert_eq!(a_max, 1.0e-6, "unloading keeps a_max");
-    // Reload below a_max: back up the same k2 line, not the k1 line (0.095 N).
-    assert_relative_eq!(
-        walton_braun_force(&wb, 0.95e-6, &mut a_max),
-        0.08,
-        max_relative = LAW_EPS
-    );
-    assert_eq!(a_max, 1.0e-6, "reloading below a_max keeps a_max");
-    // The k2 line meets the k1 line at a_max: k2 (a_max − a0) = k1 a_max = 0.1 N.
-    assert_relative_eq!(
-        walton_braun_force(&wb, 1.0e-6, &mut a_max),
-        0.1,
-        max_relative = LAW_EPS
-    );
-    // Beyond a_max: virgin loading on k1 again, a_max updated to 1.2 µm.
-    assert_relative_eq!(
-        walton_braun_force(&wb, 1.2e-6, &mut a_max),
-        0.12,
-        max_relative = LAW_EPS
-    );
-    assert_eq!(a_max, 1.2e-6);
-    // New unloading line: a0 = 0.9 µm; at 1.0 µm F = 4e5 × 0.1e-6 = 0.04 N.
-    assert_relative_eq!(
-        walton_braun_force(&wb, 1.0e-6, &mut a_max),
-        0.04,
-        max_relative = LAW_EPS
-    );
-    // Below a0 the force is clipped at 0 (no attraction), a_max is kept (only geometric
-    // separation resets it, in the engine).
-    assert_eq!(walton_braun_force(&wb, 0.8e-6, &mut a_max), 0.0);
-    assert_eq!(walton_braun_force(&wb, 1e-12, &mut a_max), 0.0);
-    assert_eq!(a_max, 1.2e-6);
-    // Reload from inside the force-free gap: the same k2 line (elastic), 0.04 N at 1 µm.
-    assert_relative_eq!(
-        walton_braun_force(&wb, 1.0e-6, &mut a_max),
-        0.04,
-        max_relative = LAW_EPS
-    );
-    assert_eq!(a_max, 1.2e-6);
 }
 
 #[test]
 fn eq_3_8_k3_branch_max_of_k2_line_and_k3_line() {
     // k3 = 5e4 = k1/2. After loading to a_max = 1 µm, a0 = 0.75 µm; the lines
     // k2 (a − a0) and k3 a cross at a* = k2 a0 / (k2 − k3) = 4e5 × 0.75e-6 / 3.5e5 ≈ 0.857 µm.
-    let wb = law(5e4);
-    let mut a_max = 0.0;
-    assert_relative_eq!(
-        walton_braun_force(&wb, 1.0e-6, &mut a_max),
-        0.1,
-        max_relative = LAW_EPS
-    );
-    // Above a*: the k2 line wins, 4e5 × 0.15e-6 = 0.06 N > 5e4 × 0.9e-6 = 0.045 N.
-    assert_relative_eq!(
-        walton_braun_force(&wb, 0.9e-6, &mut a_max),
-        0.06,
-        max_relative = LAW_EPS
-    );
-    // Below a*: the k3 line wins, 5e4 × 0.8e-6 = 0.04 N > 4e5 × 0.05e-6 = 0.02 N.
-    assert_relative_eq!(
-        walton_braun_force(&wb, 0.8e-6, &mut a_max),
-        0.04,
-        max_relative = LAW_EPS
-    );
-    // Below a0 the k2 line is negative; the k3 line keeps F = 5e4 × 0.3e-6 = 0.015 N > 0:
-    // with k3 > 0 the contact only lets go at geometric separation.
-    assert_relative_eq!(
-        walton_braun_force(&wb, 0.3e-6, &mut a_max),
-        0.015,
-        max_relative = LAW_EPS
-    );
-    // At the crossing both lines give k3 a* = 5e4 × 0.3e-6/0.35 N.
     let a_star = 4e5 * 0.75e-6 / 3.5e5;
-    assert_relative_eq!(
-        walton_braun_force(&wb, a_star, &mut a_max),
-        5e4 * a_star,
-        max_relative = LAW_EPS
+    follow(
+        &law(5e4),
+        &[
+            (1.0e-6, 0.1, 1.0e-6),
+            // Above a*: the k2 line wins, 4e5 × 0.15e-6 = 0.06 N > 5e4 × 0.9e-6 = 0.045 N.
+            (0.9e-6, 0.06, 1.0e-6),
+            // Below a*: the k3 line wins, 5e4 × 0.8e-6 = 0.04 N > 4e5 × 0.05e-6 = 0.02 N.
+            (0.8e-6, 0.04, 1.0e-6),
+            // Below a0 the k2 line is negative; the k3 line keeps F = 5e4 × 0.3e-6 = 0.015 N:
+            // with k3 > 0 the contact only lets go at geometric separation.
+            (0.3e-6, 0.015, 1.0e-6),
+            // At the crossing both lines give k3 a*.
+            (a_star, 5e4 * a_star, 1.0e-6),
+            // Reloading past a_max returns to the k1 line and updates a_max.
+            (1.1e-6, 0.11, 1.1e-6),
+            // F stays ≥ 0 everywhere; at a = 0 (touching) both branches vanish.
+            (0.0, 0.0, 1.1e-6),
+        ],
     );
-    // Reloading past a_max returns to the k1 line and updates a_max.
-    assert_relative_eq!(
-        walton_braun_force(&wb, 1.1e-6, &mut a_max),
-        0.11,
-        max_relative = LAW_EPS
-    );
-    assert_eq!(a_max, 1.1e-6);
-    // F stays ≥ 0 everywhere; at a = 0 (touching) both branches vanish.
-    assert_eq!(walton_braun_force(&wb, 0.0, &mut a_max), 0.0);
-    assert_eq!(a_max, 1.1e-6);
 }
 
 /// The test's own statement of eqs 3.7–3.8 (history form, spec/contact-normal.md).

@@ -23,6 +23,24 @@ fn whole_and_resumed(
     [whole, stopped, resumed]
 }
 
+/// The whole and the resumed run (see [`whole_and_resumed`]) ended in the same state and
+/// wrote the same bytes to each of `files`.
+fn assert_same_outputs(
+    dir: &std::path::Path,
+    whole: &serde_json::Value,
+    resumed: &serde_json::Value,
+    files: &[&str],
+) {
+    assert_eq!(whole["final_state_hash"], resumed["final_state_hash"]);
+    for f in files {
+        assert_eq!(
+            read(&dir.join("whole").join(f)),
+            read(&dir.join("part").join(f)),
+            "{f}"
+        );
+    }
+}
+
 /// A run killed after a checkpoint and resumed writes the same bytes and ends in the
 /// same state (hash of every position, velocity and slab velocity bit) as one that
 /// never stopped; the folder of the stopped run holds no final outputs.
@@ -38,15 +56,13 @@ fn resume_equals_uninterrupted_bit_for_bit() {
         assert!(part.join("checkpoint.bin").exists());
     });
     assert!(stopped["stopped_at_step"].as_u64().is_some());
-    assert_eq!(whole["final_state_hash"], resumed["final_state_hash"]);
+    assert_same_outputs(
+        &dir,
+        &whole,
+        &resumed,
+        &["flux.csv", "profiles.csv", "trace.csv"],
+    );
     assert_eq!(whole["steps"], resumed["steps"]);
-    for f in ["flux.csv", "profiles.csv", "trace.csv"] {
-        assert_eq!(
-            read(&dir.join("whole").join(f)),
-            read(&dir.join("part").join(f)),
-            "{f}"
-        );
-    }
     assert!(
         !dir.join("part/checkpoint.bin").exists(),
         "a finished run removes its checkpoint"
@@ -166,14 +182,7 @@ fn resume_with_gear_and_a_composite_equals_uninterrupted() {
         + "\n[[grains]]\ncomposite = { r1_m = 0.0005, ratio = 0.5, gamma2_rad = 1.9635 }\nposition_m = [0.003, 0.0025, 0.03]\nvelocity_m_s = [0.0, 0.0, -0.1]\nomega_rad_s = [20.0, 5.0, 0.0]\naxis = [1.0, 0.0, 1.0]\n";
     std::fs::write(dir.join("s.toml"), text).unwrap();
     let [whole, _, resumed] = whole_and_resumed(&dir, "1700", |_| ());
-    assert_eq!(whole["final_state_hash"], resumed["final_state_hash"]);
-    for f in ["flux.csv", "trace.csv"] {
-        assert_eq!(
-            read(&dir.join("whole").join(f)),
-            read(&dir.join("part").join(f)),
-            "{f}"
-        );
-    }
+    assert_same_outputs(&dir, &whole, &resumed, &["flux.csv", "trace.csv"]);
     // The composite (the last body) turned: its orientation quaternion changed.
     let trace = read(&dir.join("whole/trace.csv"));
     let id = trace
@@ -222,12 +231,10 @@ fn resume_with_live_contact_history_equals_uninterrupted() {
         assert!(live >= 40, "only {live} live contacts at the checkpoint");
         assert!(sheared >= 20, "only {sheared} of {live} contacts carry xi");
     });
-    assert_eq!(whole["final_state_hash"], resumed["final_state_hash"]);
-    for f in ["flux.csv", "profiles.csv", "trace.csv"] {
-        assert_eq!(
-            read(&dir.join("whole").join(f)),
-            read(&dir.join("part").join(f)),
-            "{f}"
-        );
-    }
+    assert_same_outputs(
+        &dir,
+        &whole,
+        &resumed,
+        &["flux.csv", "profiles.csv", "trace.csv"],
+    );
 }

@@ -27,7 +27,6 @@ use super::grain_force::{fluid_force, FluidAtGrain, FluidForce, ForceTerms, Grai
 use super::slab_volume::{for_each_body_slab, BallPair, SlabBody};
 use crate::engine::World;
 use crate::fluid::column::SlabColumn;
-use crate::memory::HeapBytes;
 use crate::particle::{Bodies, BodyKind, Elements};
 use nalgebra::Vector3;
 use thiserror::Error;
@@ -63,6 +62,7 @@ pub enum FluidAcceleration {
 }
 
 /// One mobile grain's share of the current step.
+#[derive(Clone, Copy)]
 struct GrainStep {
     body: usize,
     /// Σ of the slab volumes (the weights' denominator, equal to V up to round-off).
@@ -119,18 +119,10 @@ fn grain_shape(bodies: &Bodies, elements: &Elements, b: usize, area_weight: f64)
     }
 }
 
-impl HeapBytes for CoupledWorld {
-    /// The world, the column, and the coupling's shapes, slab weights and per-grain
-    /// scratch. The free-stream closure (e.g. a time-series forcing's table) is not counted.
-    fn heap_bytes(&self) -> usize {
-        self.state.world.heap_bytes()
-            + self.state.column.heap_bytes()
-            + self.shapes.heap_bytes()
-            + self.slab_weights.heap_bytes()
-            + self.weight_start.heap_bytes()
-            + self.grains.capacity() * std::mem::size_of::<GrainStep>()
-    }
-}
+// The world, the column, and the coupling's shapes, slab weights and per-grain scratch.
+// The free-stream closure (e.g. a time-series forcing's table) is not counted.
+crate::memory::heap_bytes_of_fields!(CoupledWorld: state.world, state.column, shapes,
+    slab_weights, weight_start, grains);
 
 impl CoupledWorld {
     /// Couples `world` (spheres, composites, fixed spheres) to `column` under a∞(t) =
@@ -269,30 +261,22 @@ impl CoupledWorld {
         let dt = self.state.world.config().dt;
         let a_inf = (self.free_stream)(self.state.world.time() + 0.5 * dt);
         self.update_concentration();
-        // With every eq 3.12 term off the grains and the slabs exchange nothing: the
-        // external arrays and the slab forces stay at their initial zeros, so skipping
-        // (c) and (e) gives the same numbers at no cost.
-        let exchange = self.state.terms.any();
-        if exchange {
-            self.grain_forces(Vector3::new(a_inf[0], a_inf[1], 0.0));
-            let (force, added_mass) = self
-                .state
-                .world
-                .external_mut()
-                .expect("CoupledWorld::new enables the external arrays");
-            for g in &self.grains {
-                force[g.body] = g.force.on_grain;
-                added_mass[g.body] = g.force.added_mass;
-            }
+        self.grain_forces(Vector3::new(a_inf[0], a_inf[1], 0.0));
+        let (force, added_mass) = self
+            .state
+            .world
+            .external_mut()
+            .expect("CoupledWorld::new enables the external arrays");
+        for g in &self.grains {
+            force[g.body] = g.force.on_grain;
+            added_mass[g.body] = g.force.added_mass;
         }
         self.state.world.step();
-        if exchange {
-            for g in &mut self.grains {
-                let du_dt = (self.state.world.velocity(g.body) - g.velocity) / dt;
-                g.reaction = g.force.on_fluid(&du_dt);
-            }
-            self.spread_reactions();
+        for g in &mut self.grains {
+            let du_dt = (self.state.world.velocity(g.body) - g.velocity) / dt;
+            g.reaction = g.force.on_fluid(&du_dt);
         }
+        self.spread_reactions();
         self.state.column.step(dt, a_inf);
     }
 

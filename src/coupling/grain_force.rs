@@ -53,11 +53,6 @@ impl ForceTerms {
         added_mass: true,
         drag: true,
     };
-
-    /// Whether any term is on; with none the grains feel no fluid force at all.
-    pub fn any(&self) -> bool {
-        self.buoyancy || self.fluid_acceleration || self.added_mass || self.drag
-    }
 }
 
 /// Geometry of a grain as the fluid sees it.
