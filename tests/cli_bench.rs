@@ -43,7 +43,7 @@ fn bed_with(dir: &Path, name: &str, text: &str) -> String {
 
 /// The fields every bench prints, checked for consistency with each other.
 fn check_fields(v: &Value, grains: u64, steps: u64, warmup: u64, source: &str) {
-    assert_eq!(v["engine"], "reference");
+    assert!(v["engine"] == "fast" || v["engine"] == "reference", "{v}");
     assert_eq!(v["grains"].as_u64(), Some(grains), "{v}");
     assert_eq!(v["steps"].as_u64(), Some(steps), "{v}");
     assert_eq!(v["warmup_steps"].as_u64(), Some(warmup), "{v}");
@@ -85,7 +85,9 @@ fn bed_prints_the_protocol_fields() {
     assert_eq!(v["fixed_grains"].as_u64(), Some(0));
     assert_eq!(num(&v, "dt_s"), 2e-7);
     assert!(v["settle"].is_null());
-    // --engine reference is the default and may be given; no warm-up is allowed.
+    // The fast engine is the default; --engine reference may be given; no warm-up is
+    // allowed.
+    assert_eq!(v["engine"], "fast");
     let v = json(
         "bench",
         &[
@@ -100,6 +102,7 @@ fn bed_prints_the_protocol_fields() {
         ],
     );
     check_fields(&v, 32, 3, 0, &b);
+    assert_eq!(v["engine"], "reference");
 }
 
 #[test]
@@ -175,9 +178,9 @@ fn bad_input_is_one_line_and_status_2() {
 
     let e = error_line("bench", &["--bed", &good, "--steps", "0"]);
     assert!(e.contains("--steps") && e.contains(">= 1"), "{e}");
-    let e = error_line("bench", &["--bed", &good, "--engine", "fast"]);
+    let e = error_line("bench", &["--bed", &good, "--engine", "turbo"]);
     assert!(
-        e.contains("--engine") && e.contains("allowed reference"),
+        e.contains("--engine") && e.contains("allowed reference, fast"),
         "{e}"
     );
     let e = error_line("bench", &[]);

@@ -10,6 +10,7 @@ use scene_support::*;
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
 use std::sync::atomic::{AtomicUsize, Ordering};
+use surfdem::engine::Engine;
 
 struct Counting;
 
@@ -50,43 +51,54 @@ fn allocations_during(f: impl FnOnce()) -> usize {
     ALLOCATIONS.load(Ordering::Relaxed) - before
 }
 
-/// The dry protocol of `surfdem bench --bed` on benches/data/bed-2000.csv: 2000 steps and
-/// a neighbour-list rebuild. Warm-up: 100 steps and two rebuilds, since the contact list
-/// double-buffers its pair arrays for the history merge and the second buffer is sized at
-/// the first rebuild (48 allocations there, measured; none after).
+/// The dry protocol of `surfdem bench --bed` on benches/data/bed-2000.csv, with each
+/// engine: 2000 steps and a neighbour-list rebuild. Warm-up: 100 steps and two rebuilds,
+/// since the contact list double-buffers its pair arrays for the history merge and the
+/// second buffer is sized at the first rebuild (48 allocations there, measured; none
+/// after); the fast engine's pass-1 buffers grow to the largest pair list seen.
 #[test]
 fn dry_bed_steps_without_allocating() {
-    let path = std::path::Path::new(ROOT).join("benches/data/bed-2000.csv");
-    let mut world = surfdem::bed::benchmark::read(&path)
-        .unwrap()
-        .world()
-        .unwrap();
-    for _ in 0..2 {
-        world.run(50);
-        world.rebuild_neighbours();
-    }
-    world.run(10);
-    let n = allocations_during(|| {
-        world.run(2000);
-        world.rebuild_neighbours();
+    for engine in [Engine::Reference, Engine::Fast] {
+        let path = std::path::Path::new(ROOT).join("benches/data/bed-2000.csv");
+        let mut world = surfdem::bed::benchmark::read(&path)
+            .unwrap()
+            .world()
+            .unwrap();
+        world.set_engine(engine);
+        for _ in 0..2 {
+            world.run(50);
+            world.rebuild_neighbours();
+        }
         world.run(10);
-    });
-    assert_eq!(n, 0, "{n} allocations in 2010 steps and a rebuild");
+        let n = allocations_during(|| {
+            world.run(2000);
+            world.rebuild_neighbours();
+            world.run(10);
+        });
+        assert_eq!(
+            n, 0,
+            "{engine:?}: {n} allocations in 2010 steps and a rebuild"
+        );
+    }
 }
 
 /// The coupled golden scenes (spec/golden.md), stepped through `Model::step` as
-/// `surfdem run` does: 400 steps after 100 of warm-up.
+/// `surfdem run` does, with each engine: 400 steps after 100 of warm-up.
 #[test]
 fn coupled_models_step_without_allocating() {
-    for bed in [Bed::Spheres, Bed::Composites] {
+    for (bed, engine) in [Bed::Spheres, Bed::Composites]
+        .into_iter()
+        .flat_map(|b| [(b, Engine::Reference), (b, Engine::Fast)])
+    {
         let dir = scratch("no_allocation");
         let path = dir.join("s.toml");
         std::fs::write(&path, settled_scene(90.0, 0.0, bed, MATERIAL)).unwrap();
         let scene = surfdem::scene::Scene::new(surfdem::scene::load(&path).unwrap()).unwrap();
         let mut model = surfdem::scene::model::Model::new(&scene).unwrap();
+        model.set_engine(engine);
         let forcing = scene.forcing.as_ref();
         (0..100).for_each(|_| model.step(forcing));
         let n = allocations_during(|| (0..400).for_each(|_| model.step(forcing)));
-        assert_eq!(n, 0, "{n} allocations in 400 coupled steps");
+        assert_eq!(n, 0, "{engine:?}: {n} allocations in 400 coupled steps");
     }
 }

@@ -9,6 +9,7 @@ use nalgebra::Vector3;
 use quickcheck::{Arbitrary, Gen, QuickCheck, TestResult};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use surfdem::bed::bed_file::{self, BedSphere};
+use surfdem::engine::Engine;
 use surfdem::scene::file::{
     AccelerationSource, BedSection, CompositeShape, DistributionSection, DomainSection,
     DtPolicyName, EffectsSection, FixedSection, FluidSection, ForcingSection, GrainEntry,
@@ -142,6 +143,7 @@ fn run_section(g: &mut Gen) -> RunSection {
         // TOML integers are i64 (TOML 1.0 §Integer): a seed above i64::MAX cannot be written
         // to or read from a scene file, so the property covers 0..=i64::MAX.
         seed: u64::arbitrary(g) >> 1,
+        engine: *g.choose(&[Engine::Reference, Engine::Fast]).unwrap(),
     }
 }
 

@@ -5,6 +5,7 @@
 use super::simulate::load;
 use super::CliError;
 use crate::bed::benchmark;
+use crate::engine::Engine;
 use crate::memory::HeapBytes;
 use crate::run::settle;
 use crate::scene::model::Model;
@@ -12,8 +13,8 @@ use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
-/// The engines `--engine` accepts.
-pub const ENGINES: [&str; 1] = ["reference"];
+/// The engines `--engine` accepts, by name.
+pub const ENGINES: [(&str, Engine); 2] = [("reference", Engine::Reference), ("fast", Engine::Fast)];
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -29,9 +30,10 @@ pub struct Args {
     /// Untimed steps before the timing (neighbour lists built, contacts formed).
     #[arg(long, default_value_t = 200)]
     pub warmup: u64,
-    /// Engine to time (only "reference" for now).
-    #[arg(long, default_value = "reference")]
-    pub engine: String,
+    /// Engine to time: "fast" or "reference" (default: the scene's `run.engine`, or
+    /// "fast" for a bed).
+    #[arg(long)]
+    pub engine: Option<String>,
 }
 
 /// What is being timed: a model and the forcing its step takes.
@@ -46,9 +48,10 @@ struct Subject {
 
 fn bed_subject(path: &Path) -> Result<Subject, CliError> {
     let bed = benchmark::read(path).map_err(|e| CliError(e.to_string()))?;
-    let world = bed
+    let mut world = bed
         .world()
         .map_err(|e| CliError(format!("{}: cannot build the bed: {e}", path.display())))?;
+    world.set_engine(Engine::default());
     Ok(Subject {
         kind: "bed",
         source: path.to_path_buf(),
@@ -87,13 +90,22 @@ fn scene_subject(path: &Path) -> Result<Subject, CliError> {
 }
 
 pub fn run(args: &Args) -> Result<Value, CliError> {
-    if !ENGINES.contains(&args.engine.as_str()) {
-        return Err(CliError(format!(
-            "--engine {:?} is not available: allowed {}",
-            args.engine,
-            ENGINES.join(", ")
-        )));
-    }
+    let engine = match &args.engine {
+        None => None,
+        Some(name) => Some(
+            ENGINES
+                .iter()
+                .find(|(n, _)| n == name)
+                .map(|&(_, e)| e)
+                .ok_or_else(|| {
+                    let names: Vec<_> = ENGINES.iter().map(|(n, _)| *n).collect();
+                    CliError(format!(
+                        "--engine {name:?} is not available: allowed {}",
+                        names.join(", ")
+                    ))
+                })?,
+        ),
+    };
     if args.steps == 0 {
         return Err(CliError(
             "--steps 0 is out of range: allowed an integer >= 1".into(),
@@ -108,6 +120,13 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
             ))
         }
     };
+    if let Some(e) = engine {
+        subject.model.set_engine(e);
+    }
+    let engine = subject
+        .model
+        .world()
+        .map_or(Engine::default(), |w| w.engine());
     let (grains, fixed) = subject.model.grain_counts();
     if grains == 0 {
         return Err(CliError(format!(
@@ -126,7 +145,7 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
     let wall_s = start.elapsed().as_secs_f64();
     let heap_bytes = subject.model.heap_bytes();
     Ok(json!({
-        "engine": args.engine,
+        "engine": ENGINES.iter().find(|(_, e)| *e == engine).map(|(n, _)| *n),
         "kind": subject.kind,
         "source": subject.source.display().to_string(),
         "grains": grains,

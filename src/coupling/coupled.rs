@@ -190,6 +190,11 @@ impl CoupledWorld {
         &self.state.world
     }
 
+    /// The engine of the grains ([`World::set_engine`]).
+    pub fn set_engine(&mut self, engine: crate::engine::Engine) {
+        self.state.world.set_engine(engine);
+    }
+
     pub fn column(&self) -> &SlabColumn {
         &self.state.column
     }

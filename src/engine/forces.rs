@@ -1,7 +1,7 @@
 //! Force stages: element update, pair and plane contact forces (eqs 3.7–3.10), and the
 //! fixed-order assembly onto bodies (force through the CM, torque about it, seed §5.3.1).
 
-use super::World;
+use super::{Engine, World};
 use crate::contact::geometry::{sphere_plane, sphere_sphere, Overlap};
 use crate::contact::normal::walton_braun_force;
 use crate::contact::tangential::tangential_force;
@@ -19,14 +19,22 @@ impl World {
     /// stretch in this evaluation (dt in a step, 0 for the initial evaluation).
     pub(super) fn compute_forces(&mut self, dt_spring: f64) {
         self.update_elements();
+        self.start_sums();
         if self.config.effects.contacts {
             self.refresh_neighbours();
-            self.pair_forces(dt_spring);
+            match self.engine {
+                Engine::Reference => {
+                    self.pair_forces(dt_spring);
+                    self.add_pair_results();
+                }
+                // Adds each pair's result to its bodies in the same order.
+                Engine::Fast => self.pair_forces_fast(dt_spring),
+            }
         }
         if self.config.effects.plane {
             self.plane_forces(dt_spring);
+            self.add_plane_results();
         }
-        self.assemble();
     }
 
     /// Element centres from body CM and orientation: x_e = X_b + q·offset.
@@ -159,9 +167,11 @@ impl World {
         self.plane = plane;
     }
 
-    /// Second pass: gravity, then pair results in list order, then plane results in
-    /// element order. A fixed order makes the sum reproducible bit for bit.
-    fn assemble(&mut self) {
+    /// Assembly, second pass (with `add_pair_results` and `add_plane_results`): each
+    /// body's sum starts from gravity, then takes the pair results in list order, then
+    /// the plane results in element order. A fixed order makes the sum reproducible bit
+    /// for bit.
+    fn start_sums(&mut self) {
         let fx = self.config.effects;
         let b = &self.bodies;
         for k in 0..b.mass.len() {
@@ -170,27 +180,30 @@ impl World {
         if fx.rotation {
             self.torque.iter_mut().for_each(|t| *t = Vector3::zeros());
         }
-        let body = &self.elements.body;
-        if fx.contacts {
-            let l = &self.contacts;
-            for k in 0..l.len() {
-                let bi = body[l.i[k] as usize] as usize;
-                let bj = body[l.j[k] as usize] as usize;
-                self.force[bi] += l.force[k];
-                self.force[bj] -= l.force[k];
-                if fx.rotation {
-                    self.torque[bi] += l.torque_i[k];
-                    self.torque[bj] += l.torque_j[k];
-                }
+    }
+
+    fn add_pair_results(&mut self) {
+        let rotation = self.config.effects.rotation;
+        let (l, body) = (&self.contacts, &self.elements.body);
+        for k in 0..l.len() {
+            let bi = body[l.i[k] as usize] as usize;
+            let bj = body[l.j[k] as usize] as usize;
+            self.force[bi] += l.force[k];
+            self.force[bj] -= l.force[k];
+            if rotation {
+                self.torque[bi] += l.torque_i[k];
+                self.torque[bj] += l.torque_j[k];
             }
         }
-        if fx.plane {
-            for (e, f) in self.plane.force.iter().enumerate() {
-                let bi = body[e] as usize;
-                self.force[bi] += f;
-                if fx.rotation {
-                    self.torque[bi] += self.plane.torque[e];
-                }
+    }
+
+    fn add_plane_results(&mut self) {
+        let rotation = self.config.effects.rotation;
+        for (e, f) in self.plane.force.iter().enumerate() {
+            let bi = self.elements.body[e] as usize;
+            self.force[bi] += f;
+            if rotation {
+                self.torque[bi] += self.plane.torque[e];
             }
         }
     }

@@ -6,10 +6,12 @@
 //! effect (gravity, contacts, plane, rotation) is a switch; a stage that is off is
 //! skipped and owns no memory.
 
+mod fast;
 mod forces;
 mod steppers;
 pub mod timestep;
 
+pub use fast::Engine;
 pub use steppers::Stepper;
 pub use timestep::{DtCheck, DtPolicy, TimeStepReport};
 
@@ -144,14 +146,21 @@ pub struct World {
     external: Option<External>,
     report: Option<TimeStepReport>,
     stats: Stats,
+    /// Which implementation runs the contact stages; not state (both give the same bits).
+    #[serde(skip)]
+    engine: Engine,
+    /// The fast engine's pass-1 results (empty for the reference).
+    #[serde(skip)]
+    fast: fast::Scratch,
 }
 
 crate::memory::heap_bytes_of_fields!(PlaneContacts: a_max, xi, force, torque);
 crate::memory::heap_bytes_of_fields!(External: force, added_mass);
 // Bodies, elements, force and torque arrays, the contact list, the neighbour search,
-// the plane contacts, the Gear state and the external arrays (if any).
+// the plane contacts, the Gear state, the external arrays (if any) and the fast engine's
+// scratch.
 crate::memory::heap_bytes_of_fields!(World: bodies, elements, force, torque, contacts,
-    neighbours, plane, gear, external);
+    neighbours, plane, gear, external, fast);
 
 impl World {
     /// Builds a world: checks dt, moves positions into the periodic representation,
@@ -238,6 +247,8 @@ impl World {
             external: None,
             report,
             stats: Stats::default(),
+            engine: Engine::Reference,
+            fast: fast::Scratch::default(),
         };
         world.compute_forces(0.0);
         if config.stepper == Stepper::Gear {
@@ -295,6 +306,16 @@ impl World {
             *f += dg * m;
         }
         self.config.effects.gravity = gravity;
+    }
+
+    /// Chooses the implementation of the contact stages from the next step on. The
+    /// state, and so every later state, is the same bit for bit with either.
+    pub fn set_engine(&mut self, engine: Engine) {
+        self.engine = engine;
+    }
+
+    pub fn engine(&self) -> Engine {
+        self.engine
     }
 
     /// Forces a neighbour-list rebuild at the next force evaluation (history is kept).

@@ -8,7 +8,7 @@ use crate::bed::distribution::SizeDistribution;
 use crate::bed::lattice::{fixed_centres, lattice_centres, FixedLayer, Lattice};
 use crate::bed::{bed_file, BedError};
 use crate::coupling::grain_force::ForceTerms;
-use crate::engine::{timestep, Config, ContactModel, DtCheck, DtPolicy, Effects, Stepper};
+use crate::engine::{timestep, Config, ContactModel, DtCheck, DtPolicy, Effects, Engine, Stepper};
 use crate::fluid::column::FluidProperties;
 use crate::fluid::eddy_viscosity::MixingLength;
 use crate::forcing::{Forcing, TimeSeries};
@@ -76,6 +76,7 @@ pub struct Scene {
     pub forcing: Option<Forcing>,
     pub dt: f64,
     pub stepper: Stepper,
+    pub engine: Engine,
     pub dt_check: DtCheck,
     pub duration: f64,
     pub cadence: Cadence,
@@ -253,6 +254,7 @@ impl Scene {
                 StepperName::VelocityVerlet => Stepper::VelocityVerlet,
                 StepperName::Gear => Stepper::Gear,
             },
+            engine: f.run.engine,
             dt_check,
             duration,
             cadence,

@@ -59,6 +59,10 @@ pub struct RunSection {
     /// Seeds the bed generator (lattice jitter, grain sizes).
     #[serde(default)]
     pub seed: u64,
+    /// Implementation of the contact stages: "fast" (default) or "reference"; both give
+    /// the same bits (spec/fast-path.md).
+    #[serde(default)]
+    pub engine: crate::engine::Engine,
 }
 
 fn default_stepper() -> StepperName {

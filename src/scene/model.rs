@@ -90,6 +90,10 @@ impl Model {
             }
             _ => None,
         };
+        let world = world.map(|mut w| {
+            w.set_engine(scene.engine);
+            w
+        });
         Ok(match (world, column) {
             (Some(w), None) => Model::Grains(w),
             (Some(w), Some((column, spec, forcing))) => Model::Coupled(
@@ -114,15 +118,21 @@ impl Model {
     }
 
     /// Resumes from a checkpointed state (the scene supplies the forcing).
+    /// The scene's engine choice applies: it is not part of the state.
     pub fn from_state(state: ModelState, scene: &Scene) -> Model {
         match state {
-            ModelState::Grains(w) => Model::Grains(w),
+            ModelState::Grains(mut w) => {
+                w.set_engine(scene.engine);
+                Model::Grains(w)
+            }
             ModelState::Coupled(c) => {
                 let forcing = scene
                     .forcing
                     .as_ref()
                     .expect("a coupled scene has a forcing");
-                Model::Coupled(CoupledWorld::from_state(c, free_stream(forcing)))
+                let mut c = CoupledWorld::from_state(c, free_stream(forcing));
+                c.set_engine(scene.engine);
+                Model::Coupled(c)
             }
             ModelState::Fluid(f) => Model::Fluid(f),
         }
@@ -147,6 +157,15 @@ impl Model {
                 f.column.step(f.dt, a);
                 f.steps += 1;
             }
+        }
+    }
+
+    /// Chooses the grains' engine (a fluid-only model has none).
+    pub fn set_engine(&mut self, engine: crate::engine::Engine) {
+        match self {
+            Model::Grains(w) => w.set_engine(engine),
+            Model::Coupled(c) => c.set_engine(engine),
+            Model::Fluid(_) => {}
         }
     }
 

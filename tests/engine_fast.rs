@@ -1,0 +1,181 @@
+//! The fast engine against the reference (spec/fast-path.md): the same scene stepped by
+//! both gives the same state bit for bit, on contact-heavy scenes: the settled golden
+//! beds of spheres (velocity Verlet and Gear) and of composites avalanching dry on a
+//! 60° slope, contacts across the periodic seam, and coupled transport on both beds.
+//!
+//! "Same" is exact equality of every value of `World::for_each_state_value` (positions,
+//! velocities, spins, angular momenta, orientations, live contacts' a_max and ξ, plane
+//! history), compared every `EVERY` steps, and for `surfdem run` the bytes of every
+//! output file. No tolerance: the fast engine is only allowed other scratch.
+
+mod scene_support;
+
+use surfdem::engine::{Engine, World};
+
+const EVERY: u64 = 500;
+
+/// The bits of every state value of `w`.
+fn state_bits(w: &World) -> Vec<u64> {
+    let mut bits = Vec::new();
+    w.for_each_state_value(|x| bits.push(x.to_bits()));
+    bits
+}
+
+/// Steps `world` with each engine for `steps` steps and requires equal state bits at
+/// every `EVERY` steps; returns the fast world at the end.
+fn same_bits(world: World, steps: u64) -> World {
+    let mut reference = world.clone();
+    reference.set_engine(Engine::Reference);
+    let mut fast = world;
+    fast.set_engine(Engine::Fast);
+    for block in 0..steps / EVERY {
+        reference.run(EVERY);
+        fast.run(EVERY);
+        assert!(
+            state_bits(&reference) == state_bits(&fast),
+            "states differ after {} steps",
+            (block + 1) * EVERY
+        );
+    }
+    assert_eq!(
+        reference.stats().max_overlap_fraction.to_bits(),
+        fast.stats().max_overlap_fraction.to_bits()
+    );
+    fast
+}
+
+/// The golden bed `bed` (spec/golden.md: settled, one contact network) dry, on a
+/// `beta_deg` slope (eq 4.5: gravity rotated), stepped by `stepper`: at 60°, beyond
+/// repose (μ = 1), the bed avalanches, so contacts load, unload, slide and break, across the periodic seam too.
+fn dry_bed(bed: scene_support::Bed, beta_deg: f64, stepper: &str) -> World {
+    use scene_support::*;
+    let bed = match bed {
+        Bed::Spheres => format!("[bed]\nfile = \"{ROOT}/golden/beds/spheres.csv\"\n"),
+        Bed::Composites => read(&std::path::Path::new(ROOT).join("golden/beds/composites.toml")),
+    };
+    let text = format!(
+        "[run]\nduration_s = 0.01\ndt_s = 2e-7\noutput_interval_s = 0.001\nstepper = \"{stepper}\"\n\n\
+         [domain]\nlx_m = 0.006\nly_m = 0.005\nbeta_deg = {beta_deg}\n\n\
+         [effects]\ngravity = true\ncontacts = true\nplane = true\nrotation = true\nfluid = false\n\n\
+         [material]\n{MATERIAL}\n{bed}"
+    );
+    let loaded = surfdem::scene::load::parse(std::path::Path::new("dry.toml"), text).unwrap();
+    let scene = surfdem::scene::Scene::new(loaded).unwrap();
+    let model = surfdem::scene::model::Model::new(&scene).unwrap();
+    model.world().unwrap().clone()
+}
+
+/// Live contacts whose two elements sit on opposite sides of the x or y seam.
+fn contacts_across_seam(w: &World) -> usize {
+    let [lx, ly] = [w.periodic_box().x.length, w.periodic_box().y.length];
+    let c = w.contacts();
+    let pos = &w.elements().position;
+    (0..c.len())
+        .filter(|&k| c.a_max[k] > 0.0)
+        .filter(|&k| {
+            let d = pos[c.j[k] as usize] - pos[c.i[k] as usize];
+            d.x.abs() > 0.5 * lx || d.y.abs() > 0.5 * ly
+        })
+        .count()
+}
+
+/// Bodies that moved more than `dist` (m) from where they started.
+fn moved(start: &World, end: &World, dist: f64) -> usize {
+    (0..start.len())
+        .filter(|&b| (end.bodies().position[b] - start.bodies().position[b]).norm() > dist)
+        .count()
+}
+
+#[test]
+fn fast_equals_reference_on_an_avalanching_sphere_bed_velocity_verlet() {
+    let start = dry_bed(scene_support::Bed::Spheres, 60.0, "velocity_verlet");
+    let end = same_bits(start.clone(), 10_000);
+    // The bed must have flowed and kept its contact network.
+    assert!(
+        moved(&start, &end, 1e-6) > 20,
+        "{} grains moved 1 µm",
+        moved(&start, &end, 1e-6)
+    );
+    assert!(
+        end.contacts().active() > 50,
+        "{} live contacts",
+        end.contacts().active()
+    );
+}
+
+#[test]
+fn fast_equals_reference_on_an_avalanching_sphere_bed_gear() {
+    let start = dry_bed(scene_support::Bed::Spheres, 60.0, "gear");
+    let end = same_bits(start, 5_000);
+    assert!(
+        end.contacts().active() > 50,
+        "{} live contacts",
+        end.contacts().active()
+    );
+}
+
+#[test]
+fn fast_equals_reference_across_the_periodic_seam() {
+    let w = dry_bed(scene_support::Bed::Spheres, 60.0, "velocity_verlet");
+    let across = contacts_across_seam(&w);
+    assert!(across >= 5, "only {across} live contacts across the seam");
+    let end = same_bits(w, 5_000);
+    assert!(contacts_across_seam(&end) >= 5);
+}
+
+#[test]
+fn fast_equals_reference_on_an_avalanching_composite_bed() {
+    let start = dry_bed(scene_support::Bed::Composites, 60.0, "velocity_verlet");
+    let end = same_bits(start.clone(), 5_000);
+    assert!(
+        moved(&start, &end, 1e-6) > 10,
+        "{} grains moved 1 µm",
+        moved(&start, &end, 1e-6)
+    );
+    assert!(
+        end.contacts().active() > 30,
+        "{} live contacts",
+        end.contacts().active()
+    );
+}
+
+/// `surfdem run` of `scene` with `engine = reference` and `fast`: every output file and
+/// the final-state hash are the same bytes.
+fn same_run_outputs(name: &str, scene: &str) {
+    use scene_support::*;
+    let dir = scratch(name);
+    let mut hashes = Vec::new();
+    for engine in ["reference", "fast"] {
+        let text = scene.replacen("[run]\n", &format!("[run]\nengine = \"{engine}\"\n"), 1);
+        std::fs::write(dir.join(format!("{engine}.toml")), text).unwrap();
+        let s = ok(
+            &dir,
+            &["run", &format!("{engine}.toml"), "--out", engine, "--quiet"],
+        );
+        hashes.push(s["final_state_hash"].as_str().unwrap().to_string());
+    }
+    assert_eq!(hashes[0], hashes[1]);
+    for f in ["flux.csv", "profiles.csv"] {
+        assert_eq!(
+            read(&dir.join("reference").join(f)),
+            read(&dir.join("fast").join(f)),
+            "{f}"
+        );
+    }
+}
+
+#[test]
+fn fast_equals_reference_in_coupled_transport_on_spheres() {
+    use scene_support::*;
+    let scene = settled_scene(90.0, 5.0, Bed::Spheres, MATERIAL)
+        .replace("duration_s = 0.01", "duration_s = 0.004");
+    same_run_outputs("fast_coupled_spheres", &scene);
+}
+
+#[test]
+fn fast_equals_reference_in_coupled_transport_on_composites() {
+    use scene_support::*;
+    let scene = settled_scene(90.0, 0.0, Bed::Composites, MATERIAL)
+        .replace("duration_s = 0.01", "duration_s = 0.001");
+    same_run_outputs("fast_coupled_composites", &scene);
+}
