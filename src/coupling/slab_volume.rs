@@ -27,24 +27,36 @@ pub fn ball_volume_below(r: f64, d: f64) -> f64 {
 #[inline]
 pub fn for_each_slab(z: f64, r: f64, h: f64, n_slabs: usize, mut visit: impl FnMut(usize, f64)) {
     let top = n_slabs - 1;
-    let slab_of = |height: f64| ((height / h).floor().max(0.0) as usize).min(top);
+    let slab_of = |height: f64| slab_index(height, h, top);
     let (first, last) = (slab_of(z - r), slab_of(z + r));
+    // Slab i's volume is the ball below its upper face minus the ball below its lower
+    // face; the lower face is the previous slab's upper one, so each face is computed once.
+    let lower = if first == 0 {
+        f64::NEG_INFINITY
+    } else {
+        first as f64 * h
+    };
+    let mut below = ball_volume_below(r, lower - z);
     for i in first..=last {
-        let lower = if i == 0 {
-            f64::NEG_INFINITY
-        } else {
-            i as f64 * h
-        };
         let upper = if i == top {
             f64::INFINITY
         } else {
             (i + 1) as f64 * h
         };
-        let v = ball_volume_below(r, upper - z) - ball_volume_below(r, lower - z);
+        let above = ball_volume_below(r, upper - z);
+        let v = above - below;
         if v > 0.0 {
             visit(i, v);
         }
+        below = above;
     }
+}
+
+/// The slab (0..=top, thickness h) holding `height`: ⌊height/h⌋ clamped to the column.
+/// Truncation equals floor for a quotient ≥ 0, and max(0) sends the rest (and NaN) to 0.
+#[inline(always)]
+fn slab_index(height: f64, h: f64, top: usize) -> usize {
+    (((height / h).max(0.0)) as usize).min(top)
 }
 
 /// Area of the intersection of two discs of radii `a` and `b` whose centres are `s`
@@ -237,7 +249,7 @@ impl BallPair {
         let pieces = &pieces[..n_pieces];
         let (lo, hi) = (pieces[0].from, pieces[n_pieces - 1].to);
         let top = n_slabs - 1;
-        let slab_of = |height: f64| ((height / h).floor().max(0.0) as usize).min(top);
+        let slab_of = |height: f64| slab_index(height, h, top);
         let mut first_piece = 0;
         for i in slab_of(lo)..=slab_of(hi) {
             let lower = if i == 0 { lo } else { lo.max(i as f64 * h) };

@@ -42,11 +42,13 @@ pub enum Engine {
 pub const LANES: usize = 4;
 type L = [f64; LANES];
 
-/// Pass-1 results kept for pass 2: the touching pairs and their separations.
+/// Pass-1 results kept for pass 2: the touching pairs and their separations, in the
+/// first `count` slots (the buffers keep the length of the largest pair list seen).
 #[derive(Clone, Debug, Default)]
 pub(super) struct Scratch {
     touching: Vec<u32>,
     separation: Vec<[f64; 4]>,
+    count: usize,
 }
 
 crate::memory::heap_bytes_of_fields!(Scratch: touching, separation);
@@ -305,7 +307,7 @@ impl PairStage<'_> {
     /// and `arm + n lever` is computed as `0.0 + n lever`, the same bits.
     #[inline(always)]
     fn run<const SPHERES: bool>(&mut self) -> f64 {
-        let touching = &self.scratch.touching;
+        let touching = &self.scratch.touching[..self.scratch.count];
         let (list, el, bodies) = (&mut *self.list, self.elements, self.bodies);
         let mut max_ov = 0.0_f64;
         for start in (0..touching.len()).step_by(LANES) {
@@ -403,36 +405,114 @@ fn min_image(d: &L, length: f64) -> L {
     })
 }
 
-/// Pass 1: separations of every candidate pair, [`LANES`] at a time; the touching ones
-/// go to `scratch`, the others lose their history (the reference's "apart" branch). The
-/// compaction writes every pair and advances only past touching ones (no branch to
-/// mispredict); the buffers hold one slot per candidate pair and a block's padding.
+/// One pass-1 block: the minimum-image separations, their squared lengths and which
+/// pairs touch (eq 3.7: d² < (r_i + r_j)², d ≠ 0) for the pairs `k` (padding lanes repeat
+/// the last pair). The reference's `separation`, `norm_squared` and `sphere_sphere`
+/// test, lane by lane.
+#[inline(always)]
+fn block_separation(
+    list: &ContactList,
+    pos: &[Vector3<f64>],
+    radius: &[f64],
+    bx: &PeriodicBox,
+    k: &[usize; LANES],
+) -> (V3, L, [bool; LANES]) {
+    let i: [usize; LANES] = std::array::from_fn(|l| at(&list.i, k[l]) as usize);
+    let j: [usize; LANES] = std::array::from_fn(|l| at(&list.j, k[l]) as usize);
+    let (pi, pj) = (gather3(pos, &i), gather3(pos, &j));
+    let d = V3 {
+        x: min_image(&zip(&pj.x, &pi.x, |b, a| b - a), bx.x.length),
+        y: min_image(&zip(&pj.y, &pi.y, |b, a| b - a), bx.y.length),
+        z: zip(&pj.z, &pi.z, |b, a| b - a),
+    };
+    let reach = lanes(|l| at(radius, i[l]) + at(radius, j[l]));
+    let d2 = d.dot(&d);
+    // Written as `sphere_sphere`'s test, so a NaN (a state already lost) also agrees.
+    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+    let touching = lanes_bool(|l| !(d2[l] >= reach[l] * reach[l]) && d2[l] != 0.0);
+    (d, d2, touching)
+}
+
+/// [`block_separation`] with AVX2 gathers: the same operations on the same values.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2")]
+unsafe fn block_separation_avx2(
+    list: &ContactList,
+    pos: &[Vector3<f64>],
+    radius: &[f64],
+    bx: &PeriodicBox,
+    k: &[usize; LANES],
+) -> (V3, L, [bool; LANES]) {
+    use std::arch::x86_64::*;
+    let index = |ids: &[u32]| {
+        let e: [i32; LANES] = std::array::from_fn(|l| at(ids, k[l]) as i32);
+        _mm_loadu_si128(e.as_ptr() as *const __m128i)
+    };
+    let (i, j) = (index(&list.i), index(&list.j));
+    let three = _mm_set1_epi32(3);
+    let (i3, j3) = (_mm_mullo_epi32(i, three), _mm_mullo_epi32(j, three));
+    // A Vector3<f64> is three contiguous f64 (nalgebra's repr(C) array storage).
+    let p = pos.as_ptr() as *const f64;
+    let gather = |offset: usize, idx: __m128i| _mm256_i32gather_pd::<8>(p.add(offset), idx);
+    let min_image = |d: __m256d, length: f64| {
+        let half = _mm256_set1_pd(0.5 * length);
+        let neg_half = _mm256_set1_pd(-(0.5 * length));
+        let l = _mm256_set1_pd(length);
+        let above = _mm256_cmp_pd::<_CMP_GT_OQ>(d, half);
+        let below = _mm256_cmp_pd::<_CMP_LT_OQ>(d, neg_half);
+        let d = _mm256_blendv_pd(d, _mm256_sub_pd(d, l), above);
+        _mm256_blendv_pd(d, _mm256_add_pd(d, l), below)
+    };
+    let dx = min_image(_mm256_sub_pd(gather(0, j3), gather(0, i3)), bx.x.length);
+    let dy = min_image(_mm256_sub_pd(gather(1, j3), gather(1, i3)), bx.y.length);
+    let dz = _mm256_sub_pd(gather(2, j3), gather(2, i3));
+    let r = radius.as_ptr();
+    let reach = _mm256_add_pd(
+        _mm256_i32gather_pd::<8>(r, i),
+        _mm256_i32gather_pd::<8>(r, j),
+    );
+    let d2 = _mm256_add_pd(
+        _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
+        _mm256_mul_pd(dz, dz),
+    );
+    // !(d² >= reach²) && d² != 0, NaN included, as in `sphere_sphere`.
+    let near = _mm256_cmp_pd::<_CMP_NGE_UQ>(d2, _mm256_mul_pd(reach, reach));
+    let not_zero = _mm256_cmp_pd::<_CMP_NEQ_UQ>(d2, _mm256_setzero_pd());
+    let mask = _mm256_movemask_pd(_mm256_and_pd(near, not_zero));
+    let store = |v: __m256d| {
+        let mut out = [0.0; LANES];
+        _mm256_storeu_pd(out.as_mut_ptr(), v);
+        out
+    };
+    let d = V3 {
+        x: store(dx),
+        y: store(dy),
+        z: store(dz),
+    };
+    (d, store(d2), lanes_bool(|l| mask & (1 << l) != 0))
+}
+
+/// Pass 1: separations of every candidate pair, [`LANES`] at a time (`block`); the
+/// touching ones go to `scratch`, the others lose their history (the reference's
+/// "apart" branch). The compaction writes every pair and advances only past touching
+/// ones (no branch to mispredict); the buffers hold one slot per candidate pair and a
+/// block's padding.
 #[inline(always)]
 fn find_touching(
     list: &mut ContactList,
     scratch: &mut Scratch,
-    pos: &[Vector3<f64>],
-    radius: &[f64],
-    bx: &PeriodicBox,
+    block: impl Fn(&ContactList, &[usize; LANES]) -> (V3, L, [bool; LANES]),
 ) {
     let n_pairs = list.len();
-    scratch.touching.resize(n_pairs + LANES, 0);
-    scratch.separation.resize(n_pairs + LANES, [0.0; 4]);
+    if scratch.touching.len() < n_pairs + LANES {
+        scratch.touching.resize(n_pairs + LANES, 0);
+        scratch.separation.resize(n_pairs + LANES, [0.0; 4]);
+    }
     let mut n = 0;
     for start in (0..n_pairs).step_by(LANES) {
         let count = LANES.min(n_pairs - start);
         let k: [usize; LANES] = std::array::from_fn(|l| start + l.min(count - 1));
-        let i: [usize; LANES] = std::array::from_fn(|l| at(&list.i, k[l]) as usize);
-        let j: [usize; LANES] = std::array::from_fn(|l| at(&list.j, k[l]) as usize);
-        let (pi, pj) = (gather3(pos, &i), gather3(pos, &j));
-        let d = V3 {
-            x: min_image(&zip(&pj.x, &pi.x, |b, a| b - a), bx.x.length),
-            y: min_image(&zip(&pj.y, &pi.y, |b, a| b - a), bx.y.length),
-            z: zip(&pj.z, &pi.z, |b, a| b - a),
-        };
-        let reach = lanes(|l| at(radius, i[l]) + at(radius, j[l]));
-        let d2 = d.dot(&d);
-        let touching = lanes_bool(|l| d2[l] < reach[l] * reach[l] && d2[l] != 0.0);
+        let (d, d2, touching) = block(list, &k);
         for l in 0..count {
             *at_mut(&mut scratch.touching, n) = k[l] as u32;
             *at_mut(&mut scratch.separation, n) = [d.x[l], d.y[l], d.z[l], d2[l]];
@@ -443,8 +523,7 @@ fn find_touching(
             }
         }
     }
-    scratch.touching.truncate(n);
-    scratch.separation.truncate(n);
+    scratch.count = n;
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -456,7 +535,10 @@ unsafe fn find_touching_avx2(
     radius: &[f64],
     bx: &PeriodicBox,
 ) {
-    find_touching(list, scratch, pos, radius, bx)
+    find_touching(list, scratch, |list, k| {
+        // SAFETY: this function runs only on a CPU with AVX2.
+        unsafe { block_separation_avx2(list, pos, radius, bx, k) }
+    })
 }
 
 impl World {
@@ -470,10 +552,14 @@ impl World {
             // SAFETY: the CPU supports AVX2, checked just above.
             unsafe { find_touching_avx2(list, scratch, &e.position, &e.radius, &self.bx) }
         } else {
-            find_touching(list, scratch, &e.position, &e.radius, &self.bx)
+            find_touching(list, scratch, |list, k| {
+                block_separation(list, &e.position, &e.radius, &self.bx, k)
+            })
         }
         #[cfg(not(target_arch = "x86_64"))]
-        find_touching(list, scratch, &e.position, &e.radius, &self.bx);
+        find_touching(list, scratch, |list, k| {
+            block_separation(list, &e.position, &e.radius, &self.bx, k)
+        });
         let mut stage = PairStage {
             list: &mut self.contacts,
             scratch: &self.fast,
