@@ -179,3 +179,16 @@ fn fast_equals_reference_in_coupled_transport_on_composites() {
         .replace("duration_s = 0.01", "duration_s = 0.001");
     same_run_outputs("fast_coupled_composites", &scene);
 }
+
+#[test]
+fn fast_equals_reference_with_an_inert_fluid() {
+    // Every eq 3.12 term off: the fast engine skips the (zero) exchange.
+    use scene_support::*;
+    let mut scene = settled_scene(90.0, 0.0, Bed::Spheres, MATERIAL)
+        .replace("duration_s = 0.01", "duration_s = 0.004");
+    for term in ["buoyancy", "drag", "added_mass", "fluid_acceleration"] {
+        scene = scene.replace(&format!("{term} = true"), &format!("{term} = false"));
+    }
+    assert!(!scene.contains("drag = true"));
+    same_run_outputs("fast_inert_fluid", &scene);
+}

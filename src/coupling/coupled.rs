@@ -25,7 +25,7 @@
 pub use super::grain_force::DEFAULT_AREA_WEIGHT;
 use super::grain_force::{fluid_force, FluidAtGrain, FluidForce, ForceTerms, GrainShape};
 use super::slab_volume::{for_each_body_slab, BallPair, SlabBody};
-use crate::engine::World;
+use crate::engine::{Engine, World};
 use crate::fluid::column::SlabColumn;
 use crate::particle::{Bodies, BodyKind, Elements};
 use nalgebra::Vector3;
@@ -240,17 +240,18 @@ impl CoupledWorld {
         let (weights, start) = (&mut self.slab_weights, &mut self.weight_start);
         weights.clear();
         start.clear();
+        let concentration = self.state.column.concentration_mut();
+        concentration.fill(0.0);
+        // Each slab's sum takes its bodies in body order.
         for b in 0..bodies.kind.len() {
             start.push(weights.len());
             let body = slab_body(bodies, elements, b);
-            for_each_body_slab(&body, h, n, |i, v| weights.push((i, v)));
+            for_each_body_slab(&body, h, n, |i, v| {
+                weights.push((i, v));
+                concentration[i] += v;
+            });
         }
         start.push(weights.len());
-        let concentration = self.state.column.concentration_mut();
-        concentration.fill(0.0);
-        for &(i, v) in weights.iter() {
-            concentration[i] += v;
-        }
         concentration.iter_mut().for_each(|c| *c *= scale);
         self.state.mixing_origin = concentration
             .iter()
@@ -266,6 +267,16 @@ impl CoupledWorld {
         let dt = self.state.world.config().dt;
         let a_inf = (self.free_stream)(self.state.world.time() + 0.5 * dt);
         self.update_concentration();
+        if self.state.world.engine() == Engine::Fast && self.state.terms == ForceTerms::NONE {
+            self.inert_exchange();
+        } else {
+            self.exchange(dt, a_inf);
+        }
+        self.state.column.step(dt, a_inf);
+    }
+
+    /// Steps (c)–(e): eq 3.12's forces on the grains, the engine step and the reactions.
+    fn exchange(&mut self, dt: f64, a_inf: [f64; 2]) {
         self.grain_forces(Vector3::new(a_inf[0], a_inf[1], 0.0));
         let (force, added_mass) = self
             .state
@@ -282,7 +293,24 @@ impl CoupledWorld {
             g.reaction = g.force.on_fluid(&du_dt);
         }
         self.spread_reactions();
-        self.state.column.step(dt, a_inf);
+    }
+
+    /// Steps (c)–(e) of the fast engine when every eq 3.12 term is off. Then
+    /// `fluid_force` gives every grain exactly +0.0 force, +0.0 added mass and a +0.0
+    /// reaction (each is +0.0 plus products with a zero factor), so the exchange is
+    /// written as those zeros and skipped, with the same bits (spec/fast-path.md).
+    fn inert_exchange(&mut self) {
+        let (force, added_mass) = self
+            .state
+            .world
+            .external_mut()
+            .expect("CoupledWorld::new enables the external arrays");
+        force.fill(Vector3::zeros());
+        added_mass.fill(0.0);
+        self.state.world.step();
+        for c in 0..2 {
+            self.state.column.grain_force_mut(c).fill(0.0);
+        }
     }
 
     /// Advances `n` steps.

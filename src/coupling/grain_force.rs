@@ -53,6 +53,13 @@ impl ForceTerms {
         added_mass: true,
         drag: true,
     };
+    /// An inert fluid: present (it still flows and sees the grains' volume), no force.
+    pub const NONE: ForceTerms = ForceTerms {
+        buoyancy: false,
+        fluid_acceleration: false,
+        added_mass: false,
+        drag: false,
+    };
 }
 
 /// Geometry of a grain as the fluid sees it.

@@ -433,65 +433,6 @@ fn block_separation(
     (d, d2, touching)
 }
 
-/// [`block_separation`] with AVX2 gathers: the same operations on the same values.
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn block_separation_avx2(
-    list: &ContactList,
-    pos: &[Vector3<f64>],
-    radius: &[f64],
-    bx: &PeriodicBox,
-    k: &[usize; LANES],
-) -> (V3, L, [bool; LANES]) {
-    use std::arch::x86_64::*;
-    let index = |ids: &[u32]| {
-        let e: [i32; LANES] = std::array::from_fn(|l| at(ids, k[l]) as i32);
-        _mm_loadu_si128(e.as_ptr() as *const __m128i)
-    };
-    let (i, j) = (index(&list.i), index(&list.j));
-    let three = _mm_set1_epi32(3);
-    let (i3, j3) = (_mm_mullo_epi32(i, three), _mm_mullo_epi32(j, three));
-    // A Vector3<f64> is three contiguous f64 (nalgebra's repr(C) array storage).
-    let p = pos.as_ptr() as *const f64;
-    let gather = |offset: usize, idx: __m128i| _mm256_i32gather_pd::<8>(p.add(offset), idx);
-    let min_image = |d: __m256d, length: f64| {
-        let half = _mm256_set1_pd(0.5 * length);
-        let neg_half = _mm256_set1_pd(-(0.5 * length));
-        let l = _mm256_set1_pd(length);
-        let above = _mm256_cmp_pd::<_CMP_GT_OQ>(d, half);
-        let below = _mm256_cmp_pd::<_CMP_LT_OQ>(d, neg_half);
-        let d = _mm256_blendv_pd(d, _mm256_sub_pd(d, l), above);
-        _mm256_blendv_pd(d, _mm256_add_pd(d, l), below)
-    };
-    let dx = min_image(_mm256_sub_pd(gather(0, j3), gather(0, i3)), bx.x.length);
-    let dy = min_image(_mm256_sub_pd(gather(1, j3), gather(1, i3)), bx.y.length);
-    let dz = _mm256_sub_pd(gather(2, j3), gather(2, i3));
-    let r = radius.as_ptr();
-    let reach = _mm256_add_pd(
-        _mm256_i32gather_pd::<8>(r, i),
-        _mm256_i32gather_pd::<8>(r, j),
-    );
-    let d2 = _mm256_add_pd(
-        _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
-        _mm256_mul_pd(dz, dz),
-    );
-    // !(d² >= reach²) && d² != 0, NaN included, as in `sphere_sphere`.
-    let near = _mm256_cmp_pd::<_CMP_NGE_UQ>(d2, _mm256_mul_pd(reach, reach));
-    let not_zero = _mm256_cmp_pd::<_CMP_NEQ_UQ>(d2, _mm256_setzero_pd());
-    let mask = _mm256_movemask_pd(_mm256_and_pd(near, not_zero));
-    let store = |v: __m256d| {
-        let mut out = [0.0; LANES];
-        _mm256_storeu_pd(out.as_mut_ptr(), v);
-        out
-    };
-    let d = V3 {
-        x: store(dx),
-        y: store(dy),
-        z: store(dz),
-    };
-    (d, store(d2), lanes_bool(|l| mask & (1 << l) != 0))
-}
-
 /// Pass 1: separations of every candidate pair, [`LANES`] at a time (`block`); the
 /// touching ones go to `scratch`, the others lose their history (the reference's
 /// "apart" branch). The compaction writes every pair and advances only past touching
@@ -536,8 +477,7 @@ unsafe fn find_touching_avx2(
     bx: &PeriodicBox,
 ) {
     find_touching(list, scratch, |list, k| {
-        // SAFETY: this function runs only on a CPU with AVX2.
-        unsafe { block_separation_avx2(list, pos, radius, bx, k) }
+        block_separation(list, pos, radius, bx, k)
     })
 }
 
