@@ -5,12 +5,11 @@
 //!   minimum-image separation and keeps the touching ones (eq 3.7: a = r_i + r_j − |d| > 0)
 //!   in a compact list; a pair that stopped touching has its history and results
 //!   cleared as in the reference. Pass 2 runs the contact laws on the touching pairs only.
-//! - **Lanes.** Pass 2 takes [`LANES`] touching pairs at a time and evaluates
-//!   eqs 3.7–3.10 without branches: every lane does the reference's IEEE operations in
-//!   the reference's order (no FMA, no reassociation), and each branch of the reference
-//!   becomes a select. The lane loops are compiled a second time with AVX2 enabled and
-//!   chosen at run time; both builds give the same bits (IEEE +, −, ×, ÷ and √ are
-//!   correctly rounded at any vector width).
+//! - **Lanes.** Both passes take [`LANES`] pairs at a time and evaluate eqs 3.7–3.10
+//!   without branches: every lane does the reference's IEEE operations in the
+//!   reference's order (no FMA, no reassociation), and each branch of the reference
+//!   becomes a select, which the compiler turns into SIMD (IEEE +, −, ×, ÷ and √ are
+//!   correctly rounded at any vector width, so the bits are those of the scalar code).
 //! - **Assembly over touching pairs.** Each body still receives gravity, then its pair
 //!   results in pair-list order, then the plane results in element order, as in the
 //!   reference. Skipping a non-touching pair skips adding +0.0, which changes nothing
@@ -364,29 +363,13 @@ impl PairStage<'_> {
         max_ov
     }
 
-    #[inline(always)]
+    /// Pass 2, specialised for a world of spheres when it is one.
     fn run_any(&mut self, spheres: bool) -> f64 {
         if spheres {
             self.run::<true>()
         } else {
             self.run::<false>()
         }
-    }
-
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    unsafe fn run_avx2(&mut self, spheres: bool) -> f64 {
-        self.run_any(spheres)
-    }
-
-    /// Pass 2 on the widest lanes this CPU has.
-    fn run_dispatched(&mut self, spheres: bool) -> f64 {
-        #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU supports AVX2, checked just above.
-            return unsafe { self.run_avx2(spheres) };
-        }
-        self.run_any(spheres)
     }
 }
 
@@ -467,36 +450,12 @@ fn find_touching(
     scratch.count = n;
 }
 
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2")]
-unsafe fn find_touching_avx2(
-    list: &mut ContactList,
-    scratch: &mut Scratch,
-    pos: &[Vector3<f64>],
-    radius: &[f64],
-    bx: &PeriodicBox,
-) {
-    find_touching(list, scratch, |list, k| {
-        block_separation(list, pos, radius, bx, k)
-    })
-}
-
 impl World {
     /// The fast pair stage: the same history as `pair_forces`, with each pair's force
     /// and torques added to its bodies as they are found (the per-pair result arrays of
     /// the contact list are the reference's scratch and are not kept here).
     pub(super) fn pair_forces_fast(&mut self, dt_spring: f64) {
         let (list, scratch, e) = (&mut self.contacts, &mut self.fast, &self.elements);
-        #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU supports AVX2, checked just above.
-            unsafe { find_touching_avx2(list, scratch, &e.position, &e.radius, &self.bx) }
-        } else {
-            find_touching(list, scratch, |list, k| {
-                block_separation(list, &e.position, &e.radius, &self.bx, k)
-            })
-        }
-        #[cfg(not(target_arch = "x86_64"))]
         find_touching(list, scratch, |list, k| {
             block_separation(list, &e.position, &e.radius, &self.bx, k)
         });
@@ -515,7 +474,7 @@ impl World {
             },
         };
         let spheres = self.elements.body.len() == self.bodies.mass.len();
-        let max_ov = stage.run_dispatched(spheres);
+        let max_ov = stage.run_any(spheres);
         self.stats.max_overlap_fraction = self.stats.max_overlap_fraction.max(max_ov);
     }
 }
