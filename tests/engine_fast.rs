@@ -86,32 +86,32 @@ fn moved(start: &World, end: &World, dist: f64) -> usize {
         .count()
 }
 
+/// [`same_bits`] on the avalanching `bed` for `steps` steps; the bed must have flowed
+/// (more than `moving` grains moved 1 µm) and kept its contact network (more than
+/// `live` live contacts at the end).
+fn avalanche(bed: scene_support::Bed, stepper: &str, steps: u64, moving: usize, live: usize) {
+    let start = dry_bed(bed, 60.0, stepper);
+    let end = same_bits(start.clone(), steps);
+    let n_moved = moved(&start, &end, 1e-6);
+    assert!(n_moved > moving, "{n_moved} grains moved 1 µm");
+    let n_live = end.contacts().active();
+    assert!(n_live > live, "{n_live} live contacts");
+}
+
 #[test]
 fn fast_equals_reference_on_an_avalanching_sphere_bed_velocity_verlet() {
-    let start = dry_bed(scene_support::Bed::Spheres, 60.0, "velocity_verlet");
-    let end = same_bits(start.clone(), 10_000);
-    // The bed must have flowed and kept its contact network.
-    assert!(
-        moved(&start, &end, 1e-6) > 20,
-        "{} grains moved 1 µm",
-        moved(&start, &end, 1e-6)
-    );
-    assert!(
-        end.contacts().active() > 50,
-        "{} live contacts",
-        end.contacts().active()
+    avalanche(
+        scene_support::Bed::Spheres,
+        "velocity_verlet",
+        10_000,
+        20,
+        50,
     );
 }
 
 #[test]
 fn fast_equals_reference_on_an_avalanching_sphere_bed_gear() {
-    let start = dry_bed(scene_support::Bed::Spheres, 60.0, "gear");
-    let end = same_bits(start, 5_000);
-    assert!(
-        end.contacts().active() > 50,
-        "{} live contacts",
-        end.contacts().active()
-    );
+    avalanche(scene_support::Bed::Spheres, "gear", 5_000, 10, 50);
 }
 
 #[test]
@@ -125,17 +125,12 @@ fn fast_equals_reference_across_the_periodic_seam() {
 
 #[test]
 fn fast_equals_reference_on_an_avalanching_composite_bed() {
-    let start = dry_bed(scene_support::Bed::Composites, 60.0, "velocity_verlet");
-    let end = same_bits(start.clone(), 5_000);
-    assert!(
-        moved(&start, &end, 1e-6) > 10,
-        "{} grains moved 1 µm",
-        moved(&start, &end, 1e-6)
-    );
-    assert!(
-        end.contacts().active() > 30,
-        "{} live contacts",
-        end.contacts().active()
+    avalanche(
+        scene_support::Bed::Composites,
+        "velocity_verlet",
+        5_000,
+        10,
+        30,
     );
 }
 

@@ -35,6 +35,11 @@ fn bad_scenes_give_one_clear_line_each() {
             None,
         ),
         (
+            "unknown engine",
+            base.replace("seed = 7", "seed = 7\nengine = \"turbo\""),
+            None,
+        ),
+        (
             "zero size",
             base.replace("lx_m = 0.006", "lx_m = 0.0"),
             None,

@@ -3,8 +3,9 @@
 //!
 //! - **Two passes over the candidate pairs.** Pass 1 computes every pair's
 //!   minimum-image separation and keeps the touching ones (eq 3.7: a = r_i + r_j − |d| > 0)
-//!   in a compact list; a pair that stopped touching has its history and results
-//!   cleared as in the reference. Pass 2 runs the contact laws on the touching pairs only.
+//!   in a compact list; a pair that stopped touching has its history cleared as in the
+//!   reference. Pass 2 runs the contact laws on the touching pairs only and adds each
+//!   result to its two bodies at once.
 //! - **Lanes.** Both passes take [`LANES`] pairs at a time and evaluate eqs 3.7–3.10
 //!   without branches: every lane does the reference's IEEE operations in the
 //!   reference's order (no FMA, no reassociation), and each branch of the reference
@@ -12,7 +13,7 @@
 //!   correctly rounded at any vector width, so the bits are those of the scalar code).
 //! - **Assembly over touching pairs.** Each body still receives gravity, then its pair
 //!   results in pair-list order, then the plane results in element order, as in the
-//!   reference. Skipping a non-touching pair skips adding +0.0, which changes nothing
+//!   reference (`forces.rs`: `start_sums`, this stage, `add_plane_results`). Skipping a non-touching pair skips adding +0.0, which changes nothing
 //!   unless the running sum is −0.0; the plane stage, added for every element as in the
 //!   reference, turns such a −0.0 into +0.0 in both engines (spec/fast-path.md).
 //!
@@ -37,7 +38,7 @@ pub enum Engine {
     Fast,
 }
 
-/// Pairs evaluated together in pass 2.
+/// Pairs evaluated together in each pass.
 pub const LANES: usize = 4;
 type L = [f64; LANES];
 
