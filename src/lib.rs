@@ -6,6 +6,7 @@
 //! component has a page in `spec/` naming the tests that check it.
 
 pub mod bed;
+pub mod campaign;
 pub mod cli;
 pub mod constants;
 pub mod contact;

@@ -3,6 +3,7 @@
 //! non-zero exit code, never a panic.
 
 mod bench;
+mod campaign;
 mod composite;
 mod formula;
 mod plot;
@@ -41,6 +42,8 @@ enum Command {
     Repose(repose::Args),
     /// Particle-steps per second and heap bytes per grain of a benchmark bed or a scene, as JSON.
     Bench(bench::Args),
+    /// Run a sweep of scenes N at a time, resumably: runs/, manifest.csv, results.csv in --out.
+    Campaign(campaign::Args),
 }
 
 /// A user-facing failure: printed as `surfdem: <message>` and exit code 2.
@@ -60,6 +63,7 @@ pub fn main() -> ExitCode {
         Command::Plot(args) => plot::run(&args),
         Command::Repose(args) => repose::run(&args),
         Command::Bench(args) => bench::run(&args),
+        Command::Campaign(args) => campaign::run(&args),
     };
     match result {
         Ok(json) => {

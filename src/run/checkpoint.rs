@@ -10,7 +10,8 @@ use crate::scene::{load, Scene};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
-const FILE: &str = "checkpoint.bin";
+/// The checkpoint file of a run folder.
+pub const FILE: &str = "checkpoint.bin";
 
 /// A run's resumable state.
 #[derive(Clone, Serialize, Deserialize)]

@@ -1,0 +1,189 @@
+//! A campaign file and its expansion into scenes (spec/campaign.md).
+//!
+//! ```toml
+//! base = "../scenes/waveform-phi90.toml"   # relative to the campaign file
+//! seeds = [1, 2, 3]                        # repeats (run.seed); default: the base's seed
+//! [sweep]
+//! "domain.beta_deg" = [-10.0, 0.0, 10.0]
+//! "material.k1_n_m" = [1e4]
+//! ```
+//!
+//! The product of the axes (keys in sorted order, the first varying slowest) is taken
+//! once per seed, seeds outermost: every point's first seed comes before any second seed,
+//! so a campaign stopped early has the widest coverage. Each run is the base scene with
+//! the swept keys set, `run.seed` set, and its relative paths (`bed.file`,
+//! `forcing.time_series.path`) made absolute, written as `runs/NAME/scene.toml`.
+
+use std::path::{Path, PathBuf};
+
+/// A campaign file as written.
+#[derive(Debug, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+struct CampaignFile {
+    base: String,
+    #[serde(default)]
+    seeds: Option<Vec<u64>>,
+    #[serde(default)]
+    sweep: toml::Table,
+}
+
+/// One expanded run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RunSpec {
+    /// Folder name under `runs/`: `key=value` for each axis, then `seed=S`, joined by ','.
+    pub name: String,
+    /// The swept values, in axis order, as written in the campaign.
+    pub values: Vec<String>,
+    pub seed: u64,
+    /// The scene file's text.
+    pub scene: String,
+}
+
+/// A campaign: its axes and runs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Campaign {
+    pub axes: Vec<String>,
+    pub runs: Vec<RunSpec>,
+}
+
+/// Bad campaign input: names the file and the field.
+#[derive(Debug, thiserror::Error, PartialEq)]
+#[error("{file}: {message}")]
+pub struct CampaignError {
+    pub file: String,
+    pub message: String,
+}
+
+/// Keys of a scene that name files, relative to the scene file.
+const PATH_KEYS: [&str; 2] = ["bed.file", "forcing.time_series.path"];
+
+fn value_text(v: &toml::Value) -> String {
+    match v {
+        toml::Value::String(s) => s.clone(),
+        toml::Value::Float(x) => format!("{x}"),
+        other => other.to_string(),
+    }
+}
+
+/// The table entry at dotted `key`, creating missing tables; Err names what is in the way.
+fn entry<'a>(table: &'a mut toml::Table, key: &str) -> Result<&'a mut toml::Value, String> {
+    let mut parts: Vec<&str> = key.split('.').collect();
+    let last = parts
+        .pop()
+        .filter(|s| !s.is_empty())
+        .ok_or("an empty key")?;
+    let mut t = table;
+    for (k, part) in parts.iter().enumerate() {
+        let v = t
+            .entry(part.to_string())
+            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        t = v.as_table_mut().ok_or_else(|| {
+            format!(
+                "`{}` is not a table in the base scene",
+                parts[..=k].join(".")
+            )
+        })?;
+    }
+    Ok(t.entry(last.to_string())
+        .or_insert(toml::Value::Boolean(false)))
+}
+
+/// Makes the base scene's relative file paths absolute (they are relative to `base_dir`).
+fn absolute_paths(table: &mut toml::Table, base_dir: &Path) {
+    for key in PATH_KEYS {
+        let mut parts = key.split('.');
+        let (a, b) = (parts.next().unwrap_or(""), parts.collect::<Vec<_>>());
+        let mut node = table.get_mut(a);
+        for p in &b {
+            node = node
+                .and_then(|v| v.as_table_mut())
+                .and_then(|t| t.get_mut(*p));
+        }
+        if let Some(toml::Value::String(s)) = node {
+            if Path::new(s.as_str()).is_relative() {
+                *s = base_dir.join(&*s).display().to_string();
+            }
+        }
+    }
+}
+
+/// Reads and expands the campaign at `path`. Every run's scene text is produced here;
+/// whether each is a valid scene is checked by the caller (the scene loader).
+pub fn expand(path: &Path) -> Result<Campaign, CampaignError> {
+    let err = |file: &Path, m: String| CampaignError {
+        file: file.display().to_string(),
+        message: m,
+    };
+    let text = std::fs::read_to_string(path).map_err(|e| err(path, e.to_string()))?;
+    let file: CampaignFile = toml::from_str(&text).map_err(|e| err(path, e.to_string()))?;
+    let dir = path.parent().unwrap_or(Path::new("."));
+    let base_path: PathBuf = dir.join(&file.base);
+    let base_text = std::fs::read_to_string(&base_path)
+        .map_err(|e| err(path, format!("base = {:?}: {e}", file.base)))?;
+    let mut base: toml::Table =
+        toml::from_str(&base_text).map_err(|e| err(&base_path, e.to_string()))?;
+    absolute_paths(&mut base, base_path.parent().unwrap_or(Path::new(".")));
+    let axes: Vec<String> = file.sweep.keys().cloned().collect();
+    let mut values = Vec::new();
+    for (key, v) in &file.sweep {
+        match v.as_array() {
+            Some(a) if !a.is_empty() => values.push(a.clone()),
+            _ => {
+                return Err(err(
+                    path,
+                    format!("sweep.\"{key}\" must be a non-empty array of values"),
+                ))
+            }
+        }
+    }
+    // Short names unless two axes end in the same key.
+    let last = |k: &str| k.rsplit('.').next().unwrap_or(k).to_string();
+    let short: Vec<String> = axes.iter().map(|k| last(k)).collect();
+    let unique = (0..short.len()).all(|i| short.iter().filter(|s| **s == short[i]).count() == 1);
+    let label: Vec<String> = if unique { short } else { axes.clone() };
+    let base_seed = base
+        .get("run")
+        .and_then(|r| r.get("seed"))
+        .and_then(|s| s.as_integer())
+        .unwrap_or(0) as u64;
+    let seeds = file.seeds.clone();
+    let mut runs = Vec::new();
+    let n_points: usize = values.iter().map(|v| v.len()).product();
+    for &seed in seeds.as_deref().unwrap_or(&[base_seed]) {
+        for point in 0..n_points {
+            let mut rest = point;
+            let mut chosen = vec![toml::Value::Boolean(false); axes.len()];
+            for a in (0..axes.len()).rev() {
+                chosen[a] = values[a][rest % values[a].len()].clone();
+                rest /= values[a].len();
+            }
+            let mut scene = base.clone();
+            for (key, v) in axes.iter().zip(&chosen) {
+                *entry(&mut scene, key)
+                    .map_err(|m| err(path, format!("sweep.\"{key}\": {m}")))? = v.clone();
+            }
+            *entry(&mut scene, "run.seed").map_err(|m| err(path, m))? =
+                toml::Value::Integer(seed as i64);
+            let mut name: Vec<String> = label
+                .iter()
+                .zip(&chosen)
+                .map(|(k, v)| format!("{k}={}", value_text(v).replace('/', "_")))
+                .collect();
+            if seeds.is_some() {
+                name.push(format!("seed={seed}"));
+            }
+            let name = if name.is_empty() {
+                "base".into()
+            } else {
+                name.join(",")
+            };
+            runs.push(RunSpec {
+                name,
+                values: chosen.iter().map(value_text).collect(),
+                seed,
+                scene: toml::to_string(&scene).map_err(|e| err(path, e.to_string()))?,
+            });
+        }
+    }
+    Ok(Campaign { axes, runs })
+}

@@ -1,0 +1,324 @@
+//! `surfdem campaign`: a sweep of scenes run N at a time, resumable (spec/campaign.md).
+//!
+//! `DIR/runs/NAME/` holds each run (its `scene.toml` and the outputs of `surfdem run`);
+//! `DIR/manifest.csv` one row per run with its status, rewritten atomically at every
+//! change; `DIR/results.csv` one row per run and wave period, pooled from the finished
+//! runs' `summary.json`. Running the same command again skips finished runs and resumes
+//! interrupted ones from their checkpoint, so a kill loses at most the work since the
+//! last checkpoint and the per-run results are those of an uninterrupted campaign.
+
+pub mod expand;
+
+use crate::run::{self, RunOptions};
+use crate::scene::{self, Scene};
+use expand::{Campaign, CampaignError, RunSpec};
+use std::path::{Path, PathBuf};
+use std::sync::Mutex;
+
+/// Where a run stands.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Status {
+    Pending,
+    Running,
+    Done,
+    Failed(String),
+}
+
+impl std::fmt::Display for Status {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Status::Pending => write!(f, "pending"),
+            Status::Running => write!(f, "running"),
+            Status::Done => write!(f, "done"),
+            Status::Failed(m) => write!(f, "failed: {m}"),
+        }
+    }
+}
+
+/// One manifest row.
+#[derive(Debug, Clone)]
+pub struct Row {
+    pub spec: RunSpec,
+    pub status: Status,
+    pub wall_s: Option<f64>,
+    pub particle_steps_per_s: Option<f64>,
+    pub final_state_hash: Option<String>,
+    /// Mobile grains × steps of the run (its cost).
+    pub particle_steps: f64,
+}
+
+fn io_error(path: &Path, e: impl std::fmt::Display) -> CampaignError {
+    CampaignError {
+        file: path.display().to_string(),
+        message: e.to_string(),
+    }
+}
+
+/// Writes `text` to `path` through a temporary file and a rename.
+fn write_atomic(path: &Path, text: &[u8]) -> Result<(), CampaignError> {
+    let tmp = path.with_extension("part");
+    std::fs::write(&tmp, text).map_err(|e| io_error(&tmp, e))?;
+    std::fs::rename(&tmp, path).map_err(|e| io_error(path, e))
+}
+
+fn csv_text(header: Vec<String>, rows: impl Iterator<Item = Vec<String>>) -> Vec<u8> {
+    let mut w = csv::Writer::from_writer(Vec::new());
+    w.write_record(&header).expect("writing to memory");
+    for r in rows {
+        w.write_record(&r).expect("writing to memory");
+    }
+    w.into_inner().expect("writing to memory")
+}
+
+/// Writes `DIR/manifest.csv`.
+pub fn write_manifest(out: &Path, axes: &[String], rows: &[Row]) -> Result<(), CampaignError> {
+    let opt = |x: Option<f64>| x.map_or(String::new(), |v| format!("{v}"));
+    let header = ["name"]
+        .iter()
+        .map(|s| s.to_string())
+        .chain(axes.iter().cloned())
+        .chain(
+            [
+                "seed",
+                "status",
+                "wall_s",
+                "particle_steps_per_s",
+                "final_state_hash",
+            ]
+            .map(String::from),
+        )
+        .collect();
+    let text = csv_text(
+        header,
+        rows.iter().map(|r| {
+            std::iter::once(r.spec.name.clone())
+                .chain(r.spec.values.iter().cloned())
+                .chain([
+                    r.spec.seed.to_string(),
+                    r.status.to_string(),
+                    opt(r.wall_s),
+                    opt(r.particle_steps_per_s),
+                    r.final_state_hash.clone().unwrap_or_default(),
+                ])
+                .collect()
+        }),
+    );
+    write_atomic(&out.join("manifest.csv"), &text)
+}
+
+/// The per-period statistics of `summary.json` that results.csv carries.
+const PERIOD_COLUMNS: [&str; 9] = [
+    "period",
+    "transient",
+    "net_flux_kg_m_s",
+    "onshore_transport_kg_m",
+    "offshore_transport_kg_m",
+    "peak_flux_kg_m_s",
+    "mean_u_cubed_m3_s3",
+    "a_spike_m_s2",
+    "impulse_m_s",
+];
+
+/// Writes `DIR/results.csv` from the finished runs' summaries.
+pub fn write_results(out: &Path, axes: &[String], rows: &[Row]) -> Result<(), CampaignError> {
+    let mut lines = Vec::new();
+    for r in rows.iter().filter(|r| r.status == Status::Done) {
+        let path = out.join("runs").join(&r.spec.name).join("summary.json");
+        let text = std::fs::read_to_string(&path).map_err(|e| io_error(&path, e))?;
+        let s: serde_json::Value = serde_json::from_str(&text).map_err(|e| io_error(&path, e))?;
+        for p in s["periods"].as_array().into_iter().flatten() {
+            let cell = |k: &str| match &p[k] {
+                serde_json::Value::Null => String::new(),
+                v => v.to_string(),
+            };
+            lines.push(
+                std::iter::once(r.spec.name.clone())
+                    .chain(r.spec.values.iter().cloned())
+                    .chain(std::iter::once(r.spec.seed.to_string()))
+                    .chain(PERIOD_COLUMNS.iter().map(|k| cell(k)))
+                    .collect(),
+            );
+        }
+    }
+    let header = std::iter::once("name".to_string())
+        .chain(axes.iter().cloned())
+        .chain(std::iter::once("seed".to_string()))
+        .chain(PERIOD_COLUMNS.iter().map(|s| s.to_string()))
+        .collect();
+    write_atomic(
+        &out.join("results.csv"),
+        &csv_text(header, lines.into_iter()),
+    )
+}
+
+/// Writes each run's scene file (refusing a folder that holds another campaign's run
+/// of the same name) and validates it with the scene loader; returns the manifest rows
+/// with the status found on disk.
+fn prepare(out: &Path, campaign: &Campaign) -> Result<Vec<Row>, CampaignError> {
+    let mut rows = Vec::new();
+    for spec in &campaign.runs {
+        let dir = out.join("runs").join(&spec.name);
+        std::fs::create_dir_all(&dir).map_err(|e| io_error(&dir, e))?;
+        let path = dir.join("scene.toml");
+        match std::fs::read_to_string(&path) {
+            Ok(old) if old != spec.scene => {
+                return Err(io_error(
+                    &path,
+                    "holds another scene than this campaign expands to: choose another --out",
+                ))
+            }
+            Ok(_) => {}
+            Err(_) => write_atomic(&path, spec.scene.as_bytes())?,
+        }
+        let scene = load(&path)?;
+        let (mobile, _) = scene::model::Model::new(&scene)
+            .map_err(|e| io_error(&path, e))?
+            .grain_counts();
+        let steps = (scene.duration / scene.dt).round();
+        let mut row = Row {
+            spec: spec.clone(),
+            status: Status::Pending,
+            wall_s: None,
+            particle_steps_per_s: None,
+            final_state_hash: None,
+            particle_steps: mobile as f64 * steps,
+        };
+        if let Ok(text) = std::fs::read_to_string(dir.join("summary.json")) {
+            let s: serde_json::Value =
+                serde_json::from_str(&text).map_err(|e| io_error(&dir, e))?;
+            finished(&mut row, &s);
+        }
+        rows.push(row);
+    }
+    Ok(rows)
+}
+
+fn load(path: &Path) -> Result<Scene, CampaignError> {
+    let loaded = scene::load(path).map_err(|e| io_error(path, e).message_only())?;
+    Scene::new(loaded).map_err(|e| io_error(path, e).message_only())
+}
+
+impl CampaignError {
+    /// Scene errors already name their file, line and column.
+    fn message_only(self) -> CampaignError {
+        CampaignError {
+            file: String::new(),
+            ..self
+        }
+    }
+}
+
+fn finished(row: &mut Row, summary: &serde_json::Value) {
+    row.status = Status::Done;
+    row.wall_s = summary["wall_time_s"].as_f64();
+    row.particle_steps_per_s = summary["particle_steps_per_s"].as_f64();
+    row.final_state_hash = summary["final_state_hash"].as_str().map(String::from);
+}
+
+/// Runs one scene of the campaign: resumes from its checkpoint if it has one.
+fn run_one(dir: &Path) -> Result<serde_json::Value, String> {
+    let options = RunOptions {
+        quiet: true,
+        ..RunOptions::default()
+    };
+    let result = if dir.join(run::checkpoint::FILE).exists() {
+        run::resume(dir, options)
+    } else {
+        let scene = load(&dir.join("scene.toml")).map_err(|e| e.to_string())?;
+        run::run(&scene, dir, options)
+    };
+    result.map_err(|e| e.to_string())
+}
+
+/// `surfdem campaign CAMPAIGN.toml --out DIR --jobs N`: expands, validates every run,
+/// then runs the unfinished ones `jobs` at a time, in campaign order.
+pub fn run_campaign(
+    path: &Path,
+    out: &Path,
+    jobs: usize,
+    quiet: bool,
+) -> Result<serde_json::Value, CampaignError> {
+    let campaign = expand::expand(path)?;
+    let rows = prepare(out, &campaign)?;
+    let axes = campaign.axes.clone();
+    write_manifest(out, &axes, &rows)?;
+    let total = rows.len();
+    let pending: Vec<usize> = (0..total)
+        .filter(|&k| rows[k].status != Status::Done)
+        .collect();
+    let state = Mutex::new(rows);
+    let update = |k: usize, f: &dyn Fn(&mut Row)| -> Result<(), CampaignError> {
+        let mut rows = state
+            .lock()
+            .expect("no job panics while holding the manifest");
+        f(&mut rows[k]);
+        write_manifest(out, &axes, &rows)
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs.max(1))
+        .build()
+        .map_err(|e| io_error(out, e))?;
+    let errors = Mutex::new(Vec::new());
+    pool.scope_fifo(|s| {
+        for &k in &pending {
+            let (update, errors, state) = (&update, &errors, &state);
+            s.spawn_fifo(move |_| {
+                let dir: PathBuf = {
+                    let rows = state.lock().expect("manifest lock");
+                    out.join("runs").join(&rows[k].spec.name)
+                };
+                let record = |f: &dyn Fn(&mut Row)| {
+                    if let Err(e) = update(k, f) {
+                        errors.lock().expect("error list").push(e);
+                    }
+                };
+                record(&|r| r.status = Status::Running);
+                let result = std::panic::catch_unwind(|| run_one(&dir))
+                    .unwrap_or_else(|_| Err("the run panicked".into()));
+                match result {
+                    Ok(summary) => record(&|r| finished(r, &summary)),
+                    Err(m) => record(&|r| r.status = Status::Failed(m.clone())),
+                }
+                if !quiet {
+                    progress(&state.lock().expect("manifest lock"), jobs);
+                }
+            });
+        }
+    });
+    if let Some(e) = errors.into_inner().expect("error list").into_iter().next() {
+        return Err(e);
+    }
+    let rows = state.into_inner().expect("manifest lock");
+    write_results(out, &axes, &rows)?;
+    let count = |f: &dyn Fn(&Status) -> bool| rows.iter().filter(|r| f(&r.status)).count();
+    Ok(serde_json::json!({
+        "campaign": path.display().to_string(),
+        "out": out.display().to_string(),
+        "runs": total,
+        "done": count(&|s| *s == Status::Done),
+        "failed": count(&|s| matches!(s, Status::Failed(_))),
+    }))
+}
+
+/// One stderr line: runs done / total, and the ETA of the rest from the particle-steps
+/// per second the finished runs measured, `jobs` at a time.
+fn progress(rows: &[Row], jobs: usize) {
+    let done: Vec<&Row> = rows.iter().filter(|r| r.status == Status::Done).collect();
+    let left: f64 = rows
+        .iter()
+        .filter(|r| matches!(r.status, Status::Pending | Status::Running))
+        .map(|r| r.particle_steps)
+        .sum();
+    let rates: Vec<f64> = done.iter().filter_map(|r| r.particle_steps_per_s).collect();
+    let rate = rates.iter().sum::<f64>() / rates.len().max(1) as f64 * jobs.max(1) as f64;
+    let eta = if rate > 0.0 {
+        format!("{:.0} s", (left / rate).max(0.0))
+    } else {
+        "unknown".into()
+    };
+    eprintln!(
+        "surfdem campaign: {}/{} done, ETA {eta}",
+        done.len(),
+        rows.len()
+    );
+}

@@ -1,0 +1,155 @@
+//! `surfdem campaign` (spec/campaign.md): expansion, bad input, resume after kill -9.
+
+mod scene_support;
+use scene_support::*;
+use std::path::Path;
+use surfdem::campaign::expand::expand;
+
+/// A campaign over the quick-start scene, shortened by the sweep itself.
+fn write_campaign(dir: &Path, sweep: &str, seeds: &str) -> std::path::PathBuf {
+    let text = format!("base = \"{ROOT}/scenes/quickstart.toml\"\n{seeds}\n[sweep]\n{sweep}");
+    let path = dir.join("c.toml");
+    std::fs::write(&path, text).unwrap();
+    path
+}
+
+#[test]
+fn expansion_is_the_product_of_the_axes_once_per_seed_seeds_outermost() {
+    let dir = scratch("campaign_expand");
+    let path = write_campaign(
+        &dir,
+        "\"domain.beta_deg\" = [-5.0, 0.0, 5.0]\n\"material.k1_n_m\" = [1e4, 1e5]\n",
+        "seeds = [3, 4]",
+    );
+    let c = expand(&path).unwrap();
+    assert_eq!(c.axes, ["domain.beta_deg", "material.k1_n_m"]);
+    assert_eq!(c.runs.len(), 3 * 2 * 2);
+    let names: Vec<&str> = c.runs.iter().map(|r| r.name.as_str()).collect();
+    assert_eq!(names[0], "beta_deg=-5,k1_n_m=10000,seed=3");
+    assert_eq!(names[1], "beta_deg=-5,k1_n_m=100000,seed=3");
+    assert_eq!(names[5], "beta_deg=5,k1_n_m=100000,seed=3");
+    assert_eq!(names[6], "beta_deg=-5,k1_n_m=10000,seed=4");
+    let unique: std::collections::HashSet<_> = names.iter().collect();
+    assert_eq!(unique.len(), names.len());
+    // Each scene is the base with the swept keys and the seed set, and its bed file
+    // made absolute (the scene now lives in another folder).
+    let r = &c.runs[5];
+    let t: toml::Table = toml::from_str(&r.scene).unwrap();
+    assert_eq!(t["domain"]["beta_deg"].as_float(), Some(5.0));
+    assert_eq!(t["material"]["k1_n_m"].as_float(), Some(1e5));
+    assert_eq!(t["run"]["seed"].as_integer(), Some(3));
+    let bed = t["bed"]["file"].as_str().unwrap();
+    assert!(
+        Path::new(bed).is_absolute() && Path::new(bed).exists(),
+        "{bed}"
+    );
+    assert_eq!(r.values, ["5", "100000"]);
+}
+
+#[test]
+fn no_seeds_means_one_run_per_point_with_the_base_seed() {
+    let dir = scratch("campaign_no_seeds");
+    let path = write_campaign(&dir, "\"domain.beta_deg\" = [1.0, 2.0]\n", "");
+    let c = expand(&path).unwrap();
+    assert_eq!(c.runs.len(), 2);
+    assert_eq!(c.runs[0].name, "beta_deg=1");
+    assert_eq!(c.runs[0].seed, 1); // scenes/quickstart.toml: seed = 1
+}
+
+#[test]
+fn bad_campaigns_give_one_clear_line() {
+    let dir = scratch("campaign_errors");
+    let cases = [
+        // A key the scene does not have: the scene loader's file:line:column error.
+        ("\"domain.beta_dge\" = [1.0]\n", "unknown field `beta_dge`"),
+        (
+            "\"domain.beta_deg\" = 5.0\n",
+            "sweep.\"domain.beta_deg\" must be a non-empty array",
+        ),
+        ("\"domain.beta_deg\" = []\n", "must be a non-empty array"),
+        ("\"run.seed.x\" = [1]\n", "`run.seed` is not a table"),
+        ("\"domain.beta_deg\" = [100.0]\n", "beta_deg"),
+    ];
+    for (k, (sweep, expect)) in cases.iter().enumerate() {
+        let sub = dir.join(format!("case{k}"));
+        std::fs::create_dir_all(&sub).unwrap();
+        write_campaign(&sub, sweep, "");
+        let e = error(&sub, &["campaign", "c.toml", "--out", "out", "--quiet"]);
+        assert!(e.contains(expect), "{sweep}: {e}");
+        // Nothing ran: no run folder holds an output.
+        assert!(!sub
+            .join("out/runs")
+            .read_dir()
+            .is_ok_and(|mut d| d.any(|r| r.unwrap().path().join("flux.csv").exists())));
+    }
+    let e = error(&dir, &["campaign", "missing.toml", "--out", "out"]);
+    assert!(e.contains("missing.toml"), "{e}");
+    std::fs::write(dir.join("bad.toml"), "base = \"nowhere.toml\"\n").unwrap();
+    let e = error(&dir, &["campaign", "bad.toml", "--out", "out"]);
+    assert!(e.contains("bad.toml") && e.contains("nowhere.toml"), "{e}");
+}
+
+/// Two short runs with a checkpoint every millisecond.
+const SWEEP: &str = "\"domain.beta_deg\" = [0.0, 5.0]\n\"run.duration_s\" = [0.006]\n\"run.checkpoint_interval_s\" = [0.001]\n";
+
+#[test]
+fn resume_after_kill_9_equals_an_uninterrupted_campaign() {
+    let dir = scratch("campaign_resume");
+    write_campaign(&dir, SWEEP, "");
+    ok(
+        &dir,
+        &[
+            "campaign", "c.toml", "--out", "whole", "--quiet", "--jobs", "1",
+        ],
+    );
+    // Start again into another folder and kill -9 once the first run has checkpointed.
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_surfdem"))
+        .current_dir(&dir)
+        .args([
+            "campaign", "c.toml", "--out", "part", "--quiet", "--jobs", "1",
+        ])
+        .spawn()
+        .unwrap();
+    let first = dir.join("part/runs/beta_deg=0,checkpoint_interval_s=0.001,duration_s=0.006");
+    let t0 = std::time::Instant::now();
+    while !first.join("checkpoint.bin").exists() {
+        assert!(t0.elapsed().as_secs() < 120, "no checkpoint appeared");
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    child.kill().unwrap(); // SIGKILL
+    child.wait().unwrap();
+    let manifest = read(&dir.join("part/manifest.csv"));
+    assert!(manifest.contains(",running,"), "{manifest}");
+    assert!(
+        !first.join("summary.json").exists(),
+        "the kill came too late to test resume"
+    );
+    ok(
+        &dir,
+        &[
+            "campaign", "c.toml", "--out", "part", "--quiet", "--jobs", "1",
+        ],
+    );
+    assert_eq!(read(&dir.join("whole/manifest.csv")).lines().count(), 3);
+    let hashes = |m: &str| -> Vec<String> {
+        let text = read(&dir.join(m).join("manifest.csv"));
+        text.lines()
+            .skip(1)
+            .map(|l| l.rsplit(',').next().unwrap().to_string())
+            .collect()
+    };
+    assert_eq!(hashes("whole"), hashes("part"));
+    for run in ["beta_deg=0", "beta_deg=5"] {
+        let name = format!("{run},checkpoint_interval_s=0.001,duration_s=0.006");
+        for f in ["flux.csv", "profiles.csv"] {
+            assert_eq!(
+                read(&dir.join("whole/runs").join(&name).join(f)),
+                read(&dir.join("part/runs").join(&name).join(f)),
+                "{name}/{f}"
+            );
+        }
+    }
+    // A finished campaign run again does nothing and reports every run done.
+    let v = ok(&dir, &["campaign", "c.toml", "--out", "part", "--quiet"]);
+    assert_eq!((v["runs"].as_u64(), v["done"].as_u64()), (Some(2), Some(2)));
+}
