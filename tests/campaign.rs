@@ -153,3 +153,112 @@ fn resume_after_kill_9_equals_an_uninterrupted_campaign() {
     let v = ok(&dir, &["campaign", "c.toml", "--out", "part", "--quiet"]);
     assert_eq!((v["runs"].as_u64(), v["done"].as_u64()), (Some(2), Some(2)));
 }
+
+#[test]
+fn collect_rebuilds_the_same_manifest_and_results_from_the_run_folders() {
+    let dir = scratch("campaign_collect");
+    write_campaign(&dir, SWEEP, "");
+    ok(&dir, &["campaign", "c.toml", "--out", "out", "--quiet"]);
+    let [manifest, results] =
+        ["manifest.csv", "results.csv"].map(|f| read(&dir.join("out").join(f)));
+    for f in ["manifest.csv", "results.csv"] {
+        std::fs::remove_file(dir.join("out").join(f)).unwrap();
+    }
+    let v = ok(&dir, &["campaign", "--collect", "out"]);
+    assert_eq!((v["runs"].as_u64(), v["done"].as_u64()), (Some(2), Some(2)));
+    assert_eq!(read(&dir.join("out/manifest.csv")), manifest);
+    assert_eq!(read(&dir.join("out/results.csv")), results);
+}
+
+#[test]
+fn the_slurm_array_script_runs_each_task_like_the_campaign() {
+    let dir = scratch("campaign_slurm");
+    write_campaign(&dir, SWEEP, "");
+    let v = ok(
+        &dir,
+        &["campaign", "c.toml", "--out", "array", "--emit", "slurm"],
+    );
+    assert_eq!(v["array_tasks"].as_u64(), Some(2));
+    let script = read(&dir.join("array/campaign.slurm"));
+    assert!(script.contains("#SBATCH --array=0-1\n"), "{script}");
+    assert!(script.contains("'beta_deg=5,checkpoint_interval_s=0.001,duration_s=0.006'"));
+    // Nothing ran yet; then each array task, as Slurm would start it.
+    assert!(!dir
+        .join("array/runs/beta_deg=0,checkpoint_interval_s=0.001,duration_s=0.006/summary.json")
+        .exists());
+    for task in ["0", "1"] {
+        let out = std::process::Command::new("bash")
+            .arg(dir.join("array/campaign.slurm"))
+            .env("SLURM_ARRAY_TASK_ID", task)
+            .output()
+            .unwrap();
+        assert!(
+            out.status.success(),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+    ok(&dir, &["campaign", "--collect", "array"]);
+    ok(&dir, &["campaign", "c.toml", "--out", "local", "--quiet"]);
+    let hashes = |m: &str| -> Vec<String> {
+        read(&dir.join(m).join("manifest.csv"))
+            .lines()
+            .skip(1)
+            .map(|l| l.rsplit(',').next().unwrap().to_string())
+            .collect()
+    };
+    assert_eq!(hashes("array"), hashes("local"));
+    assert!(
+        hashes("local").iter().all(|h| h.len() == 16),
+        "{:?}",
+        hashes("local")
+    );
+}
+
+#[test]
+fn summarise_gives_the_mean_and_student_t_interval_over_seeds() {
+    let dir = scratch("campaign_summarise");
+    // Hand-made results: at x = 5 three seeds with non-transient net flux 1, 2, 3 (and a
+    // transient period that must be ignored); at x = -5 one seed (no interval).
+    let rows = "name,domain.beta_deg,seed,period,transient,net_flux_kg_m_s\n\
+                a,5,1,0,true,100\na,5,1,1,false,1\nb,5,2,1,false,2\nc,5,3,1,false,3\n\
+                d,-5,1,1,false,0.5\n";
+    std::fs::write(dir.join("results.csv"), rows).unwrap();
+    let v = ok(
+        &dir,
+        &[
+            "campaign",
+            "--summarise",
+            ".",
+            "--x",
+            "domain.beta_deg",
+            "--y",
+            "net_flux_kg_m_s",
+        ],
+    );
+    let p = v["points"].as_array().unwrap();
+    assert_eq!(p[0]["x"], "-5");
+    assert_eq!(p[0]["n"].as_u64(), Some(1));
+    assert!(p[0]["ci95"].is_null());
+    assert_eq!(p[1]["n"].as_u64(), Some(3));
+    assert!((p[1]["mean"].as_f64().unwrap() - 2.0).abs() < 1e-12);
+    // s = 1, t(0.975, 2) = 4.303: half-width 4.303 / sqrt(3).
+    let ci = p[1]["ci95"].as_f64().unwrap();
+    assert!((ci - 4.303 / 3f64.sqrt()).abs() < 1e-12, "{ci}");
+    let e = error(
+        &dir,
+        &[
+            "campaign",
+            "--summarise",
+            ".",
+            "--x",
+            "beta",
+            "--y",
+            "net_flux_kg_m_s",
+        ],
+    );
+    assert!(
+        e.contains("no column \"beta\"") && e.contains("domain.beta_deg"),
+        "{e}"
+    );
+}

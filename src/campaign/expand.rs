@@ -28,19 +28,20 @@ struct CampaignFile {
 }
 
 /// One expanded run.
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct RunSpec {
     /// Folder name under `runs/`: `key=value` for each axis, then `seed=S`, joined by ','.
     pub name: String,
     /// The swept values, in axis order, as written in the campaign.
     pub values: Vec<String>,
     pub seed: u64,
-    /// The scene file's text.
+    /// The scene file's text (in `runs/NAME/scene.toml`, not in campaign.json).
+    #[serde(skip)]
     pub scene: String,
 }
 
-/// A campaign: its axes and runs.
-#[derive(Debug, Clone, PartialEq)]
+/// A campaign: its axes and runs (saved as `DIR/campaign.json`).
+#[derive(Debug, Clone, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Campaign {
     pub axes: Vec<String>,
     pub runs: Vec<RunSpec>,
@@ -48,7 +49,7 @@ pub struct Campaign {
 
 /// Bad campaign input: names the file and the field.
 #[derive(Debug, thiserror::Error, PartialEq)]
-#[error("{file}: {message}")]
+#[error("{}{message}", if file.is_empty() { String::new() } else { format!("{file}: ") })]
 pub struct CampaignError {
     pub file: String,
     pub message: String,

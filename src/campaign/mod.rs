@@ -8,6 +8,7 @@
 //! last checkpoint and the per-run results are those of an uninterrupted campaign.
 
 pub mod expand;
+pub mod summarise;
 
 use crate::run::{self, RunOptions};
 use crate::scene::{self, Scene};
@@ -215,6 +216,92 @@ fn finished(row: &mut Row, summary: &serde_json::Value) {
     row.final_state_hash = summary["final_state_hash"].as_str().map(String::from);
 }
 
+/// Expands the campaign into `out` (run folders, `campaign.json`, `manifest.csv`) and
+/// validates every run; returns it with the rows as found on disk.
+fn setup(path: &Path, out: &Path) -> Result<(Campaign, Vec<Row>), CampaignError> {
+    let campaign = expand::expand(path)?;
+    let rows = prepare(out, &campaign)?;
+    let json = serde_json::to_vec_pretty(&campaign).expect("a campaign serialises");
+    write_atomic(&out.join(CAMPAIGN_FILE), &json)?;
+    write_manifest(out, &campaign.axes, &rows)?;
+    Ok((campaign, rows))
+}
+
+/// The expansion saved in a campaign folder, for `--collect`.
+const CAMPAIGN_FILE: &str = "campaign.json";
+
+/// `surfdem campaign --collect DIR`: manifest.csv and results.csv rebuilt from the run
+/// folders (a run is done when its summary.json exists; others are pending), e.g. after
+/// the runs were made by a Slurm job array.
+pub fn collect(out: &Path) -> Result<serde_json::Value, CampaignError> {
+    let path = out.join(CAMPAIGN_FILE);
+    let text = std::fs::read_to_string(&path).map_err(|e| io_error(&path, e))?;
+    let campaign: Campaign = serde_json::from_str(&text).map_err(|e| io_error(&path, e))?;
+    let mut rows = Vec::new();
+    for spec in campaign.runs {
+        let mut row = Row {
+            spec,
+            status: Status::Pending,
+            wall_s: None,
+            particle_steps_per_s: None,
+            final_state_hash: None,
+            particle_steps: 0.0,
+        };
+        let summary = out.join("runs").join(&row.spec.name).join("summary.json");
+        if let Ok(text) = std::fs::read_to_string(&summary) {
+            let s = serde_json::from_str(&text).map_err(|e| io_error(&summary, e))?;
+            finished(&mut row, &s);
+        }
+        rows.push(row);
+    }
+    write_manifest(out, &campaign.axes, &rows)?;
+    write_results(out, &campaign.axes, &rows)?;
+    let done = rows.iter().filter(|r| r.status == Status::Done).count();
+    Ok(serde_json::json!({ "out": out.display().to_string(), "runs": rows.len(), "done": done }))
+}
+
+/// `surfdem campaign CAMPAIGN.toml --out DIR --emit slurm`: expands and validates the
+/// campaign, then writes `DIR/campaign.slurm`, a job array with one task per run, each
+/// running `surfdem run` (or `--resume` from its checkpoint; nothing if it is done).
+pub fn emit_slurm(path: &Path, out: &Path) -> Result<serde_json::Value, CampaignError> {
+    let (campaign, _) = setup(path, out)?;
+    let exe = std::env::current_exe().map_err(|e| io_error(out, e))?;
+    let runs = std::fs::canonicalize(out.join("runs")).map_err(|e| io_error(out, e))?;
+    let names: Vec<String> = campaign
+        .runs
+        .iter()
+        .map(|r| format!("  '{}'", r.name.replace('\'', "'\\''")))
+        .collect();
+    let script = format!(
+        "#!/bin/bash\n\
+         # surfdem campaign {campaign_file}: one array task per run (spec/campaign.md).\n\
+         # Submit with: sbatch {script}; then: surfdem campaign --collect {out}\n\
+         #SBATCH --job-name=surfdem-campaign\n\
+         #SBATCH --array=0-{last}\n\
+         #SBATCH --cpus-per-task=1\n\
+         #SBATCH --output={runs}/slurm-%A_%a.out\n\
+         set -eu\n\
+         runs=(\n{names}\n)\n\
+         run='{runs}'/\"${{runs[$SLURM_ARRAY_TASK_ID]}}\"\n\
+         surfdem='{exe}'\n\
+         if [ -f \"$run/summary.json\" ]; then exit 0; fi\n\
+         if [ -f \"$run/checkpoint.bin\" ]; then exec \"$surfdem\" run --resume \"$run\" --quiet; fi\n\
+         exec \"$surfdem\" run \"$run/scene.toml\" --out \"$run\" --quiet\n",
+        campaign_file = path.display(),
+        script = out.join("campaign.slurm").display(),
+        out = out.display(),
+        last = campaign.runs.len().saturating_sub(1),
+        runs = runs.display(),
+        names = names.join("\n"),
+        exe = exe.display(),
+    );
+    write_atomic(&out.join("campaign.slurm"), script.as_bytes())?;
+    Ok(serde_json::json!({
+        "script": out.join("campaign.slurm").display().to_string(),
+        "array_tasks": campaign.runs.len(),
+    }))
+}
+
 /// Runs one scene of the campaign: resumes from its checkpoint if it has one.
 fn run_one(dir: &Path) -> Result<serde_json::Value, String> {
     let options = RunOptions {
@@ -238,10 +325,8 @@ pub fn run_campaign(
     jobs: usize,
     quiet: bool,
 ) -> Result<serde_json::Value, CampaignError> {
-    let campaign = expand::expand(path)?;
-    let rows = prepare(out, &campaign)?;
+    let (campaign, rows) = setup(path, out)?;
     let axes = campaign.axes.clone();
-    write_manifest(out, &axes, &rows)?;
     let total = rows.len();
     let pending: Vec<usize> = (0..total)
         .filter(|&k| rows[k].status != Status::Done)

@@ -8,10 +8,25 @@ use std::path::PathBuf;
 #[derive(clap::Args)]
 pub struct Args {
     /// Campaign file (TOML): `base`, `seeds` and a `[sweep]` table.
-    pub campaign: PathBuf,
-    /// Output folder: runs/NAME/, manifest.csv, results.csv.
+    pub campaign: Option<PathBuf>,
+    /// Output folder: runs/NAME/, campaign.json, manifest.csv, results.csv.
     #[arg(long)]
-    pub out: PathBuf,
+    pub out: Option<PathBuf>,
+    /// Write a Slurm job array (`slurm`) into --out instead of running.
+    #[arg(long, value_parser = ["slurm"])]
+    pub emit: Option<String>,
+    /// Rebuild manifest.csv and results.csv of this campaign folder from its runs.
+    #[arg(long, conflicts_with_all = ["campaign", "out", "emit", "summarise"])]
+    pub collect: Option<PathBuf>,
+    /// Mean and 95 % CI over seeds of results.csv column --y at each value of --x.
+    #[arg(long, conflicts_with_all = ["campaign", "out", "emit"], requires_all = ["x", "y"])]
+    pub summarise: Option<PathBuf>,
+    /// Swept key (a results.csv column) for --summarise.
+    #[arg(long)]
+    pub x: Option<String>,
+    /// results.csv column for --summarise.
+    #[arg(long)]
+    pub y: Option<String>,
     /// Scenes run at once (default: the number of cores).
     #[arg(long)]
     pub jobs: Option<usize>,
@@ -29,6 +44,21 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
             "--jobs 0 is out of range: allowed an integer >= 1".into(),
         ));
     }
-    campaign::run_campaign(&args.campaign, &args.out, jobs, args.quiet)
-        .map_err(|e| CliError(e.to_string()))
+    let err = |e: campaign::expand::CampaignError| CliError(e.to_string());
+    if let Some(dir) = &args.collect {
+        return campaign::collect(dir).map_err(err);
+    }
+    if let (Some(dir), Some(x), Some(y)) = (&args.summarise, &args.x, &args.y) {
+        return campaign::summarise::summarise(dir, x, y).map_err(err);
+    }
+    let (Some(file), Some(out)) = (&args.campaign, &args.out) else {
+        return Err(CliError(
+            "give CAMPAIGN.toml --out DIR, --collect DIR, or --summarise DIR --x KEY --y COLUMN"
+                .into(),
+        ));
+    };
+    match args.emit.as_deref() {
+        Some(_) => campaign::emit_slurm(file, out).map_err(err),
+        None => campaign::run_campaign(file, out, jobs, args.quiet).map_err(err),
+    }
 }

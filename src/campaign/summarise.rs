@@ -1,0 +1,95 @@
+//! `surfdem campaign --summarise DIR --x KEY --y COLUMN`: the mean of a results.csv
+//! column over seeds at each value of a swept key, with its 95 % confidence interval
+//! (spec/campaign.md).
+//!
+//! A run contributes the mean of `y` over its non-transient periods (the seed reports
+//! the second period; the first is transient); runs at the same `x` (other axes
+//! pooled, so sweep only `x` and seeds for a clean curve) give n values, their mean m,
+//! sample standard deviation s and CI half-width t(0.975, n − 1) s / √n.
+
+use super::expand::CampaignError;
+use std::collections::BTreeMap;
+use std::path::Path;
+
+/// Two-sided 95 % Student t quantiles t(0.975, ν) for ν = 1..=30 (e.g. Abramowitz &
+/// Stegun 1964, table 26.10); beyond 30 the normal value 1.96 is used.
+const T975: [f64; 30] = [
+    12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160,
+    2.145, 2.131, 2.120, 2.110, 2.101, 2.093, 2.086, 2.080, 2.074, 2.069, 2.064, 2.060, 2.056,
+    2.052, 2.048, 2.045, 2.042,
+];
+
+/// t(0.975, ν); ν = 0 has no interval.
+pub fn t975(nu: usize) -> Option<f64> {
+    match nu {
+        0 => None,
+        1..=30 => Some(T975[nu - 1]),
+        _ => Some(1.96),
+    }
+}
+
+/// Mean, and the CI half-width when n ≥ 2.
+pub fn mean_ci(values: &[f64]) -> (f64, Option<f64>) {
+    let n = values.len() as f64;
+    let m = values.iter().sum::<f64>() / n;
+    let var = values.iter().map(|v| (v - m) * (v - m)).sum::<f64>() / (n - 1.0);
+    (m, t975(values.len() - 1).map(|t| t * var.sqrt() / n.sqrt()))
+}
+
+pub fn summarise(dir: &Path, x: &str, y: &str) -> Result<serde_json::Value, CampaignError> {
+    let path = dir.join("results.csv");
+    let err = |m: String| CampaignError {
+        file: path.display().to_string(),
+        message: m,
+    };
+    let mut reader = csv::Reader::from_path(&path).map_err(|e| err(e.to_string()))?;
+    let header = reader.headers().map_err(|e| err(e.to_string()))?.clone();
+    let col = |name: &str| {
+        header.iter().position(|h| h == name).ok_or_else(|| {
+            let names: Vec<&str> = header.iter().collect();
+            err(format!("no column {name:?}: allowed {}", names.join(", ")))
+        })
+    };
+    let (cx, cy, cname, ctrans) = (col(x)?, col(y)?, col("name")?, col("transient")?);
+    // Per run: x and the y of its non-transient periods.
+    let mut runs: BTreeMap<String, (String, Vec<f64>)> = BTreeMap::new();
+    for (k, rec) in reader.records().enumerate() {
+        let rec = rec.map_err(|e| err(e.to_string()))?;
+        if &rec[ctrans] == "true" || rec[cy].is_empty() {
+            continue;
+        }
+        let v: f64 = rec[cy].parse().map_err(|_| {
+            err(format!(
+                "row {}: {y} = {:?} is not a number",
+                k + 2,
+                &rec[cy]
+            ))
+        })?;
+        runs.entry(rec[cname].to_string())
+            .or_insert_with(|| (rec[cx].to_string(), Vec::new()))
+            .1
+            .push(v);
+    }
+    let mut points: BTreeMap<String, Vec<f64>> = BTreeMap::new();
+    for (xv, ys) in runs.into_values() {
+        points
+            .entry(xv)
+            .or_default()
+            .push(ys.iter().sum::<f64>() / ys.len() as f64);
+    }
+    let mut out: Vec<(f64, serde_json::Value)> = points
+        .into_iter()
+        .map(|(xv, vals)| {
+            let (m, ci) = mean_ci(&vals);
+            let key = xv.parse::<f64>().unwrap_or(f64::NAN);
+            (key, serde_json::json!({ "x": xv, "n": vals.len(), "mean": m, "ci95": ci, "values": vals }))
+        })
+        .collect();
+    out.sort_by(|a, b| a.0.total_cmp(&b.0));
+    Ok(serde_json::json!({
+        "results": path.display().to_string(),
+        "x": x,
+        "y": y,
+        "points": out.into_iter().map(|(_, v)| v).collect::<Vec<_>>(),
+    }))
+}
