@@ -42,3 +42,40 @@ fn sinusoidal_flux_gives_the_analytic_period_statistics() {
         assert!(s.mean_u_cubed_m3_s3.unwrap().abs() < 1e-12);
     }
 }
+
+/// The seed's incipient-motion criterion (§4.4.2): u = sin(2πt/T); the flux follows the
+/// flow once |u| exceeds a threshold u_c: q = Q (|u| − u_c) sign(u) for |u| > u_c, else 0.
+/// The first sample with q beyond 0.1 in the flow's direction sits where
+/// |u| = u_c + 0.1/Q, so the reported u∞ is that value to within one sample's change of u.
+#[test]
+fn onset_is_u_inf_where_the_flux_first_exceeds_0_1_in_each_half_cycle() {
+    let (t_wave, n) = (6.0, 6000);
+    let dt = t_wave / n as f64;
+    // Onshore: u_c = 0.5, Q = 1 → onset at u = 0.6; offshore: u_c = 0.7, Q = 0.5 → −0.9;
+    // a third period whose flux stays below 0.1 offshore has no offshore onset.
+    let samples: Vec<Sample> = (0..3 * n)
+        .map(|i| {
+            let t = i as f64 * dt;
+            let u = (2.0 * PI * t / t_wave).sin();
+            let (uc, q_amp) = if u > 0.0 { (0.5, 1.0) } else { (0.7, 0.5) };
+            let q_amp = if i >= 2 * n && u < 0.0 { 0.2 } else { q_amp };
+            let q = if u.abs() > uc {
+                q_amp * (u.abs() - uc) * u.signum()
+            } else {
+                0.0
+            };
+            Sample { t, u, a: 0.0, q }
+        })
+        .collect();
+    let p = period_stats(&samples, dt, t_wave);
+    // |du| per sample ≤ 2π dt / T = 1.05e-3.
+    let step = 2.0 * PI * dt / t_wave;
+    for s in &p[..2] {
+        let on = s.onset_onshore_u_m_s.unwrap();
+        let off = s.onset_offshore_u_m_s.unwrap();
+        assert!(on > 0.6 && on - 0.6 <= step, "{on}");
+        assert!(off < -0.9 && -0.9 - off <= step, "{off}");
+    }
+    assert!(p[2].onset_onshore_u_m_s.is_some());
+    assert_eq!(p[2].onset_offshore_u_m_s, None); // 0.2 × (1 − 0.7) = 0.06 < 0.1
+}

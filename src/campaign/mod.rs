@@ -108,7 +108,7 @@ pub fn write_manifest(out: &Path, axes: &[String], rows: &[Row]) -> Result<(), C
 }
 
 /// The per-period statistics of `summary.json` that results.csv carries.
-const PERIOD_COLUMNS: [&str; 9] = [
+const PERIOD_COLUMNS: [&str; 11] = [
     "period",
     "transient",
     "net_flux_kg_m_s",
@@ -118,6 +118,8 @@ const PERIOD_COLUMNS: [&str; 9] = [
     "mean_u_cubed_m3_s3",
     "a_spike_m_s2",
     "impulse_m_s",
+    "onset_onshore_u_m_s",
+    "onset_offshore_u_m_s",
 ];
 
 /// Writes `DIR/results.csv` from the finished runs' summaries.

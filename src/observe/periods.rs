@@ -5,11 +5,27 @@
 //! peak flux (the signed q_x of largest magnitude), transport in each half cycle (King's
 //! half-sine pulses put all forcing in the first), and the forcing statistics ⟨u³⟩,
 //! a_spike (eq 3.17) and impulse (eq 3.15) from the sampled u∞ and a∞
-//! (`theory::wave_stats`). Period 0 is flagged transient: the seed discards the first
-//! half period for the size sorting of the initial bed.
+//! (`theory::wave_stats`), and the seed's incipient-motion points (§4.4.2): in the
+//! onshore (u∞ > 0) and the offshore (u∞ < 0) part of each period, u∞ at the first
+//! sample whose flux exceeds [`ONSET_FLUX`] in the direction of the flow. Period 0 is
+//! flagged transient: the seed discards the first half period for the size sorting of
+//! the initial bed.
 
 use crate::theory::wave_stats::WaveStats;
 use serde::Serialize;
+
+/// The seed's incipient-motion flux (§4.4.2): "the time when the instantaneous flux
+/// value exceeds 0.1 kg m⁻¹ s⁻¹, roughly corresponding to a bedload layer thickness of
+/// 1 to 2 grain diameters".
+pub const ONSET_FLUX: f64 = 0.1;
+
+/// u∞ at the first sample with u∞ of sign `sign` and flux beyond `sign` × ONSET_FLUX.
+fn onset(samples: &[Sample], sign: f64) -> Option<f64> {
+    samples
+        .iter()
+        .find(|s| s.u * sign > 0.0 && s.q * sign > ONSET_FLUX)
+        .map(|s| s.u)
+}
 
 /// One flux.csv sample used by the statistics.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -35,6 +51,10 @@ pub struct PeriodStats {
     pub mean_u_cubed_m3_s3: Option<f64>,
     pub a_spike_m_s2: Option<f64>,
     pub impulse_m_s: Option<f64>,
+    /// u∞ at incipient motion in the onshore part (None if the flux never exceeds 0.1).
+    pub onset_onshore_u_m_s: Option<f64>,
+    /// u∞ (negative) at incipient motion in the offshore part.
+    pub onset_offshore_u_m_s: Option<f64>,
 }
 
 /// Statistics of every complete period of length `period` in `samples` taken every `dt`.
@@ -70,6 +90,8 @@ pub fn period_stats(samples: &[Sample], dt: f64, period: f64) -> Vec<PeriodStats
                 mean_u_cubed_m3_s3: wave.map(|w| w.u3),
                 a_spike_m_s2: wave.and_then(|w| w.a_spike),
                 impulse_m_s: wave.and_then(|w| w.impulse.map(|i| i.value)),
+                onset_onshore_u_m_s: onset(s, 1.0),
+                onset_offshore_u_m_s: onset(s, -1.0),
             }
         })
         .collect()
