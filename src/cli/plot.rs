@@ -1,7 +1,9 @@
 //! `surfdem plot DIR`: from a `surfdem run` folder, flux.svg (u∞, a∞ and q_x against
 //! time, as seed Fig. 3.6) and profiles.svg (the last fluid-velocity and concentration
 //! profiles); from a `surfdem repose` folder, repose.svg (critical angle against
-//! sphericity, every run and the mean per shape, as seed Fig. 5.4).
+//! sphericity, every run and the mean per shape, as seed Fig. 5.4); from a `surfdem
+//! campaign` folder with `--x KEY --y COLUMN`, COLUMN-vs-KEY.svg (every run, and the
+//! mean over seeds with its 95 % interval).
 
 use super::CliError;
 use plotters::prelude::*;
@@ -10,8 +12,14 @@ use std::path::{Path, PathBuf};
 
 #[derive(clap::Args)]
 pub struct Args {
-    /// A folder written by `surfdem run`.
+    /// A folder written by `surfdem run`, `surfdem repose` or `surfdem campaign`.
     pub dir: PathBuf,
+    /// Campaign folder: the swept key to plot against (with --y).
+    #[arg(long, requires = "y")]
+    pub x: Option<String>,
+    /// Campaign folder: the results.csv column to plot (with --x).
+    #[arg(long, requires = "x")]
+    pub y: Option<String>,
 }
 
 /// Columns of a CSV file, by header name.
@@ -90,6 +98,85 @@ fn panels(path: &Path, x_label: &str, items: &[Panel<'_>]) -> Result<(), String>
     root.present().map_err(|e| e.to_string())
 }
 
+/// What an error-bar figure shows: every run (dots), a centre line through `stats`
+/// (x, centre, half-width: drawn as bars), and optional reference points (triangles).
+struct ErrorBars<'a> {
+    x_label: &'a str,
+    y_label: &'a str,
+    runs: &'a [(f64, f64)],
+    stats: &'a [(f64, f64, f64)],
+    stats_label: &'a str,
+    reference: &'a [(f64, f64)],
+    reference_label: &'a str,
+}
+
+fn error_bar_figure(svg: &Path, f: &ErrorBars<'_>) -> Result<(), CliError> {
+    let xs: Vec<f64> = f.runs.iter().chain(f.reference).map(|p| p.0).collect();
+    let ys: Vec<f64> = f
+        .runs
+        .iter()
+        .chain(f.reference)
+        .map(|p| p.1)
+        .chain(f.stats.iter().flat_map(|&(_, m, h)| [m - h, m + h]))
+        .collect();
+    let draw = || -> Result<(), String> {
+        let root = SVGBackend::new(svg, (700, 500)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let mut chart = ChartBuilder::on(&root)
+            .margin(12)
+            .x_label_area_size(36)
+            .y_label_area_size(60)
+            .build_cartesian_2d(range(&xs), range(&ys))
+            .map_err(|e| e.to_string())?;
+        chart
+            .configure_mesh()
+            .x_desc(f.x_label)
+            .y_desc(f.y_label)
+            .draw()
+            .map_err(|e| e.to_string())?;
+        chart
+            .draw_series(f.runs.iter().map(|&p| Circle::new(p, 3, BLUE.filled())))
+            .map_err(|e| e.to_string())?
+            .label("runs")
+            .legend(|(x, y)| Circle::new((x, y), 3, BLUE.filled()));
+        chart
+            .draw_series(LineSeries::new(
+                f.stats.iter().map(|&(x, m, _)| (x, m)),
+                &RED,
+            ))
+            .map_err(|e| e.to_string())?
+            .label(f.stats_label)
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], RED));
+        chart
+            .draw_series(
+                f.stats
+                    .iter()
+                    .map(|&(x, m, h)| PathElement::new(vec![(x, m - h), (x, m + h)], RED)),
+            )
+            .map_err(|e| e.to_string())?;
+        if !f.reference.is_empty() {
+            chart
+                .draw_series(
+                    f.reference
+                        .iter()
+                        .map(|&p| TriangleMarker::new(p, 7, BLACK)),
+                )
+                .map_err(|e| e.to_string())?
+                .label(f.reference_label)
+                .legend(|(x, y)| TriangleMarker::new((x, y), 6, BLACK));
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperMiddle)
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(|e| e.to_string())?;
+        root.present().map_err(|e| e.to_string())
+    };
+    draw().map_err(|e| CliError(format!("{}: {e}", svg.display())))
+}
+
 /// The seed's values (§5.5.1, §5.5.1.1): (sphericity, critical angle in degrees).
 const SEED_ANGLES: [(f64, f64); 2] = [(1.0, 26.0), (0.798, 32.9)];
 
@@ -123,67 +210,83 @@ fn repose_figure(csv_path: &Path, svg: &Path) -> Result<(), CliError> {
             (x, mean, var.sqrt())
         })
         .collect();
-    let xs: Vec<f64> = runs
-        .iter()
-        .map(|r| r.0)
-        .chain(SEED_ANGLES.map(|p| p.0))
-        .collect();
-    let ys: Vec<f64> = runs
-        .iter()
-        .map(|r| r.1)
-        .chain(SEED_ANGLES.map(|p| p.1))
-        .collect();
-    let draw = || -> Result<(), String> {
-        let root = SVGBackend::new(svg, (700, 500)).into_drawing_area();
-        root.fill(&WHITE).map_err(|e| e.to_string())?;
-        let mut chart = ChartBuilder::on(&root)
-            .margin(12)
-            .x_label_area_size(36)
-            .y_label_area_size(60)
-            .build_cartesian_2d(range(&xs), range(&ys))
-            .map_err(|e| e.to_string())?;
-        chart
-            .configure_mesh()
-            .x_desc("sphericity")
-            .y_desc("critical angle (deg)")
-            .draw()
-            .map_err(|e| e.to_string())?;
-        chart
-            .draw_series(runs.iter().map(|&p| Circle::new(p, 3, BLUE.filled())))
-            .map_err(|e| e.to_string())?
-            .label("runs")
-            .legend(|(x, y)| Circle::new((x, y), 3, BLUE.filled()));
-        chart
-            .draw_series(LineSeries::new(stats.iter().map(|&(x, m, _)| (x, m)), &RED))
-            .map_err(|e| e.to_string())?
-            .label("mean ± sd")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 16, y)], RED));
-        chart
-            .draw_series(
-                stats
-                    .iter()
-                    .map(|&(x, m, sd)| PathElement::new(vec![(x, m - sd), (x, m + sd)], RED)),
-            )
-            .map_err(|e| e.to_string())?;
-        chart
-            .draw_series(SEED_ANGLES.map(|p| TriangleMarker::new(p, 7, BLACK)))
-            .map_err(|e| e.to_string())?
-            .label("seed §5.5 (26° spheres, 32.9° at S = 0.8)")
-            .legend(|(x, y)| TriangleMarker::new((x, y), 6, BLACK));
-        chart
-            .configure_series_labels()
-            .position(SeriesLabelPosition::UpperMiddle)
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .draw()
-            .map_err(|e| e.to_string())?;
-        root.present().map_err(|e| e.to_string())
-    };
-    draw().map_err(|e| CliError(format!("{}: {e}", svg.display())))
+    error_bar_figure(
+        svg,
+        &ErrorBars {
+            x_label: "sphericity",
+            y_label: "critical angle (deg)",
+            runs: &runs,
+            stats: &stats,
+            stats_label: "mean ± sd",
+            reference: &SEED_ANGLES,
+            reference_label: "seed §5.5 (26° spheres, 32.9° at S = 0.8)",
+        },
+    )
+}
+
+/// A campaign's `y` against swept `x` (spec/campaign.md): each run's value (dots) and
+/// the mean over seeds with its 95 % interval (line and bars), from `--summarise`.
+fn campaign_figure(dir: &Path, x: &str, y: &str, svg: &Path) -> Result<(), CliError> {
+    let s =
+        crate::campaign::summarise::summarise(dir, x, y).map_err(|e| CliError(e.to_string()))?;
+    let mut runs = Vec::new();
+    let mut stats = Vec::new();
+    for p in s["points"].as_array().into_iter().flatten() {
+        let Some(xv) = p["x"].as_str().and_then(|v| v.parse::<f64>().ok()) else {
+            return Err(CliError(format!(
+                "{}: {x} = {} is not a number to plot against",
+                dir.join("results.csv").display(),
+                p["x"]
+            )));
+        };
+        runs.extend(
+            p["values"]
+                .as_array()
+                .into_iter()
+                .flatten()
+                .filter_map(|v| v.as_f64())
+                .map(|v| (xv, v)),
+        );
+        let mean = p["mean"].as_f64().unwrap_or(f64::NAN);
+        stats.push((xv, mean, p["ci95"].as_f64().unwrap_or(0.0)));
+    }
+    if runs.is_empty() {
+        return Err(CliError(format!(
+            "{}: no finished, non-transient period to plot",
+            dir.join("results.csv").display()
+        )));
+    }
+    error_bar_figure(
+        svg,
+        &ErrorBars {
+            x_label: x,
+            y_label: y,
+            runs: &runs,
+            stats: &stats,
+            stats_label: "mean and 95 % CI over seeds",
+            reference: &[],
+            reference_label: "",
+        },
+    )
 }
 
 pub fn run(args: &Args) -> Result<Value, CliError> {
     let mut written = Vec::new();
+    if let (Some(x), Some(y)) = (&args.x, &args.y) {
+        let name: String = format!("{y}-vs-{x}.svg")
+            .chars()
+            .map(|c| {
+                if c.is_ascii_alphanumeric() || "._-".contains(c) {
+                    c
+                } else {
+                    '_'
+                }
+            })
+            .collect();
+        let svg = args.dir.join(name);
+        campaign_figure(&args.dir, x, y, &svg)?;
+        return Ok(json!({ "written": [svg.display().to_string()] }));
+    }
     let repose = args.dir.join("repose.csv");
     if repose.exists() {
         let svg = args.dir.join("repose.svg");
