@@ -13,6 +13,24 @@ fn write_campaign(dir: &Path, sweep: &str, seeds: &str) -> std::path::PathBuf {
     path
 }
 
+/// The final-state hash column of a campaign folder's manifest; every run must be
+/// done, with a 16-digit hex hash (an empty hash would compare equal to another).
+fn manifest_hashes(folder: &Path) -> Vec<String> {
+    let hashes: Vec<String> = read(&folder.join("manifest.csv"))
+        .lines()
+        .skip(1)
+        .map(|l| l.rsplit(',').next().unwrap().to_string())
+        .collect();
+    assert!(
+        hashes
+            .iter()
+            .all(|h| h.len() == 16 && h.chars().all(|c| c.is_ascii_hexdigit())),
+        "{}: {hashes:?}",
+        folder.display()
+    );
+    hashes
+}
+
 #[test]
 fn expansion_is_the_product_of_the_axes_once_per_seed_seeds_outermost() {
     let dir = scratch("campaign_expand");
@@ -131,23 +149,18 @@ fn resume_after_kill_9_equals_an_uninterrupted_campaign() {
         ],
     );
     assert_eq!(read(&dir.join("whole/manifest.csv")).lines().count(), 3);
-    let hashes = |m: &str| -> Vec<String> {
-        let text = read(&dir.join(m).join("manifest.csv"));
-        text.lines()
-            .skip(1)
-            .map(|l| l.rsplit(',').next().unwrap().to_string())
-            .collect()
-    };
-    assert_eq!(hashes("whole"), hashes("part"));
+    assert_eq!(
+        manifest_hashes(&dir.join("whole")),
+        manifest_hashes(&dir.join("part"))
+    );
     for run in ["beta_deg=0", "beta_deg=5"] {
-        let name = format!("{run},checkpoint_interval_s=0.001,duration_s=0.006");
-        for f in ["flux.csv", "profiles.csv"] {
-            assert_eq!(
-                read(&dir.join("whole/runs").join(&name).join(f)),
-                read(&dir.join("part/runs").join(&name).join(f)),
-                "{name}/{f}"
-            );
-        }
+        let name = format!("runs/{run},checkpoint_interval_s=0.001,duration_s=0.006");
+        let files = ["flux.csv", "profiles.csv"];
+        assert_same_files(
+            &dir.join("whole").join(&name),
+            &dir.join("part").join(&name),
+            &files,
+        );
     }
     // A finished campaign run again does nothing and reports every run done.
     let v = ok(&dir, &["campaign", "c.toml", "--out", "part", "--quiet"]);
@@ -200,18 +213,9 @@ fn the_slurm_array_script_runs_each_task_like_the_campaign() {
     }
     ok(&dir, &["campaign", "--collect", "array"]);
     ok(&dir, &["campaign", "c.toml", "--out", "local", "--quiet"]);
-    let hashes = |m: &str| -> Vec<String> {
-        read(&dir.join(m).join("manifest.csv"))
-            .lines()
-            .skip(1)
-            .map(|l| l.rsplit(',').next().unwrap().to_string())
-            .collect()
-    };
-    assert_eq!(hashes("array"), hashes("local"));
-    assert!(
-        hashes("local").iter().all(|h| h.len() == 16),
-        "{:?}",
-        hashes("local")
+    assert_eq!(
+        manifest_hashes(&dir.join("array")),
+        manifest_hashes(&dir.join("local"))
     );
 }
 

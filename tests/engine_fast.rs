@@ -150,13 +150,8 @@ fn same_run_outputs(name: &str, scene: &str) {
         hashes.push(s["final_state_hash"].as_str().unwrap().to_string());
     }
     assert_eq!(hashes[0], hashes[1]);
-    for f in ["flux.csv", "profiles.csv"] {
-        assert_eq!(
-            read(&dir.join("reference").join(f)),
-            read(&dir.join("fast").join(f)),
-            "{f}"
-        );
-    }
+    let files = ["flux.csv", "profiles.csv"];
+    assert_same_files(&dir.join("reference"), &dir.join("fast"), &files);
 }
 
 #[test]

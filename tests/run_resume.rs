@@ -32,13 +32,7 @@ fn assert_same_outputs(
     files: &[&str],
 ) {
     assert_eq!(whole["final_state_hash"], resumed["final_state_hash"]);
-    for f in files {
-        assert_eq!(
-            read(&dir.join("whole").join(f)),
-            read(&dir.join("part").join(f)),
-            "{f}"
-        );
-    }
+    assert_same_files(&dir.join("whole"), &dir.join("part"), files);
 }
 
 /// A run killed after a checkpoint and resumed writes the same bytes and ends in the

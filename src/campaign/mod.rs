@@ -330,8 +330,9 @@ pub fn run_campaign(
     let (campaign, rows) = setup(path, out)?;
     let axes = campaign.axes.clone();
     let total = rows.len();
-    let pending: Vec<usize> = (0..total)
+    let pending: Vec<(usize, PathBuf)> = (0..total)
         .filter(|&k| rows[k].status != Status::Done)
+        .map(|k| (k, out.join("runs").join(&rows[k].spec.name)))
         .collect();
     let state = Mutex::new(rows);
     let update = |k: usize, f: &dyn Fn(&mut Row)| -> Result<(), CampaignError> {
@@ -347,20 +348,16 @@ pub fn run_campaign(
         .map_err(|e| io_error(out, e))?;
     let errors = Mutex::new(Vec::new());
     pool.scope_fifo(|s| {
-        for &k in &pending {
-            let (update, errors, state) = (&update, &errors, &state);
+        for (k, dir) in &pending {
+            let (k, update, errors, state) = (*k, &update, &errors, &state);
             s.spawn_fifo(move |_| {
-                let dir: PathBuf = {
-                    let rows = state.lock().expect("manifest lock");
-                    out.join("runs").join(&rows[k].spec.name)
-                };
                 let record = |f: &dyn Fn(&mut Row)| {
                     if let Err(e) = update(k, f) {
                         errors.lock().expect("error list").push(e);
                     }
                 };
                 record(&|r| r.status = Status::Running);
-                let result = std::panic::catch_unwind(|| run_one(&dir))
+                let result = std::panic::catch_unwind(|| run_one(dir))
                     .unwrap_or_else(|_| Err("the run panicked".into()));
                 match result {
                     Ok(summary) => record(&|r| finished(r, &summary)),

@@ -191,7 +191,7 @@ impl CoupledWorld {
     }
 
     /// The engine of the grains ([`World::set_engine`]).
-    pub fn set_engine(&mut self, engine: crate::engine::Engine) {
+    pub fn set_engine(&mut self, engine: Engine) {
         self.state.world.set_engine(engine);
     }
 

@@ -13,9 +13,10 @@
 //!   correctly rounded at any vector width, so the bits are those of the scalar code).
 //! - **Assembly over touching pairs.** Each body still receives gravity, then its pair
 //!   results in pair-list order, then the plane results in element order, as in the
-//!   reference (`forces.rs`: `start_sums`, this stage, `add_plane_results`). Skipping a non-touching pair skips adding +0.0, which changes nothing
-//!   unless the running sum is −0.0; the plane stage, added for every element as in the
-//!   reference, turns such a −0.0 into +0.0 in both engines (spec/fast-path.md).
+//!   reference (`forces.rs`: `start_sums`, this stage, `add_plane_results`). Skipping a
+//!   non-touching pair skips adding +0.0, which changes nothing unless the running sum
+//!   is −0.0; the plane stage, added for every element as in the reference, turns such
+//!   a −0.0 into +0.0 in both engines (spec/fast-path.md).
 //!
 //! The result is bit-identical to the reference (`tests/engine_fast.rs`).
 
@@ -300,7 +301,7 @@ struct PairStage<'a> {
 
 impl PairStage<'_> {
     /// Pass 2 over all touching pairs, adding each result to its two bodies at once (in
-    /// pair-list order, as `assemble` does); returns the largest overlap fraction.
+    /// pair-list order, as `add_pair_results` does); returns the largest overlap fraction.
     ///
     /// `SPHERES`: every body is one sphere, so element k is body k and its arm is
     /// exactly +0.0 (never updated from its zero offset): the lanes then load neither,
@@ -417,16 +418,16 @@ fn block_separation(
     (d, d2, touching)
 }
 
-/// Pass 1: separations of every candidate pair, [`LANES`] at a time (`block`); the
-/// touching ones go to `scratch`, the others lose their history (the reference's
-/// "apart" branch). The compaction writes every pair and advances only past touching
-/// ones (no branch to mispredict); the buffers hold one slot per candidate pair and a
-/// block's padding.
-#[inline(always)]
+/// Pass 1: separations of every candidate pair, [`LANES`] at a time; the touching ones
+/// go to `scratch`, the others lose their history (the reference's "apart" branch). The
+/// compaction writes every pair and advances only past touching ones (no branch to
+/// mispredict); the buffers hold one slot per candidate pair and a block's padding.
 fn find_touching(
     list: &mut ContactList,
     scratch: &mut Scratch,
-    block: impl Fn(&ContactList, &[usize; LANES]) -> (V3, L, [bool; LANES]),
+    pos: &[Vector3<f64>],
+    radius: &[f64],
+    bx: &PeriodicBox,
 ) {
     let n_pairs = list.len();
     if scratch.touching.len() < n_pairs + LANES {
@@ -437,7 +438,7 @@ fn find_touching(
     for start in (0..n_pairs).step_by(LANES) {
         let count = LANES.min(n_pairs - start);
         let k: [usize; LANES] = std::array::from_fn(|l| start + l.min(count - 1));
-        let (d, d2, touching) = block(list, &k);
+        let (d, d2, touching) = block_separation(list, pos, radius, bx, &k);
         for l in 0..count {
             *at_mut(&mut scratch.touching, n) = k[l] as u32;
             *at_mut(&mut scratch.separation, n) = [d.x[l], d.y[l], d.z[l], d2[l]];
@@ -456,10 +457,14 @@ impl World {
     /// and torques added to its bodies as they are found (the per-pair result arrays of
     /// the contact list are the reference's scratch and are not kept here).
     pub(super) fn pair_forces_fast(&mut self, dt_spring: f64) {
-        let (list, scratch, e) = (&mut self.contacts, &mut self.fast, &self.elements);
-        find_touching(list, scratch, |list, k| {
-            block_separation(list, &e.position, &e.radius, &self.bx, k)
-        });
+        let e = &self.elements;
+        find_touching(
+            &mut self.contacts,
+            &mut self.fast,
+            &e.position,
+            &e.radius,
+            &self.bx,
+        );
         let mut stage = PairStage {
             list: &mut self.contacts,
             scratch: &self.fast,

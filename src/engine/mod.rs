@@ -1,8 +1,10 @@
 //! The granular engine: a [`World`] holding state and scratch, stepped by named stages
 //! (seed §§2.2.1, 3.2.1, 3.3.1, 5.3). See spec/engine.md.
 //!
-//! A step is: integrator stage(s) → `update_elements` → neighbour list (if needed) →
-//! `pair_forces` → `plane_forces` → `assemble` (fixed-order sum onto bodies). Each
+//! A step is: integrator stage(s) → `update_elements` → `start_sums` (gravity) →
+//! neighbour list (if needed) → `pair_forces` → `add_pair_results` → `plane_forces` →
+//! `add_plane_results` (a fixed-order sum onto bodies; the fast engine, `fast.rs`,
+//! fuses the pair stage and its sum in the same order). Each
 //! effect (gravity, contacts, plane, rotation) is a switch; a stage that is off is
 //! skipped and owns no memory.
 

@@ -90,11 +90,7 @@ impl Model {
             }
             _ => None,
         };
-        let world = world.map(|mut w| {
-            w.set_engine(scene.engine);
-            w
-        });
-        Ok(match (world, column) {
+        let mut model = match (world, column) {
             (Some(w), None) => Model::Grains(w),
             (Some(w), Some((column, spec, forcing))) => Model::Coupled(
                 CoupledWorld::new(w, column, scene.terms, free_stream(forcing))
@@ -114,28 +110,27 @@ impl Model {
                     "the scene has neither grains nor a fluid: nothing to simulate",
                 ))
             }
-        })
+        };
+        model.set_engine(scene.engine);
+        Ok(model)
     }
 
     /// Resumes from a checkpointed state (the scene supplies the forcing).
     /// The scene's engine choice applies: it is not part of the state.
     pub fn from_state(state: ModelState, scene: &Scene) -> Model {
-        match state {
-            ModelState::Grains(mut w) => {
-                w.set_engine(scene.engine);
-                Model::Grains(w)
-            }
+        let mut model = match state {
+            ModelState::Grains(w) => Model::Grains(w),
             ModelState::Coupled(c) => {
                 let forcing = scene
                     .forcing
                     .as_ref()
                     .expect("a coupled scene has a forcing");
-                let mut c = CoupledWorld::from_state(c, free_stream(forcing));
-                c.set_engine(scene.engine);
-                Model::Coupled(c)
+                Model::Coupled(CoupledWorld::from_state(c, free_stream(forcing)))
             }
             ModelState::Fluid(f) => Model::Fluid(f),
-        }
+        };
+        model.set_engine(scene.engine);
+        model
     }
 
     pub fn state(&self) -> ModelState {

@@ -155,3 +155,16 @@ slabs = 20
 pub fn read(path: &Path) -> String {
     std::fs::read_to_string(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }
+
+/// Each of `files` holds the same bytes in folder `a` and in folder `b`.
+pub fn assert_same_files(a: &Path, b: &Path, files: &[&str]) {
+    for f in files {
+        assert_eq!(
+            read(&a.join(f)),
+            read(&b.join(f)),
+            "{} vs {}: {f}",
+            a.display(),
+            b.display()
+        );
+    }
+}
