@@ -36,17 +36,32 @@ fn expansion_is_the_product_of_the_axes_once_per_seed_seeds_outermost() {
     let dir = scratch("campaign_expand");
     let path = write_campaign(
         &dir,
-        "\"domain.beta_deg\" = [-5.0, 0.0, 5.0]\n\"material.k1_n_m\" = [1e4, 1e5]\n",
+        "\"domain.beta_deg\" = [-5.0, 0.0, 5.0]\n\"material.k1_n_m\" = [1e4, 1e5]\n\"bed.seeded_shift\" = [true]\n",
         "seeds = [3, 4]",
     );
     let c = expand(&path).unwrap();
-    assert_eq!(c.axes, ["domain.beta_deg", "material.k1_n_m"]);
+    assert_eq!(
+        c.axes,
+        ["bed.seeded_shift", "domain.beta_deg", "material.k1_n_m"]
+    );
     assert_eq!(c.runs.len(), 3 * 2 * 2);
     let names: Vec<&str> = c.runs.iter().map(|r| r.name.as_str()).collect();
-    assert_eq!(names[0], "beta_deg=-5,k1_n_m=10000,seed=3");
-    assert_eq!(names[1], "beta_deg=-5,k1_n_m=100000,seed=3");
-    assert_eq!(names[5], "beta_deg=5,k1_n_m=100000,seed=3");
-    assert_eq!(names[6], "beta_deg=-5,k1_n_m=10000,seed=4");
+    assert_eq!(
+        names[0],
+        "seeded_shift=true,beta_deg=-5,k1_n_m=10000,seed=3"
+    );
+    assert_eq!(
+        names[1],
+        "seeded_shift=true,beta_deg=-5,k1_n_m=100000,seed=3"
+    );
+    assert_eq!(
+        names[5],
+        "seeded_shift=true,beta_deg=5,k1_n_m=100000,seed=3"
+    );
+    assert_eq!(
+        names[6],
+        "seeded_shift=true,beta_deg=-5,k1_n_m=10000,seed=4"
+    );
     let unique: std::collections::HashSet<_> = names.iter().collect();
     assert_eq!(unique.len(), names.len());
     // Each scene is the base with the swept keys and the seed set, and its bed file
@@ -61,7 +76,7 @@ fn expansion_is_the_product_of_the_axes_once_per_seed_seeds_outermost() {
         Path::new(bed).is_absolute() && Path::new(bed).exists(),
         "{bed}"
     );
-    assert_eq!(r.values, ["5", "100000"]);
+    assert_eq!(r.values, ["true", "5", "100000"]);
 }
 
 #[test]
@@ -87,11 +102,23 @@ fn bad_campaigns_give_one_clear_line() {
         ("\"domain.beta_deg\" = []\n", "must be a non-empty array"),
         ("\"run.seed.x\" = [1]\n", "`run.seed` is not a table"),
         ("\"domain.beta_deg\" = [100.0]\n", "beta_deg"),
+        // Last: two seeds on the saved bed, unshifted (see `seeds` below).
+        (
+            "\"domain.beta_deg\" = [1.0]\n",
+            "set bed.seeded_shift = true",
+        ),
     ];
+    let seeds = |k: usize| {
+        if k + 1 == cases.len() {
+            "seeds = [1, 2]"
+        } else {
+            ""
+        }
+    };
     for (k, (sweep, expect)) in cases.iter().enumerate() {
         let sub = dir.join(format!("case{k}"));
         std::fs::create_dir_all(&sub).unwrap();
-        write_campaign(&sub, sweep, "");
+        write_campaign(&sub, sweep, seeds(k));
         let e = error(&sub, &["campaign", "c.toml", "--out", "out", "--quiet"]);
         assert!(e.contains(expect), "{sweep}: {e}");
         // Nothing ran: no run folder holds an output.

@@ -45,6 +45,7 @@ fn wave_direction_rotates_eq_2_1() {
     let f = Forcing::Wave {
         waveform: w.clone(),
         direction: [th.cos(), th.sin()],
+        origin: 0.0,
     };
     for i in 0..50 {
         let t = 0.12 * i as f64;

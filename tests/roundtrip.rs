@@ -12,9 +12,9 @@ use surfdem::bed::bed_file::{self, BedSphere};
 use surfdem::engine::Engine;
 use surfdem::scene::file::{
     AccelerationSource, BedSection, CompositeShape, DistributionSection, DomainSection,
-    DtPolicyName, EffectsSection, FixedSection, FluidSection, ForcingSection, GrainEntry,
-    HalfSineWave, MaterialSection, RunSection, SceneFile, SeriesFile, SeriesWave, SettleSection,
-    SteadyGradient, StepperName,
+    DtPolicyName, EffectsSection, FixedSection, FluidSection, FluidStart, ForcingSection,
+    GrainEntry, HalfSineWave, MaterialSection, RunSection, SceneFile, SeriesFile, SeriesWave,
+    SettleSection, SteadyGradient, StepperName,
 };
 
 /// Number of random cases per property: enough to hit subnormals, −0 and 17-digit values
@@ -187,6 +187,7 @@ fn fluid(g: &mut Gen) -> FluidSection {
         fluid_acceleration_at_grains: *g
             .choose(&[AccelerationSource::FreeStream, AccelerationSource::Slabs])
             .unwrap(),
+        start: *g.choose(&[FluidStart::Rest, FluidStart::Plug]).unwrap(),
     }
 }
 
@@ -262,6 +263,7 @@ fn bed(g: &mut Gen) -> BedSection {
             max_time_s: finite(g),
             check_interval_s: finite(g),
         }),
+        seeded_shift: bool::arbitrary(g),
     }
 }
 

@@ -49,15 +49,22 @@ fn rows(path: &Path) -> Vec<Vec<f64>> {
 /// scenes/stokes-layer.toml: the laminar column under eq 2.1 (φ = 0) is linear, so its
 /// periodic state is the sum over the five harmonics A_k cos(kωt + p_k) of Stokes'
 /// second problem, u_k(z, t) = A_k [cos(kωt + p_k) − e^{−z/δ_k} cos(kωt + p_k − z/δ_k)],
-/// δ_k = √(2ν/(kω)). After three periods the slabs match it.
-/// Largest |u_slab − u_exact| over the profiles of the last period.
+/// δ_k = √(2ν/(kω)). After three periods the slabs match it, but for the start's
+/// transient: the column starts at rest, and the momentum of the Stokes layers it lacks
+/// leaves a slow current that decays over 4H²/(π²ν) ≈ 40 s (H = 10 mm), not part of the
+/// periodic state and the same on every grid; it is removed as each slab's mean error
+/// over the last period (zero for the periodic state of a zero-mean forcing).
+/// Largest |e − ē| over the profiles of the last period, e = u_slab − u_exact.
 fn stokes_error(out: &Path) -> f64 {
     let p = rows(&out.join("profiles.csv"));
     let t_end = p.last().unwrap()[0];
     let w = Waveform::eq_2_1(2.0, 0.0, 1.0).unwrap();
+    // The column starts at rest at the wave's zero up-crossing t0 (spec/scene.md): run
+    // time t is wave time t + t0.
+    let t0 = w.zero_upcrossing().unwrap();
     let h = w.harmonics().unwrap();
     let nu = SEAWATER_KINEMATIC_VISCOSITY;
-    let mut worst: f64 = 0.0;
+    let mut errors: std::collections::BTreeMap<u64, Vec<f64>> = Default::default();
     for r in p.iter().filter(|r| r[0] > t_end - 2.0) {
         let (t, z) = (r[0], r[1]);
         let exact: f64 = h
@@ -68,13 +75,19 @@ fn stokes_error(out: &Path) -> f64 {
             .map(|(k, (a, ph))| {
                 let kw = (k + 1) as f64 * h.omega();
                 let d = (2.0 * nu / kw).sqrt();
-                let arg = kw * t + ph;
+                let arg = kw * (t + t0) + ph;
                 a * (arg.cos() - (-z / d).exp() * (arg - z / d).cos())
             })
             .sum();
-        worst = worst.max((r[2] - exact).abs());
+        errors.entry(z.to_bits()).or_default().push(r[2] - exact);
     }
-    worst
+    errors
+        .values()
+        .map(|e| {
+            let mean = e.iter().sum::<f64>() / e.len() as f64;
+            e.iter().fold(0.0f64, |m, x| m.max((x - mean).abs()))
+        })
+        .fold(0.0, f64::max)
 }
 
 #[test]

@@ -411,3 +411,47 @@ proptest! {
         prop_assert!((series.velocity(t_max) - u_max).abs() < 1e-12 && (0.0..period).contains(&t_max));
     }
 }
+
+/// The first zero up-crossing of u, by brute force: the first of 10⁶ samples where u
+/// goes from ≤ 0 to > 0 (accurate to T/10⁶).
+fn brute_upcrossing(w: &Waveform) -> Option<f64> {
+    const N: usize = 1_000_000;
+    let t = |i: usize| w.period() * i as f64 / N as f64;
+    (0..N)
+        .find(|&i| w.velocity(t(i)) <= 0.0 && w.velocity(t(i + 1)) > 0.0)
+        .map(|i| t(i + 1))
+}
+
+/// `Waveform::zero_upcrossing` (the rest start, spec/scene.md): for every eq 2.1 and
+/// eq 3.14 phase, u(t₀) = 0 to round-off, u rises through it, and it is the first
+/// up-crossing a 10⁶-sample scan finds; King's pulse starts at 0; a non-zero steady flow
+/// has none.
+#[test]
+fn zero_upcrossing_is_the_first_rising_zero_of_u() {
+    for &phi in &PHIS {
+        for w in [
+            Waveform::eq_2_1(T, phi, 1.0).unwrap(),
+            Waveform::eq_3_14_literal(T, phi, 1.0).unwrap(),
+        ] {
+            let t0 = w.zero_upcrossing().unwrap();
+            // Bisection to adjacent floats: |u| <= |du/dt| * 2 ulp(t) ≈ 1e-15 m/s.
+            assert!(
+                w.velocity(t0).abs() < 1e-12,
+                "phi {phi}: u(t0) = {}",
+                w.velocity(t0)
+            );
+            assert!(w.acceleration(t0) > 0.0, "phi {phi}: u must rise at t0");
+            let brute = brute_upcrossing(&w).unwrap();
+            assert!((t0 - brute).abs() <= T / 1e6, "phi {phi}: {t0} vs {brute}");
+        }
+    }
+    assert_eq!(
+        Waveform::king_half_sine(T, 1.1).unwrap().zero_upcrossing(),
+        Some(0.0)
+    );
+    assert_eq!(Waveform::steady(T, 0.7).unwrap().zero_upcrossing(), None);
+    assert_eq!(
+        Waveform::steady(T, 0.0).unwrap().zero_upcrossing(),
+        Some(0.0)
+    );
+}

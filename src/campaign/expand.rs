@@ -108,6 +108,17 @@ fn absolute_paths(table: &mut toml::Table, base_dir: &Path) {
     }
 }
 
+/// A scene on a saved bed that is not shifted by its seed: the seed changes nothing.
+fn identical_repeats(scene: &toml::Table) -> bool {
+    let bed = scene.get("bed").and_then(|b| b.as_table());
+    let has_file = bed.is_some_and(|b| b.contains_key("file"));
+    let shifted = bed
+        .and_then(|b| b.get("seeded_shift"))
+        .and_then(|v| v.as_bool())
+        .unwrap_or(false);
+    has_file && !shifted
+}
+
 /// Reads and expands the campaign at `path`. Every run's scene text is produced here;
 /// whether each is a valid scene is checked by the caller (the scene loader).
 pub fn expand(path: &Path) -> Result<Campaign, CampaignError> {
@@ -165,6 +176,9 @@ pub fn expand(path: &Path) -> Result<Campaign, CampaignError> {
             }
             *entry(&mut scene, "run.seed").map_err(|m| err(path, m))? =
                 toml::Value::Integer(seed as i64);
+            if seeds.as_ref().is_some_and(|s| s.len() > 1) && identical_repeats(&scene) {
+                return Err(err(path, "seeds: the scene's bed is a saved file (bed.file), the same for every seed, so the repeats would be identical runs: set bed.seeded_shift = true (spec/scene.md, \"Seeds\")".into()));
+            }
             let mut name: Vec<String> = label
                 .iter()
                 .zip(&chosen)

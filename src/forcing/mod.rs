@@ -16,10 +16,13 @@ use crate::theory::waveform::Waveform;
 /// A free-stream forcing.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Forcing {
-    /// A periodic waveform u(t) along the unit vector `direction` = (cos θ, sin θ) in x–y.
+    /// A periodic waveform along the unit vector `direction` = (cos θ, sin θ) in x–y, from
+    /// the wave's time `origin` at run time 0: u∞(t) = u(t + origin) (a rest start begins
+    /// at a zero up-crossing, spec/forcing.md).
     Wave {
         waveform: Waveform,
         direction: [f64; 2],
+        origin: f64,
     },
     /// A constant pressure gradient: a∞ fixed, u∞(t) = a∞ t (the free stream of an
     /// unbounded fluid; the slabs reach a steady state once the bed stress balances it).
@@ -35,7 +38,8 @@ impl Forcing {
             Forcing::Wave {
                 waveform,
                 direction,
-            } => scale(*direction, waveform.velocity(t)),
+                origin,
+            } => scale(*direction, waveform.velocity(t + origin)),
             Forcing::PressureGradient { acceleration } => scale(*acceleration, t),
             Forcing::Series(s) => s.velocity(t),
         }
@@ -47,9 +51,40 @@ impl Forcing {
             Forcing::Wave {
                 waveform,
                 direction,
-            } => scale(*direction, waveform.acceleration(t)),
+                origin,
+            } => scale(*direction, waveform.acceleration(t + origin)),
             Forcing::PressureGradient { acceleration } => *acceleration,
             Forcing::Series(s) => s.acceleration(t),
+        }
+    }
+
+    /// The run time origin for a fluid at rest at t = 0: the wave's first zero up-crossing,
+    /// or 0 where u∞(0) = 0 already; `Err` says why there is none.
+    pub fn rest_origin(&self) -> Result<f64, &'static str> {
+        match self {
+            Forcing::Wave { waveform, .. } => waveform
+                .zero_upcrossing()
+                .ok_or("the waveform never rises through u = 0"),
+            Forcing::PressureGradient { .. } => Ok(0.0),
+            Forcing::Series(s) if s.velocity(0.0) == [0.0; 2] => Ok(0.0),
+            Forcing::Series(_) => Err("the time series does not start at u = 0"),
+        }
+    }
+
+    /// This forcing from its time `t0` at run time 0 (waves only; `rest_origin` is 0 for the
+    /// others).
+    pub fn starting_at(self, t0: f64) -> Forcing {
+        match self {
+            Forcing::Wave {
+                waveform,
+                direction,
+                ..
+            } => Forcing::Wave {
+                waveform,
+                direction,
+                origin: t0,
+            },
+            other => other,
         }
     }
 

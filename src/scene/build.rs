@@ -50,6 +50,7 @@ pub struct ColumnSpec {
     pub mixing_threshold: f64,
     pub area_weight: f64,
     pub fluid_acceleration: crate::coupling::coupled::FluidAcceleration,
+    pub start: FluidStart,
 }
 
 /// Output and checkpoint cadences (s).
@@ -165,6 +166,17 @@ impl Scene {
             }
             (true, Some(fs)) => Some(forcing(s, fs)?),
             _ => None,
+        };
+        // A rest start begins the run at a zero up-crossing of u∞ (spec/forcing.md).
+        let forcing = match (&column, forcing) {
+            (Some(c), Some(fo)) if c.start == FluidStart::Rest => {
+                let t0 = fo.rest_origin().map_err(|why| {
+                    s.error("fluid.start", format!(
+                        "fluid.start = \"rest\" needs a free stream that passes through u = 0 rising: {why} (set fluid.start = \"plug\")"))
+                })?;
+                Some(fo.starting_at(t0))
+            }
+            (_, fo) => fo,
         };
         let duration = positive(s, "run.duration_s", f.run.duration_s)?;
         if let Some(Forcing::Series(ts)) = &forcing {
@@ -353,6 +365,7 @@ fn column_spec(s: &LoadedScene, f: &FluidSection, eddy: bool) -> Result<ColumnSp
             }
             AccelerationSource::Slabs => crate::coupling::coupled::FluidAcceleration::Slabs,
         },
+        start: f.start,
     })
 }
 
@@ -369,6 +382,7 @@ fn forcing(s: &LoadedScene, f: &ForcingSection) -> Result<Forcing, SceneError> {
             w.map(|waveform| Forcing::Wave {
                 waveform,
                 direction: direction(dir),
+                origin: 0.0,
             })
             .map_err(|e| {
                 s.error(
@@ -470,10 +484,15 @@ fn bodies(
             }
             let spheres =
                 bed_file::read(&s.resolve(file)).map_err(|e| s.error("bed.file", e.to_string()))?;
+            let shift = if bed.seeded_shift {
+                seeded_shift(box_lengths, f.run.seed)
+            } else {
+                Vector3::zeros()
+            };
             out.extend(spheres.into_iter().map(|b| BodySpec::Sphere {
                 fixed: b.fixed,
                 diameter: b.diameter,
-                position: b.centre,
+                position: b.centre + shift, // World::new wraps it into the box
                 velocity: Vector3::zeros(),
                 omega: Vector3::zeros(),
             }));
@@ -544,6 +563,15 @@ fn bodies(
         });
     }
     Ok((out, settle))
+}
+
+/// A translation of the whole bed, uniform over the periodic box, drawn from `seed`: the
+/// same packing (every pair distance is kept), a different realisation of its round-off
+/// (spec/scene.md, "Seeds").
+fn seeded_shift([lx, ly]: [f64; 2], seed: u64) -> Vector3<f64> {
+    use rand::RngExt;
+    let mut rng = Pcg64::seed_from_u64(seed);
+    Vector3::new(rng.random::<f64>() * lx, rng.random::<f64>() * ly, 0.0)
 }
 
 fn generated_bed(

@@ -175,6 +175,19 @@ pub struct FluidSection {
     /// Du_f/Dt in eq 3.12's fluid-acceleration and added-mass terms (spec/coupling.md).
     #[serde(default = "default_acceleration_source")]
     pub fluid_acceleration_at_grains: AccelerationSource,
+    /// The column's state at t = 0 (spec/forcing.md, "The start").
+    #[serde(default)]
+    pub start: FluidStart,
+}
+
+/// How the fluid starts: at rest at a zero up-crossing of u∞ (the run's t = 0 is that
+/// moment of the wave), or as a plug at u∞(0) in every slab, the wave from its t = 0.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FluidStart {
+    #[default]
+    Rest,
+    Plug,
 }
 
 /// Which fluid acceleration the grains feel (`coupling::coupled::FluidAcceleration`).
@@ -285,6 +298,10 @@ pub struct BedSection {
     #[serde(default = "default_jitter")]
     pub lattice_jitter: f64,
     pub settle: Option<SettleSection>,
+    /// Shift a saved bed by a periodic translation in x and y drawn from `run.seed`, so
+    /// that repeats on one bed differ (spec/scene.md, "Seeds").
+    #[serde(default)]
+    pub seeded_shift: bool,
 }
 
 fn default_gap() -> f64 {

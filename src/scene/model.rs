@@ -4,6 +4,7 @@
 //! what a checkpoint stores.
 
 use super::build::Scene;
+use super::file::FluidStart;
 use super::load::SceneError;
 use crate::contact::ContactError;
 use crate::coupling::coupled::{CoupledState, CoupledWorld, FreeStream};
@@ -56,7 +57,8 @@ impl HeapBytes for Model {
 }
 
 impl Model {
-    /// Builds the model of `scene` from its bodies, fluid at u∞(0) in every slab.
+    /// Builds the model of `scene` from its bodies, its fluid at rest or as a plug at u∞(0)
+    /// (`fluid.start`).
     pub fn new(scene: &Scene) -> Result<Model, SceneError> {
         let engine_error = |e: &dyn std::fmt::Display| {
             scene
@@ -82,9 +84,12 @@ impl Model {
                 let mut column =
                     SlabColumn::new(c.slabs, c.thickness, c.properties, c.mixing, c.theta)
                         .map_err(|e| scene.loaded.error("fluid", e.to_string()))?;
-                let u0 = forcing.velocity(0.0);
-                for (k, u) in u0.iter().enumerate() {
-                    column.velocity_mut(k).fill(*u);
+                // A new column is at rest; a plug start fills it with u∞(0).
+                if c.start == FluidStart::Plug {
+                    let u0 = forcing.velocity(0.0);
+                    for (k, u) in u0.iter().enumerate() {
+                        column.velocity_mut(k).fill(*u);
+                    }
                 }
                 Some((column, *c, forcing))
             }

@@ -306,6 +306,33 @@ impl Waveform {
         }
     }
 
+    /// The first zero up-crossing t₀ ∈ [0, T) of u: u(t₀) = 0 with u rising through it
+    /// (t₀ = 0 when u(0) = 0 and du/dt(0) ≥ 0, as for King's pulse); None if u never
+    /// rises through zero (a non-zero steady flow). Found on 4096 samples of the period,
+    /// then by bisection to the last bit of t.
+    pub fn zero_upcrossing(&self) -> Option<f64> {
+        if self.velocity(0.0) == 0.0 && self.acceleration(0.0) >= 0.0 {
+            return Some(0.0);
+        }
+        const SAMPLES: usize = 4096;
+        let t = |i: usize| self.period * i as f64 / SAMPLES as f64;
+        let i =
+            (0..SAMPLES).find(|&i| self.velocity(t(i)) <= 0.0 && self.velocity(t(i + 1)) > 0.0)?;
+        // u(lo) <= 0 < u(hi) throughout.
+        let (mut lo, mut hi) = (t(i), t(i + 1));
+        loop {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
+                return Some(hi);
+            }
+            if self.velocity(mid) <= 0.0 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+    }
+
     /// `n` uniform samples over one period, t_i = iT/n (i = 0..n−1): (dt, u_i, a_i).
     pub fn sample(&self, n: usize) -> (f64, Vec<f64>, Vec<f64>) {
         let dt = self.period / n as f64;
