@@ -89,6 +89,32 @@ fn no_seeds_means_one_run_per_point_with_the_base_seed() {
     assert_eq!(c.runs[0].seed, 1); // scenes/quickstart.toml: seed = 1
 }
 
+/// A swept file path is relative to the campaign file, like `base`; the run's scene gets
+/// it absolute, and the run's name shows the file name only.
+#[test]
+fn swept_file_paths_are_relative_to_the_campaign_file() {
+    let dir = scratch("campaign_paths");
+    let text = format!(
+        "base = \"{ROOT}/scenes/quickstart.toml\"\n[sweep]\n\"bed.file\" = [\"beds/b.csv\"]\n"
+    );
+    std::fs::create_dir_all(dir.join("beds")).unwrap();
+    std::fs::copy(
+        Path::new(ROOT).join("scenes/beds/quickstart-bed.csv"),
+        dir.join("beds/b.csv"),
+    )
+    .unwrap();
+    std::fs::write(dir.join("c.toml"), text).unwrap();
+    let c = expand(&dir.join("c.toml")).unwrap();
+    assert_eq!(c.runs[0].name, "file=b.csv");
+    let t: toml::Table = toml::from_str(&c.runs[0].scene).unwrap();
+    let bed = Path::new(t["bed"]["file"].as_str().unwrap()).to_path_buf();
+    assert!(bed.is_absolute(), "{}", bed.display());
+    assert_eq!(
+        bed.canonicalize().unwrap(),
+        dir.join("beds/b.csv").canonicalize().unwrap()
+    );
+}
+
 #[test]
 fn bad_campaigns_give_one_clear_line() {
     let dir = scratch("campaign_errors");

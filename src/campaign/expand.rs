@@ -128,7 +128,11 @@ pub fn expand(path: &Path) -> Result<Campaign, CampaignError> {
     };
     let text = std::fs::read_to_string(path).map_err(|e| err(path, e.to_string()))?;
     let file: CampaignFile = toml::from_str(&text).map_err(|e| err(path, e.to_string()))?;
-    let dir = path.parent().unwrap_or(Path::new("."));
+    // Paths in the campaign file are relative to it; runs get absolute ones.
+    let dir = std::path::absolute(path)
+        .ok()
+        .and_then(|p| p.parent().map(Path::to_path_buf))
+        .unwrap_or_default();
     let base_path: PathBuf = dir.join(&file.base);
     let base_text = std::fs::read_to_string(&base_path)
         .map_err(|e| err(path, format!("base = {:?}: {e}", file.base)))?;
@@ -171,18 +175,31 @@ pub fn expand(path: &Path) -> Result<Campaign, CampaignError> {
             }
             let mut scene = base.clone();
             for (key, v) in axes.iter().zip(&chosen) {
-                *entry(&mut scene, key)
-                    .map_err(|m| err(path, format!("sweep.\"{key}\": {m}")))? = v.clone();
+                let slot = entry(&mut scene, key)
+                    .map_err(|m| err(path, format!("sweep.\"{key}\": {m}")))?;
+                *slot = match v {
+                    toml::Value::String(f) if PATH_KEYS.contains(&key.as_str()) => {
+                        toml::Value::String(dir.join(f).display().to_string())
+                    }
+                    _ => v.clone(),
+                };
             }
             *entry(&mut scene, "run.seed").map_err(|m| err(path, m))? =
                 toml::Value::Integer(seed as i64);
             if seeds.as_ref().is_some_and(|s| s.len() > 1) && identical_repeats(&scene) {
                 return Err(err(path, "seeds: the scene's bed is a saved file (bed.file), the same for every seed, so the repeats would be identical runs: set bed.seeded_shift = true (spec/scene.md, \"Seeds\")".into()));
             }
+            // A file path is named by its file name.
+            let short = |key: &str, v: &toml::Value| match v {
+                toml::Value::String(f) if PATH_KEYS.contains(&key) => Path::new(f)
+                    .file_name()
+                    .map_or(f.clone(), |n| n.to_string_lossy().into_owned()),
+                _ => value_text(v),
+            };
             let mut name: Vec<String> = label
                 .iter()
-                .zip(&chosen)
-                .map(|(k, v)| format!("{k}={}", value_text(v).replace('/', "_")))
+                .zip(axes.iter().zip(&chosen))
+                .map(|(k, (key, v))| format!("{k}={}", short(key, v).replace('/', "_")))
                 .collect();
             if seeds.is_some() {
                 name.push(format!("seed={seed}"));
