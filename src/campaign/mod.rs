@@ -211,7 +211,14 @@ impl CampaignError {
     }
 }
 
+/// Records a run's summary.json in its row: done, or failed (a guard stopped it,
+/// spec/run.md) with the summary's reason.
 fn finished(row: &mut Row, summary: &serde_json::Value) {
+    if summary["status"] == "failed" {
+        let reason = summary["reason"].as_str().unwrap_or("no reason given");
+        row.status = Status::Failed(reason.to_string());
+        return;
+    }
     row.status = Status::Done;
     row.wall_s = summary["wall_time_s"].as_f64();
     row.particle_steps_per_s = summary["particle_steps_per_s"].as_f64();
@@ -331,7 +338,7 @@ pub fn run_campaign(
     let axes = campaign.axes.clone();
     let total = rows.len();
     let pending: Vec<(usize, PathBuf)> = (0..total)
-        .filter(|&k| rows[k].status != Status::Done)
+        .filter(|&k| rows[k].status == Status::Pending)
         .map(|k| (k, out.join("runs").join(&rows[k].spec.name)))
         .collect();
     let state = Mutex::new(rows);

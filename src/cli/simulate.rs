@@ -71,10 +71,17 @@ pub fn run(args: &RunArgs) -> Result<Value, CliError> {
     let err = |e: run::RunError| CliError(e.to_string());
     match (&args.resume, &args.scene, &args.out) {
         (Some(dir), _, _) => Ok(brief(run::resume(dir, options).map_err(err)?, dir)),
-        (None, Some(scene), Some(out)) => Ok(brief(
-            run::run(&load(scene)?, out, options).map_err(err)?,
-            out,
-        )),
+        (None, Some(path), Some(out)) => {
+            let scene = load(path)?;
+            if let Some(limit) = scene.dt_limit.filter(|&l| scene.dt > l) {
+                eprintln!(
+                    "surfdem warning: {}: run.dt_s = {:e} s exceeds the stability limit {limit:e} s (run.dt_policy = \"warn\")",
+                    path.display(),
+                    scene.dt
+                );
+            }
+            Ok(brief(run::run(&scene, out, options).map_err(err)?, out))
+        }
         _ => Err(CliError(
             "give SCENE.toml --out DIR, or --resume DIR".into(),
         )),

@@ -121,7 +121,11 @@ impl NeighbourSearch {
             (lo.min(p.z), hi.max(p.z))
         });
         // Far-flung grains share the top layer: still correct, only slower.
-        let ncz = (((zmax - zmin) / self.cutoff).floor() as usize + 1).min(n + 1);
+        // Saturating: a non-finite or far-flung z (a run about to be stopped by its guard,
+        // spec/run.md) must not overflow the cell count.
+        let ncz = (((zmax - zmin) / self.cutoff).floor() as usize)
+            .saturating_add(1)
+            .min(n + 1);
         let ncells = self.ncx * self.ncy * ncz;
         let cell = |p: &Vector3<f64>| -> (usize, usize, usize) {
             // Composite elements may sit up to a radius outside [0, L): wrap them first.

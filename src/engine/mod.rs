@@ -36,7 +36,7 @@ pub enum EngineError {
     Particle(#[from] ParticleError),
     #[error(
         "time step dt = {dt:e} s exceeds the limit {limit:e} s = collision time {collision_time:e} s \
-         / {steps_per_collision} (smallest pair, k1); reduce dt or choose DtPolicy::Warn"
+         / {steps_per_collision} (smallest pair, k1); reduce dt or set run.dt_policy = \"warn\""
     )]
     TimeStepTooLarge {
         dt: f64,
@@ -211,9 +211,10 @@ impl World {
                 collision_time: r.collision_time,
                 steps_per_collision: config.dt_check.steps_per_collision,
             };
-            match config.dt_check.policy {
-                DtPolicy::Refuse => return Err(err),
-                DtPolicy::Warn => eprintln!("surfdem warning: {err}"),
+            // Warn: the world is built and `time_step_report` says the limit was exceeded
+            // (the command line tells the user, spec/scene.md).
+            if config.dt_check.policy == DtPolicy::Refuse {
+                return Err(err);
             }
         }
         let neighbours = if fx.contacts {

@@ -10,6 +10,7 @@
 //! a resumed run writes the same bytes as an uninterrupted one.
 
 pub mod checkpoint;
+mod guard;
 mod outputs;
 pub mod settle;
 pub mod summary;
@@ -30,6 +31,9 @@ pub enum RunError {
     Scene(#[from] SceneError),
     #[error("{path}: {reason}")]
     Io { path: PathBuf, reason: String },
+    /// A guard tripped (spec/run.md, "Guards"); summary.json says so.
+    #[error("{out}: the run stopped: {reason}")]
+    Failed { out: PathBuf, reason: String },
 }
 
 impl RunError {
@@ -135,6 +139,17 @@ fn drive(
     let first = cp.step;
     loop {
         let step = model.steps();
+        if let Err(reason) = guard::check(scene, &model, guard::due(step, &steps)) {
+            // Stop: the state for inspection, the reason, no statistics (spec/run.md).
+            let wall = clock.elapsed().as_secs_f64();
+            cp.save(out, step, &model, &mut outputs, wall)?;
+            outputs::write_summary(out, &summary::failed(scene, &model, &reason))?;
+            bar.finish_and_clear();
+            return Err(RunError::Failed {
+                out: out.to_path_buf(),
+                reason,
+            });
+        }
         // A checkpoint is taken after its step's outputs were written.
         if !(resumed && step == first) {
             outputs.record(step, &steps, &model, forcing, &mut cp.samples)?;

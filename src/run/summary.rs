@@ -61,6 +61,7 @@ pub fn summary(
         .and_then(|f| f.period())
         .map(|p| period_stats(&cp.samples, dt_out, p));
     json!({
+        "status": "completed",
         "surfdem_version": env!("CARGO_PKG_VERSION"),
         "scene_file": scene.loaded.path.display().to_string(),
         "scene": scene.loaded.file,
@@ -80,5 +81,20 @@ pub fn summary(
         },
         "periods": periods,
         "final_state_hash": state_hash(model),
+    })
+}
+
+/// The summary of a run a guard stopped: where, when and why (no statistics: the state
+/// is not trusted; the partial outputs stay as `NAME.part`, the checkpoint holds the state).
+pub fn failed(scene: &Scene, model: &Model, reason: &str) -> serde_json::Value {
+    json!({
+        "status": "failed",
+        "reason": reason,
+        "surfdem_version": env!("CARGO_PKG_VERSION"),
+        "scene_file": scene.loaded.path.display().to_string(),
+        "seed": scene.loaded.file.run.seed,
+        "dt_s": scene.dt,
+        "steps": model.steps(),
+        "simulated_time_s": model.time(),
     })
 }

@@ -76,10 +76,14 @@ pub struct Scene {
     pub terms: ForceTerms,
     pub forcing: Option<Forcing>,
     pub dt: f64,
+    /// The stability limit t_c / steps_per_collision (s); None without contacts.
+    pub dt_limit: Option<f64>,
     pub stepper: Stepper,
     pub engine: Engine,
     pub dt_check: DtCheck,
     pub duration: f64,
+    /// Largest contact overlap a run tolerates, fraction of the smaller diameter.
+    pub overlap_limit: f64,
     pub cadence: Cadence,
     /// Settle phase of a generated bed, before the run.
     pub settle: Option<SettleSection>,
@@ -179,6 +183,13 @@ impl Scene {
             (_, fo) => fo,
         };
         let duration = positive(s, "run.duration_s", f.run.duration_s)?;
+        let overlap_limit = check(
+            s,
+            "run.overlap_limit",
+            f.run.overlap_limit,
+            f.run.overlap_limit > 0.0 && f.run.overlap_limit <= 1.0,
+            "(0, 1], a fraction of the smaller diameter",
+        )?;
         if let Some(Forcing::Series(ts)) = &forcing {
             let (t0, t1) = ts.span();
             if t0 > 0.0 || t1 < duration {
@@ -262,6 +273,7 @@ impl Scene {
             },
             forcing,
             dt,
+            dt_limit: limit.map(|(_, max)| max),
             stepper: match f.run.stepper {
                 StepperName::VelocityVerlet => Stepper::VelocityVerlet,
                 StepperName::Gear => Stepper::Gear,
@@ -269,6 +281,7 @@ impl Scene {
             engine: f.run.engine,
             dt_check,
             duration,
+            overlap_limit,
             cadence,
             settle,
             loaded,

@@ -46,6 +46,10 @@ pub struct RunSection {
     pub stepper: StepperName,
     #[serde(default = "default_steps_per_collision")]
     pub steps_per_collision: f64,
+    /// The run stops if a contact overlaps by more than this fraction of the smaller
+    /// diameter (spec/run.md, "Guards").
+    #[serde(default = "default_overlap_limit")]
+    pub overlap_limit: f64,
     #[serde(default = "default_dt_policy")]
     pub dt_policy: DtPolicyName,
     /// Cadence of flux.csv rows (s).
@@ -67,6 +71,9 @@ pub struct RunSection {
 
 fn default_stepper() -> StepperName {
     StepperName::VelocityVerlet
+}
+fn default_overlap_limit() -> f64 {
+    0.05
 }
 fn default_steps_per_collision() -> f64 {
     crate::engine::DtCheck::default().steps_per_collision
