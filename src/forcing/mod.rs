@@ -13,6 +13,10 @@ pub use time_series::{TimeSeries, TimeSeriesError};
 
 use crate::theory::waveform::Waveform;
 
+/// The fastest free stream a scene may ask for (m/s): surf-zone flows reach a few m/s
+/// (spec/scene.md, "Ranges").
+pub const MAX_SPEED_M_S: f64 = 20.0;
+
 /// A free-stream forcing.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Forcing {

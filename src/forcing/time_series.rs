@@ -68,10 +68,20 @@ impl TimeSeries {
                     _ => Err(bad(format!("{name} = {field:?} is not a finite number"))),
                 }
             };
+            let speed = |k: usize, name: &str| -> Result<f64, TimeSeriesError> {
+                let v = value(k, name)?;
+                if v.abs() > super::MAX_SPEED_M_S {
+                    return Err(bad(format!(
+                        "{name} = {v} is out of range: allowed [-{m}, {m}] m/s",
+                        m = super::MAX_SPEED_M_S
+                    )));
+                }
+                Ok(v)
+            };
             let t = value(0, "time_s")?;
-            let u = value(1, "u_m_s")?;
+            let u = speed(1, "u_m_s")?;
             let v = if record.len() == 3 {
-                value(2, "v_m_s")?
+                speed(2, "v_m_s")?
             } else {
                 0.0
             };

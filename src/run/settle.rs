@@ -47,12 +47,7 @@ pub fn settle(
         ("bed.settle.max_time_s", settle.max_time_s),
         ("bed.settle.check_interval_s", settle.check_interval_s),
     ] {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(s.error(
-                field,
-                format!("{field} = {v} is out of range: allowed finite and > 0"),
-            ));
-        }
+        crate::scene::limits::within(s, field, field, v)?;
     }
     if scene
         .bodies

@@ -3,6 +3,7 @@
 //! the time step fixed. [`Scene::model`] then builds only what the effects ask for.
 
 use super::file::*;
+use super::limits::within;
 use super::load::{LoadedScene, SceneError};
 use crate::bed::distribution::SizeDistribution;
 use crate::bed::lattice::{fixed_centres, lattice_centres, FixedLayer, Lattice};
@@ -107,10 +108,6 @@ fn check(
     }
 }
 
-fn positive(scene: &LoadedScene, field: &str, value: f64) -> Result<f64, SceneError> {
-    check(scene, field, value, value > 0.0, "finite and > 0")
-}
-
 fn bed_error(scene: &LoadedScene, e: BedError) -> SceneError {
     let field = e.field.clone();
     scene.error(&field, e.to_string())
@@ -122,8 +119,8 @@ impl Scene {
         let f = loaded.file.clone();
         let s = &loaded;
         let fx = f.effects;
-        let lx = positive(s, "domain.lx_m", f.domain.lx_m)?;
-        let ly = positive(s, "domain.ly_m", f.domain.ly_m)?;
+        let lx = within(s, "domain.lx_m", "domain.lx_m", f.domain.lx_m)?;
+        let ly = within(s, "domain.ly_m", "domain.ly_m", f.domain.ly_m)?;
         let slope = Slope::from_degrees(f.domain.alpha_deg, f.domain.beta_deg)
             .map_err(|e| s.error("domain.beta_deg", format!("domain: {e}")))?;
         let g = slope.gravity_sim_frame(crate::constants::GRAVITY);
@@ -182,13 +179,12 @@ impl Scene {
             }
             (_, fo) => fo,
         };
-        let duration = positive(s, "run.duration_s", f.run.duration_s)?;
-        let overlap_limit = check(
+        let duration = within(s, "run.duration_s", "run.duration_s", f.run.duration_s)?;
+        let overlap_limit = within(
             s,
             "run.overlap_limit",
+            "run.overlap_limit",
             f.run.overlap_limit,
-            f.run.overlap_limit > 0.0 && f.run.overlap_limit <= 1.0,
-            "(0, 1], a fraction of the smaller diameter",
         )?;
         if let Some(Forcing::Series(ts)) = &forcing {
             let (t0, t1) = ts.span();
@@ -210,7 +206,12 @@ impl Scene {
             check_explicit_overlaps(s, set)?;
         }
         let dt_check = DtCheck {
-            steps_per_collision: positive(s, "run.steps_per_collision", f.run.steps_per_collision)?,
+            steps_per_collision: within(
+                s,
+                "run.steps_per_collision",
+                "run.steps_per_collision",
+                f.run.steps_per_collision,
+            )?,
             policy: match f.run.dt_policy {
                 DtPolicyName::Refuse => DtPolicy::Refuse,
                 DtPolicyName::Warn => DtPolicy::Warn,
@@ -226,7 +227,7 @@ impl Scene {
         };
         let dt = match (f.run.dt_s, limit) {
             (Some(dt), Some((tc, max))) => {
-                let dt = positive(s, "run.dt_s", dt)?;
+                let dt = within(s, "run.dt_s", "run.dt_s", dt)?;
                 if dt > max && dt_check.policy == DtPolicy::Refuse {
                     return Err(s.error("run.dt_s", format!(
                         "run.dt_s = {dt:e} is out of range: allowed <= {max:e} s = collision time {tc:e} s / steps_per_collision {} (or set run.dt_policy = \"warn\")",
@@ -234,7 +235,7 @@ impl Scene {
                 }
                 dt
             }
-            (Some(dt), None) => positive(s, "run.dt_s", dt)?,
+            (Some(dt), None) => within(s, "run.dt_s", "run.dt_s", dt)?,
             (None, Some((_, max))) => max,
             (None, None) => {
                 return Err(s.error(
@@ -244,7 +245,7 @@ impl Scene {
             }
         };
         let interval = |field: &str, v: Option<f64>, default: f64| -> Result<f64, SceneError> {
-            let v = v.unwrap_or(default);
+            let v = within(s, field, field, v.unwrap_or(default))?;
             check(s, field, v, v >= dt, &format!(">= dt = {dt:e} s"))
         };
         let output = interval("run.output_interval_s", Some(f.run.output_interval_s), 0.0)?;
@@ -324,14 +325,25 @@ impl Scene {
 
 fn column_spec(s: &LoadedScene, f: &FluidSection, eddy: bool) -> Result<ColumnSpec, SceneError> {
     let slabs = f.slabs;
-    check(s, "fluid.slabs", slabs as f64, slabs >= 2, ">= 2 slabs")?;
+    within(s, "fluid.slabs", "fluid.slabs", slabs as f64)?;
     Ok(ColumnSpec {
         slabs,
-        thickness: positive(s, "fluid.slab_thickness_m", f.slab_thickness_m)?,
+        thickness: within(
+            s,
+            "fluid.slab_thickness_m",
+            "fluid.slab_thickness_m",
+            f.slab_thickness_m,
+        )?,
         properties: FluidProperties {
-            density: positive(s, "fluid.density_kg_m3", f.density_kg_m3)?,
-            kinematic_viscosity: positive(
+            density: within(
                 s,
+                "fluid.density_kg_m3",
+                "fluid.density_kg_m3",
+                f.density_kg_m3,
+            )?,
+            kinematic_viscosity: within(
+                s,
+                "fluid.kinematic_viscosity_m2_s",
                 "fluid.kinematic_viscosity_m2_s",
                 f.kinematic_viscosity_m2_s,
             )?,
@@ -339,39 +351,25 @@ fn column_spec(s: &LoadedScene, f: &FluidSection, eddy: bool) -> Result<ColumnSp
         mixing: if eddy {
             let k = f.mixing_length_constant;
             Some(MixingLength {
-                kappa: check(
+                kappa: within(
                     s,
                     "fluid.mixing_length_constant",
+                    "fluid.mixing_length_constant",
                     k,
-                    k > 0.0,
-                    "finite and > 0",
                 )?,
                 z0: 0.0,
             })
         } else {
             None
         },
-        theta: check(
-            s,
-            "fluid.theta",
-            f.theta,
-            (0.5..=1.0).contains(&f.theta),
-            "[0.5, 1]",
-        )?,
-        mixing_threshold: check(
+        theta: within(s, "fluid.theta", "fluid.theta", f.theta)?,
+        mixing_threshold: within(
             s,
             "fluid.mixing_threshold",
+            "fluid.mixing_threshold",
             f.mixing_threshold,
-            f.mixing_threshold > 0.0 && f.mixing_threshold < 1.0,
-            "(0, 1)",
         )?,
-        area_weight: check(
-            s,
-            "fluid.area_weight",
-            f.area_weight,
-            (0.0..=1.0).contains(&f.area_weight),
-            "[0, 1]",
-        )?,
+        area_weight: within(s, "fluid.area_weight", "fluid.area_weight", f.area_weight)?,
         fluid_acceleration: match f.fluid_acceleration_at_grains {
             AccelerationSource::FreeStream => {
                 crate::coupling::coupled::FluidAcceleration::FreeStream
@@ -387,11 +385,29 @@ fn direction(deg: f64) -> [f64; 2] {
     [a.cos(), a.sin()]
 }
 
+/// The range checks of a wave table's keys (`phi` is None for King's pulse).
+fn wave_keys(
+    s: &LoadedScene,
+    table: &str,
+    [period, u_max, dir]: [f64; 3],
+    phi: Option<f64>,
+) -> Result<(), SceneError> {
+    let key = |name: &str| (format!("forcing.{name}"), format!("forcing.{table}.{name}"));
+    let values = [
+        ("period_s", period),
+        ("u_max_m_s", u_max),
+        ("direction_deg", dir),
+    ];
+    for (name, v) in values.into_iter().chain(phi.map(|p| ("phi_deg", p))) {
+        let (k, field) = key(name);
+        within(s, &k, &field, v)?;
+    }
+    Ok(())
+}
+
 fn forcing(s: &LoadedScene, f: &ForcingSection) -> Result<Forcing, SceneError> {
     let wave =
         |table: &str, w: Result<Waveform, crate::theory::waveform::WaveformError>, dir: f64| {
-            let field = format!("forcing.{table}.direction_deg");
-            check(s, &field, dir, true, "a finite angle")?;
             w.map(|waveform| Forcing::Wave {
                 waveform,
                 direction: direction(dir),
@@ -404,6 +420,28 @@ fn forcing(s: &LoadedScene, f: &ForcingSection) -> Result<Forcing, SceneError> {
                 )
             })
         };
+    match f {
+        ForcingSection::Eq21(w) | ForcingSection::Eq314Literal(w) => {
+            let table = if matches!(f, ForcingSection::Eq21(_)) {
+                "eq_2_1"
+            } else {
+                "eq_3_14_literal"
+            };
+            wave_keys(
+                s,
+                table,
+                [w.period_s, w.u_max_m_s, w.direction_deg],
+                Some(w.phi_deg),
+            )?
+        }
+        ForcingSection::KingHalfSine(w) => wave_keys(
+            s,
+            "king_half_sine",
+            [w.period_s, w.u_max_m_s, w.direction_deg],
+            None,
+        )?,
+        _ => {}
+    }
     match f {
         ForcingSection::Eq21(w) => wave(
             "eq_2_1",
@@ -422,19 +460,17 @@ fn forcing(s: &LoadedScene, f: &ForcingSection) -> Result<Forcing, SceneError> {
         ),
         ForcingSection::SteadyPressureGradient(p) => Ok(Forcing::PressureGradient {
             acceleration: [
-                check(
+                within(
                     s,
+                    "forcing.a_m_s2",
                     "forcing.steady_pressure_gradient.a_x_m_s2",
                     p.a_x_m_s2,
-                    true,
-                    "finite",
                 )?,
-                check(
+                within(
                     s,
+                    "forcing.a_m_s2",
                     "forcing.steady_pressure_gradient.a_y_m_s2",
                     p.a_y_m_s2,
-                    true,
-                    "finite",
                 )?,
             ],
         }),
@@ -445,32 +481,30 @@ fn forcing(s: &LoadedScene, f: &ForcingSection) -> Result<Forcing, SceneError> {
 }
 
 fn material(s: &LoadedScene, m: &MaterialSection) -> Result<(f64, ContactModel), SceneError> {
-    let density = positive(s, "material.density_kg_m3", m.density_kg_m3)?;
-    let k1 = positive(s, "material.k1_n_m", m.k1_n_m)?;
-    let e = check(
+    let density = within(
+        s,
+        "material.density_kg_m3",
+        "material.density_kg_m3",
+        m.density_kg_m3,
+    )?;
+    let k1 = within(s, "material.k1_n_m", "material.k1_n_m", m.k1_n_m)?;
+    let e = within(
         s,
         "material.restitution",
+        "material.restitution",
         m.restitution,
-        m.restitution > 0.0 && m.restitution <= 1.0,
-        "(0, 1]",
     )?;
-    let mu = check(
-        s,
-        "material.friction",
-        m.friction,
-        m.friction >= 0.0,
-        "finite and >= 0",
-    )?;
+    let mu = within(s, "material.friction", "material.friction", m.friction)?;
     let mut model = ContactModel::new(k1, e, mu)
         .map_err(|err| s.error("material.k1_n_m", format!("material: {err}")))?;
     if let Some(k3) = m.k3_n_m {
-        let k3 = positive(s, "material.k3_n_m", k3)?;
+        let k3 = within(s, "material.k3_n_m", "material.k3_n_m", k3)?;
         model.normal = crate::contact::normal::WaltonBraun::new(k1, model.normal.k2, k3)
             .map_err(|err| s.error("material.k3_n_m", format!("material: {err}")))?;
     }
     if let Some(kt) = m.kt_n_m {
         model.tangential = crate::contact::tangential::TangentialSpring::new(
-            positive(s, "material.kt_n_m", kt)?,
+            within(s, "material.kt_n_m", "material.kt_n_m", kt)?,
             mu,
         )
         .map_err(|err| s.error("material.kt_n_m", format!("material: {err}")))?;
@@ -497,6 +531,7 @@ fn bodies(
             }
             let spheres =
                 bed_file::read(&s.resolve(file)).map_err(|e| s.error("bed.file", e.to_string()))?;
+            check_bed_file(s, file, &spheres, box_lengths)?;
             let shift = if bed.seeded_shift {
                 seeded_shift(box_lengths, f.run.seed)
             } else {
@@ -517,8 +552,7 @@ fn bodies(
     for (k, g) in f.grains.iter().enumerate() {
         let field = |name: &str| format!("grains[{k}].{name}");
         let vec3 = |name: &str, v: [f64; 3]| -> Result<Vector3<f64>, SceneError> {
-            let ok = v.iter().all(|c| c.is_finite());
-            if ok {
+            if v.iter().all(|c| c.is_finite()) {
                 Ok(Vector3::from(v))
             } else {
                 Err(s.error(
@@ -527,13 +561,20 @@ fn bodies(
                 ))
             }
         };
-        let position = vec3("position_m", g.position_m)?;
-        let velocity = vec3("velocity_m_s", g.velocity_m_s)?;
-        let omega = vec3("omega_rad_s", g.omega_rad_s)?;
+        // Each component within the key's limit.
+        let limited = |name: &str, v: [f64; 3]| -> Result<Vector3<f64>, SceneError> {
+            for c in v {
+                within(s, &format!("grains.{name}"), &field(name), c)?;
+            }
+            Ok(Vector3::from(v))
+        };
+        let position = limited("position_m", g.position_m)?;
+        let velocity = limited("velocity_m_s", g.velocity_m_s)?;
+        let omega = limited("omega_rad_s", g.omega_rad_s)?;
         out.push(match (g.diameter_m, &g.composite) {
             (Some(d), None) => BodySpec::Sphere {
                 fixed: g.fixed,
-                diameter: positive(s, &field("diameter_m"), d)?,
+                diameter: within(s, "grains.diameter_m", &field("diameter_m"), d)?,
                 position,
                 velocity,
                 omega,
@@ -545,6 +586,7 @@ fn bodies(
                         format!("{}: a fixed body must be a sphere", field("fixed")),
                     ));
                 }
+                within(s, "grains.composite.r1_m", &field("composite.r1_m"), c.r1_m)?;
                 let shape = Composite::new(c.r1_m, c.ratio, c.gamma2_rad).map_err(|e| {
                     s.error(&field("composite"), format!("{}: {e}", field("composite")))
                 })?;
@@ -578,6 +620,102 @@ fn bodies(
     Ok((out, settle))
 }
 
+/// A saved bed obeys the limits of explicit grains: its size (`bed.grains`), each
+/// sphere's diameter and place, and overlaps of at most [`EXPLICIT_OVERLAP_LIMIT`] of the
+/// smaller diameter with another sphere or the plane z = 0 (found on a grid of cells one
+/// largest diameter wide: O(N)). Errors name the file and its line (sphere k is line k + 2).
+fn check_bed_file(
+    s: &LoadedScene,
+    file: &str,
+    spheres: &[bed_file::BedSphere],
+    [lx, ly]: [f64; 2],
+) -> Result<(), SceneError> {
+    let line = |k: usize| k + 2;
+    let bad = |m: String| Err(s.error("bed.file", format!("bed.file: {file}: {m}")));
+    within(s, "bed.grains", "bed.file", spheres.len() as f64).map_err(|_| {
+        s.error(
+            "bed.file",
+            format!(
+                "bed.file: {file}: {} spheres: allowed {}",
+                spheres.len(),
+                super::limits::limit("bed.grains").range()
+            ),
+        )
+    })?;
+    let (d, p) = (
+        super::limits::limit("grains.diameter_m"),
+        super::limits::limit("grains.position_m"),
+    );
+    for (k, b) in spheres.iter().enumerate() {
+        if !d.contains(b.diameter) {
+            return bad(format!(
+                "line {}: diameter_m = {} is out of range: allowed {}",
+                line(k),
+                b.diameter,
+                d.range()
+            ));
+        }
+        if !b.centre.iter().all(|&c| p.contains(c)) {
+            return bad(format!(
+                "line {}: the centre {:?} is out of range: each component {}",
+                line(k),
+                [b.centre.x, b.centre.y, b.centre.z],
+                p.range()
+            ));
+        }
+    }
+    let limit = |r: f64| EXPLICIT_OVERLAP_LIMIT * 2.0 * r;
+    let cell = spheres.iter().map(|b| b.diameter).fold(0.0, f64::max);
+    let n = [
+        ((lx / cell).floor() as i64).max(1),
+        ((ly / cell).floor() as i64).max(1),
+    ];
+    let key = |c: &Vector3<f64>| {
+        [
+            ((c.x.rem_euclid(lx) / lx * n[0] as f64) as i64).min(n[0] - 1),
+            ((c.y.rem_euclid(ly) / ly * n[1] as f64) as i64).min(n[1] - 1),
+            (c.z / cell).floor() as i64,
+        ]
+    };
+    let mut grid: std::collections::HashMap<[i64; 3], Vec<usize>> = Default::default();
+    for (k, b) in spheres.iter().enumerate() {
+        grid.entry(key(&b.centre)).or_default().push(k);
+    }
+    let wrap = |d: f64, l: f64| d - l * (d / l).round();
+    for (a, b) in spheres.iter().enumerate() {
+        let r = 0.5 * b.diameter;
+        if !b.fixed && r - b.centre.z > limit(r) {
+            return bad(format!("line {}: the sphere reaches below the bottom plane z = 0 by more than {} % of its diameter", line(a), 100.0 * EXPLICIT_OVERLAP_LIMIT));
+        }
+        let [cx, cy, cz] = key(&b.centre);
+        for (dx, dy, dz) in neighbour_cells() {
+            let c = [
+                (cx + dx).rem_euclid(n[0]),
+                (cy + dy).rem_euclid(n[1]),
+                cz + dz,
+            ];
+            for &o in grid.get(&c).into_iter().flatten().filter(|&&o| o > a) {
+                let other = &spheres[o];
+                let d = other.centre - b.centre;
+                let dist = Vector3::new(wrap(d.x, lx), wrap(d.y, ly), d.z).norm();
+                let (ro, sum) = (0.5 * other.diameter, r + 0.5 * other.diameter);
+                if sum - dist > limit(r.min(ro)) {
+                    return bad(format!(
+                        "line {} overlaps line {} by more than {} % of the smaller diameter (centre distance {dist:e} m, sum of radii {sum:e} m)",
+                        line(a), line(o), 100.0 * EXPLICIT_OVERLAP_LIMIT
+                    ));
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The 27 neighbour offsets of a cell, itself included.
+fn neighbour_cells() -> impl Iterator<Item = (i64, i64, i64)> {
+    (-1..=1).flat_map(|x| (-1..=1).flat_map(move |y| (-1..=1).map(move |z| (x, y, z))))
+}
+
 /// A translation of the whole bed, uniform over the periodic box, drawn from `seed`: the
 /// same packing (every pair distance is kept), a different realisation of its round-off
 /// (spec/scene.md, "Seeds").
@@ -599,7 +737,7 @@ fn generated_bed(
             "a generated bed needs bed.grains (or bed.file)",
         )
     })?;
-    check(s, "bed.grains", n as f64, n >= 1, ">= 1")?;
+    within(s, "bed.grains", "bed.grains", n as f64)?;
     let (kind, dist) = match bed
         .distribution
         .clone()
@@ -650,6 +788,24 @@ fn generated_bed(
     let mut out = Vec::new();
     let mut z_base = 0.0;
     if let Some(fx) = &bed.fixed {
+        within(
+            s,
+            "bed.fixed.diameter_m",
+            "bed.fixed.diameter_m",
+            fx.diameter_m,
+        )?;
+        within(
+            s,
+            "bed.fixed.spacing_m",
+            "bed.fixed.spacing_x_m",
+            fx.spacing_x_m,
+        )?;
+        within(
+            s,
+            "bed.fixed.spacing_m",
+            "bed.fixed.spacing_y_m",
+            fx.spacing_y_m,
+        )?;
         let layer = FixedLayer {
             diameter: fx.diameter_m,
             spacing: [fx.spacing_x_m, fx.spacing_y_m],
@@ -665,6 +821,13 @@ fn generated_bed(
         }
         z_base = fx.diameter_m;
     }
+    within(s, "bed.lattice_gap", "bed.lattice_gap", bed.lattice_gap)?;
+    within(
+        s,
+        "bed.lattice_jitter",
+        "bed.lattice_jitter",
+        bed.lattice_jitter,
+    )?;
     let lattice = Lattice {
         d_max: dist.max_diameter(),
         gap: bed.lattice_gap,

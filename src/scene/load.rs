@@ -73,12 +73,68 @@ pub fn parse(path: &Path, text: String) -> Result<LoadedScene, SceneError> {
             text,
             file,
         }),
-        Err(e) => Err(SceneError {
-            path: path.to_path_buf(),
-            position: e.span().map(|s| line_column(&text, s.start)),
-            message: e.message().trim().to_string(),
-        }),
+        Err(e) => {
+            let message = e.message().trim().to_string();
+            // A value of the wrong type or kind: name its key and the key's unit.
+            let key = e.span().and_then(|s| key_at(&text, s.start));
+            let message = match key {
+                Some(k) => match unit_of(&k) {
+                    Some(unit) => format!("{k} ({unit}): {message}"),
+                    None => format!("{k}: {message}"),
+                },
+                None => message,
+            };
+            Err(SceneError {
+                path: path.to_path_buf(),
+                position: e.span().map(|s| line_column(&text, s.start)),
+                message,
+            })
+        }
     }
+}
+
+/// The dotted key of the `key = value` line holding byte `offset` ("run.duration_s",
+/// "grains.diameter_m" inside `[[grains]]`); None off such a line.
+fn key_at(text: &str, offset: usize) -> Option<String> {
+    let start = text[..offset.min(text.len())]
+        .rfind('\n')
+        .map_or(0, |i| i + 1);
+    let line = text[start..].lines().next()?;
+    let (key, _) = line.split_once('=')?;
+    let key = key.trim().trim_matches('"');
+    if key.is_empty() || key.starts_with('[') || key.starts_with('#') {
+        return None;
+    }
+    let table = text[..start]
+        .lines()
+        .rev()
+        .map(str::trim)
+        .find(|l| l.starts_with('['))
+        .map(|h| h.trim_matches(|c| c == '[' || c == ']').trim().to_string());
+    Some(match table {
+        Some(t) if !t.is_empty() => format!("{t}.{key}"),
+        _ => key.to_string(),
+    })
+}
+
+/// The unit a key's name ends in (`_m_s` is m/s, spec/scene.md).
+pub fn unit_of(key: &str) -> Option<&'static str> {
+    const UNITS: [(&str, &str); 10] = [
+        ("_m_s2", "m/s²"),
+        ("_m2_s", "m²/s"),
+        ("_kg_m3", "kg/m³"),
+        ("_rad_s", "rad/s"),
+        ("_n_m", "N/m"),
+        ("_m_s", "m/s"),
+        ("_deg", "degrees"),
+        ("_rad", "rad"),
+        ("_s", "s"),
+        ("_m", "m"),
+    ];
+    UNITS
+        .iter()
+        .find(|(suffix, _)| key.ends_with(suffix))
+        .map(|u| u.1)
 }
 
 /// 1-based line and column of byte `offset`.

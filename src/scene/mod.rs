@@ -2,6 +2,7 @@
 
 pub mod build;
 pub mod file;
+pub mod limits;
 pub mod load;
 pub mod model;
 
