@@ -88,11 +88,39 @@ pub fn run(args: &RunArgs) -> Result<Value, CliError> {
     }
 }
 
+/// Wall time `check` spends measuring the scene's own speed.
+const COST_PROBE_S: f64 = 0.25;
+
+/// The run's cost: its steps and particle-steps, and the wall time they would take at
+/// the speed this machine measures now on the scene itself (up to 1000 steps or
+/// [`COST_PROBE_S`]; a settle phase is not included).
+fn cost(scene: &Scene, model: &mut scene::model::Model) -> Value {
+    let steps = (scene.duration / scene.dt).round();
+    let grains = model.grain_counts().0 as f64;
+    let clock = std::time::Instant::now();
+    let mut probe = 0u64;
+    while probe < 1000 && clock.elapsed().as_secs_f64() < COST_PROBE_S {
+        model.step(scene.forcing.as_ref());
+        probe += 1;
+    }
+    let per_step = clock.elapsed().as_secs_f64() / probe.max(1) as f64;
+    json!({
+        "steps": steps,
+        "particle_steps": grains * steps,
+        "probe_steps": probe,
+        "seconds_per_step": per_step,
+        "particle_steps_per_s": if per_step > 0.0 { grains / per_step } else { 0.0 },
+        "estimated_wall_s": per_step * steps,
+        "settle_phase_not_included": scene.settle.is_some(),
+    })
+}
+
 pub fn check(args: &CheckArgs) -> Result<Value, CliError> {
     let scene = load(&args.scene)?;
-    let model = scene::model::Model::new(&scene).map_err(|e| CliError(e.to_string()))?;
+    let mut model = scene::model::Model::new(&scene).map_err(|e| CliError(e.to_string()))?;
     let report = model.world().and_then(|w| w.time_step_report());
     let fx = scene.effects;
+    let cost = cost(&scene, &mut model);
     Ok(json!({
         "scene_file": args.scene.display().to_string(),
         "scene": scene.loaded.file,
@@ -110,6 +138,7 @@ pub fn check(args: &CheckArgs) -> Result<Value, CliError> {
             "within_limit": report.map(|r| !r.exceeded),
             "steps": (scene.duration / scene.dt).round() as u64,
         },
+        "cost": cost,
     }))
 }
 

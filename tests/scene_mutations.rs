@@ -1,0 +1,124 @@
+//! Bad input never crashes a run or leaks NaN (spec/scene.md, "Ranges"; issue 15): every
+//! numeric value of the bundled scenes replaced by absurd ones. `surfdem check` must
+//! answer each within a second, with a one-line error or an accepted scene; each accepted
+//! coupled scene must then run (2 ms) to completion or to a guard's stop, never a panic
+//! and never a NaN or infinity in an output.
+
+mod scene_support;
+use scene_support::*;
+use std::path::Path;
+use std::time::Instant;
+
+const MUTATIONS: [&str; 10] = [
+    "1e300", "-1e300", "0", "-1", "1e6", "1e-300", "\"one\"", "nan", "inf", "[1.0]",
+];
+
+/// Each numbered `key = value` line of `text` with its value replaced by each mutation.
+fn mutants(text: &str) -> Vec<(String, String)> {
+    let lines: Vec<&str> = text.lines().collect();
+    let mut out = Vec::new();
+    for (n, line) in lines.iter().enumerate() {
+        let Some((key, value)) = line.split_once('=') else {
+            continue;
+        };
+        let value = value.split('#').next().unwrap().trim();
+        if value.parse::<f64>().is_err() {
+            continue;
+        }
+        for m in MUTATIONS {
+            let mut copy = lines.clone();
+            let mutated = format!("{}= {m}", key);
+            copy[n] = &mutated;
+            out.push((format!("{} = {m}", key.trim()), copy.join("\n") + "\n"));
+        }
+    }
+    out
+}
+
+/// Every value in the run's CSV outputs (final or partial) is a finite number.
+fn no_bad_numbers(dir: &Path) {
+    for f in [
+        "flux.csv",
+        "profiles.csv",
+        "flux.csv.part",
+        "profiles.csv.part",
+    ] {
+        if let Ok(text) = std::fs::read_to_string(dir.join(f)) {
+            for v in text.lines().skip(1).flat_map(|l| l.split(',')) {
+                assert!(
+                    v.parse::<f64>().is_ok_and(f64::is_finite),
+                    "{}: {f}: {v}",
+                    dir.display()
+                );
+            }
+        }
+    }
+}
+
+fn battery(scene: &str, run: bool) -> (usize, usize) {
+    let base = read(&Path::new(ROOT).join("scenes").join(scene));
+    let dir = scratch(&format!("mutations_{scene}"));
+    std::fs::create_dir_all(dir.join("beds")).unwrap();
+    for bed in ["quickstart-bed.csv"] {
+        std::fs::copy(
+            Path::new(ROOT).join("scenes/beds").join(bed),
+            dir.join("beds").join(bed),
+        )
+        .unwrap();
+    }
+    let (mut refused, mut accepted) = (0, 0);
+    for (k, (what, text)) in mutants(&base).into_iter().enumerate() {
+        let path = format!("m{k}.toml");
+        std::fs::write(dir.join(&path), &text).unwrap();
+        let clock = Instant::now();
+        let out = surfdem(&dir, &["check", &path]);
+        let took = clock.elapsed().as_secs_f64();
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert!(!stderr.contains("panicked"), "{what}: {stderr}");
+        match out.status.code() {
+            Some(2) => {
+                refused += 1;
+                assert_eq!(stderr.lines().count(), 1, "{what}: {stderr}");
+                assert!(
+                    stderr.starts_with(&format!("surfdem: {path}")),
+                    "{what}: {stderr}"
+                );
+                // Refusals take milliseconds; 1 s is the issue's bound (the 66 s of a
+                // 1e6 m box was the case to catch).
+                assert!(took < 1.0, "{what}: check took {took} s");
+            }
+            Some(0) => {
+                accepted += 1;
+                if run {
+                    let short = text.replace("duration_s = 0.2", "duration_s = 0.002");
+                    std::fs::write(dir.join(&path), short).unwrap();
+                    let o = format!("o{k}");
+                    let r = surfdem(&dir, &["run", &path, "--out", &o, "--quiet"]);
+                    let stderr = String::from_utf8_lossy(&r.stderr);
+                    assert!(!stderr.contains("panicked"), "{what}: {stderr}");
+                    assert!(
+                        matches!(r.status.code(), Some(0) | Some(2)),
+                        "{what}: {stderr}"
+                    );
+                    no_bad_numbers(&dir.join(&o));
+                }
+            }
+            other => panic!("{what}: exit {other:?}: {stderr}"),
+        }
+    }
+    (refused, accepted)
+}
+
+#[test]
+fn mutated_quickstart_scenes_are_refused_clearly_or_run_cleanly() {
+    let (refused, accepted) = battery("quickstart.toml", true);
+    println!("quickstart: {refused} refused, {accepted} accepted and run");
+    assert!(refused > 0 && accepted > 0);
+}
+
+#[test]
+fn mutated_generated_bed_scenes_are_refused_clearly_or_accepted() {
+    let (refused, accepted) = battery("quickstart-bed.toml", false);
+    println!("quickstart-bed: {refused} refused, {accepted} accepted");
+    assert!(refused > 0);
+}
