@@ -232,3 +232,64 @@ fn resume_with_live_contact_history_equals_uninterrupted() {
         &["flux.csv", "profiles.csv", "trace.csv"],
     );
 }
+
+/// A damaged checkpoint is refused with a clear one-line error, never a panic: not a
+/// checkpoint at all, another format version, truncated, one flipped bit in the body.
+#[test]
+fn damaged_checkpoints_are_refused_by_name() {
+    use surfdem::run::checkpoint::{FILE, FORMAT_VERSION, MAGIC};
+    let dir = scratch("resume_damaged");
+    std::fs::write(dir.join("s.toml"), coupled_scene(20, 0.002, 90.0, 0.0)).unwrap();
+    ok(
+        &dir,
+        &[
+            "run",
+            "s.toml",
+            "--out",
+            "part",
+            "--quiet",
+            "--stop-after",
+            "500",
+        ],
+    );
+    let good = std::fs::read(dir.join("part").join(FILE)).unwrap();
+    assert!(good.starts_with(MAGIC));
+    let mut other_format = good.clone();
+    other_format[MAGIC.len()..MAGIC.len() + 4].copy_from_slice(&(FORMAT_VERSION + 1).to_le_bytes());
+    let mut flipped = good.clone();
+    let last = flipped.len() - 100;
+    flipped[last] ^= 0x10;
+    let cases: [(&str, Vec<u8>, &str); 5] = [
+        (
+            "not a checkpoint",
+            b"hello".to_vec(),
+            "not a surfdem checkpoint",
+        ),
+        (
+            "other format",
+            other_format,
+            &format!("checkpoint format {}", FORMAT_VERSION + 1),
+        ),
+        (
+            "truncated header",
+            good[..MAGIC.len() + 3].to_vec(),
+            "header is incomplete",
+        ),
+        (
+            "truncated body",
+            good[..good.len() - 7].to_vec(),
+            "truncated or padded",
+        ),
+        ("flipped bit", flipped, "checksum does not match"),
+    ];
+    for (what, bytes, expect) in cases {
+        std::fs::write(dir.join("part").join(FILE), bytes).unwrap();
+        let e = error(&dir, &["run", "--resume", "part", "--quiet"]);
+        assert!(
+            e.contains("cannot resume") && e.contains(expect),
+            "{what}: {e}"
+        );
+    }
+    std::fs::write(dir.join("part").join(FILE), good).unwrap();
+    ok(&dir, &["run", "--resume", "part", "--quiet"]);
+}
