@@ -122,3 +122,21 @@ fn mutated_generated_bed_scenes_are_refused_clearly_or_accepted() {
     println!("quickstart-bed: {refused} refused, {accepted} accepted");
     assert!(refused > 0);
 }
+
+/// A reader that closes the pipe early (`surfdem check s.toml | head -1`) gets no panic
+/// and no backtrace: the result is simply not read.
+#[test]
+fn a_closed_stdout_is_not_a_crash() {
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_surfdem"))
+        .args(["check", &format!("{ROOT}/scenes/quickstart.toml")])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take()); // closed before the scene is even loaded
+    let out = child.wait_with_output().unwrap();
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(stderr.is_empty(), "{stderr}");
+    assert_eq!(out.status.code(), Some(0));
+}

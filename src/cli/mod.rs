@@ -67,11 +67,17 @@ pub fn main() -> ExitCode {
     };
     match result {
         Ok(json) => {
-            println!(
-                "{}",
-                serde_json::to_string_pretty(&json).expect("JSON values always serialise")
-            );
-            ExitCode::SUCCESS
+            let text = serde_json::to_string_pretty(&json).expect("JSON values always serialise");
+            // A closed pipe (`surfdem check s.toml | head`) is the reader's choice, not
+            // an error of ours: the work is done, so exit quietly.
+            use std::io::Write;
+            match writeln!(std::io::stdout(), "{text}") {
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                    eprintln!("surfdem: cannot write the result: {e}");
+                    ExitCode::from(2)
+                }
+                _ => ExitCode::SUCCESS,
+            }
         }
         Err(e) => {
             eprintln!("surfdem: {e}");
