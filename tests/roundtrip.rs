@@ -133,6 +133,7 @@ fn run_section(g: &mut Gen) -> RunSection {
             .choose(&[StepperName::VelocityVerlet, StepperName::Gear])
             .unwrap(),
         steps_per_collision: finite(g),
+        overlap_limit: finite(g),
         dt_policy: *g
             .choose(&[DtPolicyName::Refuse, DtPolicyName::Warn])
             .unwrap(),

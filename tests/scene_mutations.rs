@@ -59,13 +59,12 @@ fn battery(scene: &str, run: bool) -> (usize, usize) {
     let base = read(&Path::new(ROOT).join("scenes").join(scene));
     let dir = scratch(&format!("mutations_{scene}"));
     std::fs::create_dir_all(dir.join("beds")).unwrap();
-    for bed in ["quickstart-bed.csv"] {
-        std::fs::copy(
-            Path::new(ROOT).join("scenes/beds").join(bed),
-            dir.join("beds").join(bed),
-        )
-        .unwrap();
-    }
+    let bed = "quickstart-bed.csv";
+    std::fs::copy(
+        Path::new(ROOT).join("scenes/beds").join(bed),
+        dir.join("beds").join(bed),
+    )
+    .unwrap();
     let (mut refused, mut accepted) = (0, 0);
     for (k, (what, text)) in mutants(&base).into_iter().enumerate() {
         let path = format!("m{k}.toml");
