@@ -10,7 +10,7 @@ bin=$1 out=$2 lane=$3
 here=$(cd "$(dirname "$0")" && pwd)
 case $lane in
   a) list="k1 steps-60 length" ;;
-  b) list="steps-15 depth slab-2mm slab-0.5mm width" ;;
+  b) list="steps-15 height depth slab-2mm slab-0.5mm width" ;;
   *) echo "lane a or b" >&2; exit 2 ;;
 esac
 for c in $list; do
