@@ -378,3 +378,19 @@ fn a_turbulent_column_without_grains_stays_bounded() {
     }
     assert!(worst < 2.0 * 1.5, "{worst}");
 }
+
+/// The smallest grain in the largest box (1 µm in 1 m × 1 m, both at the edge of the
+/// scene ranges) would ask for 10¹¹ neighbour cells: the grid's bounds
+/// (`contact::neighbour::MAX_CELLS`) keep it to 10⁷, so the scene builds and steps at once.
+#[test]
+fn the_smallest_grain_in_the_largest_box_fits_in_memory() {
+    let grains = "[[grains]]\ndiameter_m = 1e-6\nposition_m = [0.5, 0.5, 0.001]\n";
+    let text = dry(1.0, grains, "");
+    let scene = scene(&text).unwrap();
+    let mut model = Model::new(&scene).unwrap();
+    for _ in 0..10 {
+        model.step(scene.forcing.as_ref());
+    }
+    let bytes = surfdem::memory::HeapBytes::heap_bytes(&model);
+    assert!(bytes < 100_000_000, "{bytes} bytes");
+}

@@ -56,14 +56,23 @@ fn stencil(c: usize, n: usize, periodic: bool) -> ([usize; 3], usize) {
 crate::memory::heap_bytes_of_fields!(NeighbourSearch: cell_start, cell_items, cell_of, fill,
     reference, pairs);
 
+/// The grid's bounds (memory: 4 bytes a cell): cells a side in x and y, and cells in
+/// all (layers beyond share the top one). Sand beds use a few to a few hundred a side
+/// and tens of layers; the bounds only act on scenes at the edge of the scene ranges
+/// (spec/scene.md), e.g. 1 µm grains in a 1 m box.
+pub const MAX_CELLS_PER_AXIS: usize = 3000;
+pub const MAX_CELLS: usize = 10_000_000;
+
 impl NeighbourSearch {
     /// Search for elements up to `max_radius` (m) with Verlet `skin` (m) in `bx`.
     pub fn new(bx: &PeriodicBox, max_radius: f64, skin: f64) -> Result<Self, ContactError> {
         let r = check_range("max radius", max_radius, 0.0, f64::MAX, false, "> 0 m")?;
         let skin = check_range("skin", skin, 0.0, f64::MAX, false, "> 0 m")?;
         let cutoff = 2.0 * r + skin;
-        let ncx = (bx.x.length / cutoff).floor() as usize;
-        let ncy = (bx.y.length / cutoff).floor() as usize;
+        // Cells of at least the cutoff, at most MAX_CELLS_PER_AXIS a side (wider cells
+        // are still correct: the stencil covers the cutoff).
+        let cells = |l: f64| ((l / cutoff).floor() as usize).min(MAX_CELLS_PER_AXIS);
+        let (ncx, ncy) = (cells(bx.x.length), cells(bx.y.length));
         for (axis, n, l) in [("x", ncx, bx.x.length), ("y", ncy, bx.y.length)] {
             if n < 2 {
                 return Err(ContactError::BoxTooSmall {
@@ -125,7 +134,8 @@ impl NeighbourSearch {
         // spec/run.md) must not overflow the cell count.
         let ncz = (((zmax - zmin) / self.cutoff).floor() as usize)
             .saturating_add(1)
-            .min(n + 1);
+            .min(n + 1)
+            .min((MAX_CELLS / (self.ncx * self.ncy)).max(1));
         let ncells = self.ncx * self.ncy * ncz;
         let cell = |p: &Vector3<f64>| -> (usize, usize, usize) {
             // Composite elements may sit up to a radius outside [0, L): wrap them first.
