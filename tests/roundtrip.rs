@@ -263,6 +263,7 @@ fn bed(g: &mut Gen) -> BedSection {
             rms_speed_m_s: finite(g),
             max_time_s: finite(g),
             check_interval_s: finite(g),
+            max_speed_m_s: maybe(g, finite),
         }),
         seeded_shift: bool::arbitrary(g),
     }

@@ -81,6 +81,8 @@ fn yes() -> bool {
 struct SettleSpec {
     ke: f64,
     max_s: f64,
+    /// Gentle deposition (spec/bed.md): speeds capped while settling, m/s.
+    max_speed_m_s: Option<f64>,
 }
 
 #[derive(Deserialize)]
@@ -172,6 +174,7 @@ fn load(path: &Path) -> Result<(Vec<ReposeSetup>, usize), CliError> {
             steps_per_collision: scene.steps_per_collision,
             settle_ke: scene.settle.ke,
             settle_max_s: scene.settle.max_s,
+            settle_max_speed: scene.settle.max_speed_m_s,
             tilt: Tilt {
                 start_deg: scene.tilt.start_deg,
                 step_deg: scene.tilt.step_deg,

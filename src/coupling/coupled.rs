@@ -190,6 +190,11 @@ impl CoupledWorld {
         &self.state.world
     }
 
+    /// The grains, to change between steps (a settle phase's speed cap).
+    pub fn world_mut(&mut self) -> &mut World {
+        &mut self.state.world
+    }
+
     /// The engine of the grains ([`World::set_engine`]).
     pub fn set_engine(&mut self, engine: Engine) {
         self.state.world.set_engine(engine);

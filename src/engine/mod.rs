@@ -441,6 +441,34 @@ impl World {
         }
     }
 
+    /// Gentle deposition (spec/bed.md, "Settling"): every moving body's speed and rim
+    /// speed |ω| r (r: its farthest element surface from the CM) brought down to
+    /// `v_max`, spin and angular momentum scaled together. Called between steps by a
+    /// settle phase that asks for it; nothing else calls it.
+    pub fn cap_speeds(&mut self, v_max: f64) {
+        let (b, e) = (&mut self.bodies, &self.elements);
+        for k in 0..b.kind.len() {
+            if b.kind[k] == BodyKind::Fixed {
+                continue;
+            }
+            let v = b.velocity[k].norm();
+            if v > v_max {
+                b.velocity[k] *= v_max / v;
+            }
+            let first = b.first_element[k] as usize;
+            let reach = (first..e.body.len())
+                .take_while(|&i| e.body[i] as usize == k)
+                .map(|i| e.offset_body[i].norm() + e.radius[i])
+                .fold(0.0, f64::max);
+            let rim = b.omega[k].norm() * reach;
+            if rim > v_max {
+                let f = v_max / rim;
+                b.omega[k] *= f;
+                b.angular_momentum[k] *= f;
+            }
+        }
+    }
+
     /// Number of touching pairs: grain–grain contacts with a_max > 0 (a live contact,
     /// eq 3.8 history) plus elements touching the plane.
     pub fn active_contacts(&self) -> usize {

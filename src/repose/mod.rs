@@ -27,7 +27,7 @@ mod validate;
 
 pub use bed::{build, world};
 pub use failure::{critical_angle, stop_angle, Failure, Hold};
-pub use protocol::run;
+pub use protocol::{run, settled_bed};
 pub use validate::validate;
 
 use crate::bed::BedError;
@@ -110,6 +110,8 @@ pub struct ReposeSetup {
     pub settle_ke: f64,
     /// Give up settling after this time (the run still proceeds; `settled` = false).
     pub settle_max_s: f64,
+    /// Gentle deposition: speeds capped to this (m/s) while settling (spec/bed.md).
+    pub settle_max_speed: Option<f64>,
     pub tilt: Tilt,
     pub failure: Failure,
     pub seed: u64,
@@ -134,6 +136,7 @@ impl ReposeSetup {
             steps_per_collision: 30.0,
             settle_ke: 1e-5,
             settle_max_s: 3.0,
+            settle_max_speed: None,
             tilt: Tilt {
                 start_deg: 0.0,
                 step_deg: 0.1,

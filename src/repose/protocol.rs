@@ -77,14 +77,21 @@ fn gravity_at(theta_deg: f64) -> Option<Vector3<f64>> {
 }
 
 /// Runs until the KE per grain is below `settle.ke` (checked every 10 ms of simulated
-/// time) or `settle.max_s` has passed; returns (settled, KE per grain at the end).
+/// time) or `settle.max_s` has passed, with speeds capped after every step if the scene
+/// asks for a gentle deposition; returns (settled, KE per grain at the end).
 fn settle(w: &mut World, s: &ReposeSetup, ke_per_grain: &dyn Fn(&World) -> f64) -> (bool, f64) {
     let dt = w.config().dt;
     let chunk = ((0.01 / dt).round() as u64).max(1);
     let max_chunks = (s.settle_max_s / (chunk as f64 * dt)).ceil() as u64;
     let mut ke = ke_per_grain(w);
     for _ in 0..max_chunks {
-        w.run(chunk);
+        match s.settle_max_speed {
+            Some(v) => (0..chunk).for_each(|_| {
+                w.step();
+                w.cap_speeds(v);
+            }),
+            None => w.run(chunk),
+        }
         ke = ke_per_grain(w);
         if ke < s.settle_ke {
             return (true, ke);
@@ -112,6 +119,20 @@ fn mobile(w: &World) -> Vec<usize> {
     (0..w.len())
         .filter(|&i| w.bodies().kind[i] != BodyKind::Fixed)
         .collect()
+}
+
+/// The bed of `s` built and settled, nothing more: (world, settled, KE per grain in
+/// units of m g d, mean grain height in d). For comparing deposition protocols.
+pub fn settled_bed(s: &ReposeSetup) -> Result<(World, bool, f64, f64), ReposeError> {
+    let (mut w, _) = world(s)?;
+    let d = 2.0 * s.radius;
+    let movers = mobile(&w);
+    let nm = movers.len() as f64;
+    let mass: f64 = movers.iter().map(|&i| w.bodies().mass[i]).sum::<f64>() / nm;
+    let ke_per_grain = |w: &World| w.kinetic_energy() / nm / (mass * GRAVITY * d);
+    let (settled, ke) = settle(&mut w, s, &ke_per_grain);
+    let height = movers.iter().map(|&i| w.position(i).z).sum::<f64>() / nm / d;
+    Ok((w, settled, ke, height))
 }
 
 /// Settles, ramps to θ0, tilts up until every v* has failed or the hold at `tilt.max_deg`

@@ -67,6 +67,9 @@ pub fn validate(s: &ReposeSetup) -> Result<(), ReposeError> {
         s.settle_max_s > 0.0,
         "> 0 s",
     )?;
+    if let Some(v) = s.settle_max_speed {
+        check("settle.max_speed_m_s", v, v > 0.0, "> 0 m/s")?;
+    }
     let t = &s.tilt;
     check(
         "tilt.start_deg",

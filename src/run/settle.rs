@@ -46,7 +46,10 @@ pub fn settle(
         ("bed.settle.rms_speed_m_s", settle.rms_speed_m_s),
         ("bed.settle.max_time_s", settle.max_time_s),
         ("bed.settle.check_interval_s", settle.check_interval_s),
-    ] {
+    ]
+    .into_iter()
+    .chain(settle.max_speed_m_s.map(|v| ("bed.settle.max_speed_m_s", v)))
+    {
         crate::scene::limits::within(s, field, field, v)?;
     }
     if scene
@@ -68,6 +71,9 @@ pub fn settle(
     while model.steps() < max_steps {
         for _ in 0..check_every {
             model.step(still.forcing.as_ref());
+            if let (Some(v), Some(w)) = (settle.max_speed_m_s, model.world_mut()) {
+                w.cap_speeds(v);
+            }
         }
         rms = rms_speed(&model);
         if rms < settle.rms_speed_m_s {

@@ -363,6 +363,10 @@ pub struct SettleSection {
     pub max_time_s: f64,
     #[serde(default = "default_settle_check")]
     pub check_interval_s: f64,
+    /// Gentle deposition: every grain's speed (and rim speed) capped to this after each
+    /// step of the settle (spec/bed.md); none by default.
+    #[serde(default)]
+    pub max_speed_m_s: Option<f64>,
 }
 
 fn default_settle_speed() -> f64 {

@@ -92,6 +92,7 @@ pub const LIMITS: &[Limit] = &[
     open("bed.settle.rms_speed_m_s", 0.0, 10.0, "m/s", "settled means slow"),
     open("bed.settle.max_time_s", 0.0, 1000.0, "s", "beds settle in seconds"),
     open("bed.settle.check_interval_s", 0.0, 1000.0, "s", "as max_time_s"),
+    open("bed.settle.max_speed_m_s", 0.0, 10.0, "m/s", "a cap on grain speeds while settling (gentle deposition)"),
     closed("grains.diameter_m", 1e-6, 0.1, "m", SAND),
     closed("grains.position_m", -10.0, 10.0, "m", "each component, within 10 m of the origin"),
     closed("grains.velocity_m_s", -100.0, 100.0, "m/s", "each component; sand in the surf zone moves at m/s"),

@@ -204,6 +204,15 @@ impl Model {
         }
     }
 
+    /// The grains, to change between steps (a settle phase's speed cap).
+    pub fn world_mut(&mut self) -> Option<&mut World> {
+        match self {
+            Model::Grains(w) => Some(w),
+            Model::Coupled(c) => Some(c.world_mut()),
+            Model::Fluid(_) => None,
+        }
+    }
+
     pub fn column(&self) -> Option<&SlabColumn> {
         match self {
             Model::Grains(_) => None,
