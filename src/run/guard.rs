@@ -33,7 +33,7 @@ pub fn check(scene: &Scene, model: &Model, full: bool) -> Result<(), String> {
     let at = |what: String, cause: &str| Err(format!("{what} at t = {t:.6} s ({cause})"));
     let blown = "likely cause: dt too large for the contact stiffness, or a forcing or initial velocity out of range";
     if let Some(w) = model.world() {
-        if let Some(what) = non_finite_body(w).filter(|_| full) {
+        if let Some(what) = full.then(|| non_finite_body(w)).flatten() {
             return at(what, blown);
         }
         let max = w.stats().max_overlap_fraction;
