@@ -394,3 +394,30 @@ fn the_smallest_grain_in_the_largest_box_fits_in_memory() {
     let bytes = surfdem::memory::HeapBytes::heap_bytes(&model);
     assert!(bytes < 100_000_000, "{bytes} bytes");
 }
+
+/// A composite bed in a coupled wave run: the golden composite bed (54 grains,
+/// R2:R1 = 0.5, γ2 = 5π/8) under the sawtooth of eq 2.1 for 10⁵ steps of 5·10⁻⁷ s, from a
+/// plug start (the free stream at U_max at once: the hardest start). Finite throughout,
+/// overlaps under the limit, and no grain faster than 2 U_max (the fluid drives them, so
+/// energy is not conserved; a grain outrunning twice the free stream would be spurious).
+///   cargo test --release --test hard_cases -- --ignored composite_bed
+#[test]
+#[ignore = "about a minute of release time: the composite coupled step costs ~60 sphere steps"]
+fn a_composite_bed_in_a_coupled_wave_run_stays_bounded() {
+    let text = settled_scene(90.0, 0.0, Bed::Composites, MATERIAL)
+        .replace("duration_s = 0.01", "duration_s = 0.05");
+    let r = run(&text);
+    let w = r.model.world().unwrap();
+    let b = w.bodies();
+    let fastest = (0..w.len())
+        .filter(|&i| b.kind[i] != BodyKind::Fixed)
+        .map(|i| b.velocity[i].norm())
+        .fold(0.0, f64::max);
+    println!(
+        "composite bed, coupled, 1e5 steps: max overlap {:.3} %, fastest grain at the end {fastest:.3} m/s, peak kinetic energy {:.3e} J",
+        100.0 * r.max_overlap,
+        r.max_ke
+    );
+    assert!(r.max_overlap < OVERLAP_LIMIT, "{}", r.max_overlap);
+    assert!(fastest < 2.0, "{fastest} m/s");
+}

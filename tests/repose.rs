@@ -355,20 +355,25 @@ fn set_gravity_changes_the_force_from_the_next_step_on() {
 
 /// Gentle deposition (spec/bed.md, "Settling"; issue 15): the seed's composite bed
 /// (250 grains, R1 = 2.5 mm, R2:R1 = 0.5, γ2 = 5π/8, k1 = 10⁵ N/m) settled from the
-/// lattice as today and with speeds capped to 5 cm/s. Today's settle leaves overlaps
-/// above the seed's 1 % (1.5–1.7 %, VALIDATION.md); the gentle one must keep them below
-/// 1 % and settle. Prints both overlaps and bed heights (the packing) for VALIDATION.md.
+/// lattice as today (a free fall from up to ~0.35 m, landing at ~2.6 m/s) and with speeds
+/// capped to 0.3 m/s (an impact overlap v √(m*/k1) of ~0.2 % of d), given 5 s. Today's
+/// settle leaves overlaps above the seed's 1 % (1.5–1.7 %, VALIDATION.md); the gentle one
+/// must keep them below 1 % and settle. Prints both overlaps and bed heights (the packing) for VALIDATION.md.
 ///   cargo test --release --test repose -- --ignored gentle_deposition
 #[test]
 #[ignore = "about a minute of release time per seed"]
 fn gentle_deposition_keeps_composite_overlaps_below_one_percent() {
     for seed in [1, 2] {
         let mut s = ReposeSetup::seed_spheres();
-        s.shape = GrainShape::Composite { ratio: 0.5, gamma2: 5.0 * PI / 8.0 };
+        s.shape = GrainShape::Composite {
+            ratio: 0.5,
+            gamma2: 5.0 * PI / 8.0,
+        };
         s.lattice_gap = 0.05;
         s.seed = seed;
         let (today, _, _, h_today) = surfdem::repose::settled_bed(&s).unwrap();
-        s.settle_max_speed = Some(0.05);
+        s.settle_max_speed = Some(0.3);
+        s.settle_max_s = 5.0;
         let (gentle, settled, ke, h_gentle) = surfdem::repose::settled_bed(&s).unwrap();
         let (o_today, o_gentle) = (
             today.stats().max_overlap_fraction,

@@ -6,7 +6,9 @@
 //! `add_plane_results` (a fixed-order sum onto bodies; the fast engine, `fast.rs`,
 //! fuses the pair stage and its sum in the same order). Each
 //! effect (gravity, contacts, plane, rotation) is a switch; a stage that is off is
-//! skipped and owns no memory.
+//! skipped, and the arrays only it uses (plane history, neighbour search, Gear state)
+//! are not allocated. The per-body torque sums are, even with rotation off (24 bytes a
+//! body), so that `World::torque` always answers.
 
 mod fast;
 mod forces;

@@ -1,4 +1,4 @@
-//! The free stream u∞(t) that drives fluid and grains (seed §§3.2.2, 3.4; issue 4).
+//! The free stream u∞(t) that drives fluid and grains (seed §§3.2.2, 3.4; spec/forcing.md).
 //!
 //! The imposed bed-parallel pressure gradient is −ρ a∞(t) with a∞ = du∞/dt: it acts on
 //! every slab and, through eq 3.12's fluid-acceleration term, on every grain. A forcing

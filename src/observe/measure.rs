@@ -1,4 +1,4 @@
-//! What a run measures at each output time (issue 5, seed §§3.3–3.4).
+//! What a run measures at each output time (seed §§3.3–3.4; spec/run.md).
 //!
 //! - Bedload flux q = Σ m_s v / (Lx Ly) over the mobile grains, kg m⁻¹ s⁻¹ (the mass
 //!   transport rate per unit bed width, as in the seed's Fig. 3.6).

@@ -1,4 +1,4 @@
-//! `surfdem run`: a scene in, results out (issue 5). See spec/run.md.
+//! `surfdem run`: a scene in, results out. See spec/run.md.
 //!
 //! A run (1) settles a generated bed if the scene asks for it, (2) steps the model for
 //! `run.duration_s`, writing at integer step cadences flux.csv, profiles.csv and,

@@ -48,8 +48,11 @@ pub fn settle(
         ("bed.settle.check_interval_s", settle.check_interval_s),
     ]
     .into_iter()
-    .chain(settle.max_speed_m_s.map(|v| ("bed.settle.max_speed_m_s", v)))
-    {
+    .chain(
+        settle
+            .max_speed_m_s
+            .map(|v| ("bed.settle.max_speed_m_s", v)),
+    ) {
         crate::scene::limits::within(s, field, field, v)?;
     }
     if scene
