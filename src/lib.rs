@@ -14,6 +14,7 @@ pub mod coupling;
 pub mod engine;
 pub mod fluid;
 pub mod forcing;
+pub mod io;
 pub mod memory;
 pub mod observe;
 pub mod particle;

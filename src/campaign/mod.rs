@@ -55,11 +55,8 @@ fn io_error(path: &Path, e: impl std::fmt::Display) -> CampaignError {
     }
 }
 
-/// Writes `text` to `path` through a temporary file and a rename.
 fn write_atomic(path: &Path, text: &[u8]) -> Result<(), CampaignError> {
-    let tmp = path.with_extension("part");
-    std::fs::write(&tmp, text).map_err(|e| io_error(&tmp, e))?;
-    std::fs::rename(&tmp, path).map_err(|e| io_error(path, e))
+    crate::io::write_atomic(path, text).map_err(|e| io_error(path, e))
 }
 
 fn csv_text(header: Vec<String>, rows: impl Iterator<Item = Vec<String>>) -> Vec<u8> {

@@ -215,9 +215,7 @@ fn shape_cols(s: &GrainShape) -> (&'static str, f64, f64) {
 }
 
 fn write_atomic(path: &Path, text: &str) -> Result<(), CliError> {
-    let tmp = path.with_extension("tmp");
-    std::fs::write(&tmp, text)
-        .and_then(|_| std::fs::rename(&tmp, path))
+    crate::io::write_atomic(path, text)
         .map_err(|e| CliError(format!("{}: cannot write: {e}", path.display())))
 }
 

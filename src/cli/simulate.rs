@@ -151,12 +151,10 @@ pub fn settle(args: &SettleArgs) -> Result<Value, CliError> {
         ))
     })?;
     let (bed, report) = run::settle::settle(&scene, &spec).map_err(|e| CliError(e.to_string()))?;
-    let tmp = args.out.with_extension("csv.part");
     let io = |e: std::io::Error| CliError(format!("{}: {e}", args.out.display()));
-    let mut file = std::io::BufWriter::new(std::fs::File::create(&tmp).map_err(io)?);
-    bed_file::write(&mut file, &bed).map_err(io)?;
-    std::io::Write::flush(&mut file).map_err(io)?;
-    std::fs::rename(&tmp, &args.out).map_err(io)?;
+    let mut text = Vec::new();
+    bed_file::write(&mut text, &bed).map_err(io)?;
+    crate::io::write_atomic(&args.out, text).map_err(io)?;
     Ok(
         json!({ "bed_file": args.out.display().to_string(), "spheres": bed.len(), "settle": report }),
     )

@@ -78,9 +78,8 @@ impl Checkpoint {
         };
         let body = postcard::to_stdvec(&snapshot).map_err(|e| RunError::io(&out.join(FILE), e))?;
         let bytes = encode(&body);
-        let tmp = out.join(format!("{FILE}.tmp"));
-        std::fs::write(&tmp, bytes).map_err(|e| RunError::io(&tmp, e))?;
-        std::fs::rename(&tmp, out.join(FILE)).map_err(|e| RunError::io(&out.join(FILE), e))
+        let path = out.join(FILE);
+        crate::io::write_atomic(&path, bytes).map_err(|e| RunError::io(&path, e))
     }
 
     /// Reads `out/checkpoint.bin`.

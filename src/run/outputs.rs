@@ -313,7 +313,6 @@ impl Outputs {
 /// Writes `dir/summary.json` (through a temporary file and a rename).
 pub fn write_summary(dir: &Path, summary: &serde_json::Value) -> Result<(), RunError> {
     let text = serde_json::to_string_pretty(summary).expect("JSON values always serialise");
-    let tmp = dir.join("summary.json.part");
-    std::fs::write(&tmp, text + "\n").map_err(|e| RunError::io(&tmp, e))?;
-    std::fs::rename(&tmp, dir.join("summary.json")).map_err(|e| RunError::io(&tmp, e))
+    let path = dir.join("summary.json");
+    crate::io::write_atomic(&path, text + "\n").map_err(|e| RunError::io(&path, e))
 }

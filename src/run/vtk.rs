@@ -37,9 +37,7 @@ pub fn write_grains(path: &Path, world: &World) -> std::io::Result<()> {
         let v = world.velocity(*b as usize);
         s.push_str(&format!("{} {} {}\n", v.x, v.y, v.z));
     }
-    let tmp = path.with_extension("vtk.tmp");
-    std::fs::write(&tmp, s)?;
-    std::fs::rename(&tmp, path)
+    crate::io::write_atomic(path, s)
 }
 
 /// Writes the `.pvd` time index of the frames (time, file relative to the index).
