@@ -8,7 +8,7 @@ use proptest::prelude::*;
 use std::f64::consts::PI;
 use surfdem::constants::{GRAVITY, QUARTZ_DENSITY};
 use surfdem::coupling::coupled::{CoupledWorld, CouplingError, FreeStream, DEFAULT_AREA_WEIGHT};
-use surfdem::coupling::grain_force::{ball_pair_projected_areas, ForceTerms, GrainShape};
+use surfdem::coupling::grain_force::{ball_pair_projected_areas, FluidGeometry, ForceTerms};
 use surfdem::coupling::slab_volume::BallPair;
 use surfdem::engine::World;
 use surfdem::fluid::column::SlabColumn;
@@ -259,7 +259,7 @@ fn eq_5_2_and_section_5_6_1_shape_from_the_elements_matches_shape_composite() {
             c.projected_area_max()
         );
         for w in [0.0, 0.5, 1.0] {
-            let s = GrainShape::ball_pair(c.r1, c.r2, d, w);
+            let s = FluidGeometry::ball_pair(c.r1, c.r2, d, w);
             assert!(
                 close(s.volume, c.volume()),
                 "{ratio} {gamma2}: V {} vs {}",
@@ -276,12 +276,12 @@ fn eq_5_2_and_section_5_6_1_shape_from_the_elements_matches_shape_composite() {
     let c = Composite::new(0.5e-3, 0.6, 1.9).unwrap();
     let world = single_composite_world(&c, UnitQuaternion::from_euler_angles(0.4, 1.1, -0.3), 0.01);
     let coupled = CoupledWorld::new(world, column(20, 1e-3), ForceTerms::ALL, still()).unwrap();
-    let s = coupled.grain_shape(0);
+    let s = coupled.fluid_geometry(0);
     let expected = c.projected_area_min()
         + DEFAULT_AREA_WEIGHT * (c.projected_area_max() - c.projected_area_min());
     assert!((s.volume / c.volume() - 1.0).abs() < 1e-12 && (s.area / expected - 1.0).abs() < 1e-12);
     let coupled = coupled.with_area_weight(1.0).unwrap();
-    assert!((coupled.grain_shape(0).area / c.projected_area_max() - 1.0).abs() < 1e-12);
+    assert!((coupled.fluid_geometry(0).area / c.projected_area_max() - 1.0).abs() < 1e-12);
     assert_eq!(
         coupled.with_area_weight(1.5).err(),
         Some(CouplingError::BadAreaWeight(1.5))
@@ -334,7 +334,7 @@ fn concentration_counts_the_lens_once() {
 
 /// Terminal speed w of eq 3.12–3.13 in still water: (ρs − ρ) V g = ½ ρ C_d A w²,
 /// C_d = 24/Re + 4/√Re + 0.4, Re = w D/ν; the balance is increasing in w, so bisection.
-fn terminal_speed(s: &GrainShape) -> f64 {
+fn terminal_speed(s: &FluidGeometry) -> f64 {
     let (rho, nu) = (FRESH.density, FRESH.kinematic_viscosity);
     let excess = |w: f64| {
         let re = w * s.diameter / nu;
@@ -372,7 +372,7 @@ fn eq_3_13_composite_settles_at_the_drag_balance_of_its_area_and_equal_volume_di
             .unwrap();
         coupled.run(5000);
         let v = coupled.world().velocity(0);
-        let shape = coupled.grain_shape(0);
+        let shape = coupled.fluid_geometry(0);
         let expected = terminal_speed(&shape);
         let re = expected * shape.diameter / FRESH.kinematic_viscosity;
         println!(
@@ -444,7 +444,7 @@ fn eq_3_12_momentum_budget_closes_with_composites_suspended() {
         c.column_mut().velocity_mut(1)[i] = -0.05 * (i as f64 / 10.0).tanh();
     }
     let area = c.bed_area();
-    let grain_volume: f64 = (0..8).map(|b| c.grain_shape(b).volume).sum();
+    let grain_volume: f64 = (0..8).map(|b| c.fluid_geometry(b).volume).sum();
     let q0 = c.world().orientation(0);
     let mut worst: f64 = 0.0;
     for s in 0..300 {

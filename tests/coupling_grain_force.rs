@@ -3,7 +3,7 @@ use nalgebra::Vector3;
 use std::f64::consts::PI;
 use surfdem::constants::{GRAVITY, QUARTZ_DENSITY};
 use surfdem::coupling::grain_force::{
-    drag_force, fluid_force, FluidAtGrain, ForceTerms, GrainShape, ADDED_MASS_COEFFICIENT,
+    drag_force, fluid_force, FluidAtGrain, FluidGeometry, ForceTerms, ADDED_MASS_COEFFICIENT,
 };
 use surfdem::fluid::column::FluidProperties;
 use surfdem::theory::settling::{drag_coefficient, particle_reynolds};
@@ -13,8 +13,8 @@ const FRESH: FluidProperties = FluidProperties {
     kinematic_viscosity: 1.004e-6,
 };
 
-fn sphere(d: f64) -> GrainShape {
-    GrainShape {
+fn sphere(d: f64) -> FluidGeometry {
+    FluidGeometry {
         volume: PI * d * d * d / 6.0,
         area: PI * d * d / 4.0,
         diameter: d,

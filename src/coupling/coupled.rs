@@ -17,13 +17,13 @@
 //! Composite bodies (seed §5.6.1) take V = the union of their two balls, A = A_min +
 //! w (A_max − A_min) (w = [`DEFAULT_AREA_WEIGHT`] unless set by
 //! [`CoupledWorld::with_area_weight`]) and D = the equal-volume diameter
-//! ([`GrainShape::ball_pair`]); the fluid force acts at the CM and exerts no torque
+//! ([`FluidGeometry::ball_pair`]); the fluid force acts at the CM and exerts no torque
 //! (seed §3.2.3: no rotational drag). The slabs carry only horizontal momentum, so the
 //! vertical part of a grain's reaction has no slab to act on and is not applied (a 1-D
 //! fluid, seed §3.2.2).
 
 pub use super::grain_force::DEFAULT_AREA_WEIGHT;
-use super::grain_force::{fluid_force, FluidAtGrain, FluidForce, ForceTerms, GrainShape};
+use super::grain_force::{fluid_force, FluidAtGrain, FluidForce, FluidGeometry, ForceTerms};
 use super::slab_volume::{for_each_body_slab, BallPair, SlabBody};
 use crate::engine::{Engine, World};
 use crate::fluid::column::SlabColumn;
@@ -79,7 +79,7 @@ pub struct CoupledWorld {
     state: CoupledState,
     free_stream: FreeStream,
     /// V, A, D of every body (eq 3.12), fixed by its elements and `area_weight`.
-    shapes: Vec<GrainShape>,
+    shapes: Vec<FluidGeometry>,
     /// (slab, V_i) of every body at the last concentration update, body b's entries
     /// at `slab_weights[weight_start[b]..weight_start[b + 1]]`: the concentrations and
     /// the weights of step (c) and (e) come from the same numbers.
@@ -106,16 +106,21 @@ fn slab_body(bodies: &Bodies, elements: &Elements, b: usize) -> SlabBody {
     }
 }
 
-/// V, A, D of body `b` (eq 3.12): [`GrainShape::sphere`] of its radius, or for a
-/// composite [`GrainShape::ball_pair`] of its two radii and the (body-frame, constant)
+/// V, A, D of body `b` (eq 3.12): [`FluidGeometry::sphere`] of its radius, or for a
+/// composite [`FluidGeometry::ball_pair`] of its two radii and the (body-frame, constant)
 /// distance between their centres.
-fn grain_shape(bodies: &Bodies, elements: &Elements, b: usize, area_weight: f64) -> GrainShape {
+fn fluid_geometry(
+    bodies: &Bodies,
+    elements: &Elements,
+    b: usize,
+    area_weight: f64,
+) -> FluidGeometry {
     let e = bodies.first_element[b] as usize;
     if bodies.kind[b] == BodyKind::Composite {
         let d = (elements.offset_body[e + 1] - elements.offset_body[e]).norm();
-        GrainShape::ball_pair(elements.radius[e], elements.radius[e + 1], d, area_weight)
+        FluidGeometry::ball_pair(elements.radius[e], elements.radius[e + 1], d, area_weight)
     } else {
-        GrainShape::sphere(elements.radius[e])
+        FluidGeometry::sphere(elements.radius[e])
     }
 }
 
@@ -159,14 +164,14 @@ impl CoupledWorld {
     }
 
     /// V, A, D of body `b` as eq 3.12 uses them.
-    pub fn grain_shape(&self, b: usize) -> GrainShape {
+    pub fn fluid_geometry(&self, b: usize) -> FluidGeometry {
         self.shapes[b]
     }
 
     fn update_shapes(&mut self) {
         let (bodies, elements) = (self.state.world.bodies(), self.state.world.elements());
         self.shapes = (0..bodies.kind.len())
-            .map(|b| grain_shape(bodies, elements, b, self.state.area_weight))
+            .map(|b| fluid_geometry(bodies, elements, b, self.state.area_weight))
             .collect();
     }
 

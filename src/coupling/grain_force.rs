@@ -8,7 +8,7 @@
 //! acceleration "at the grain" are the slab values weighted by the grain's
 //! volume in each slab (`slab_volume`).
 //!
-//! V, A and D come from [`GrainShape`]: πD²/4 and D = 2r for a sphere; for a composite
+//! V, A and D come from [`FluidGeometry`]: πD²/4 and D = 2r for a sphere; for a composite
 //! (seed §5.6.1) the union volume of its two balls, a constant A between the minimum
 //! and maximum projected areas (weight w, [`DEFAULT_AREA_WEIGHT`]) and the
 //! equal-volume diameter. c_m = 0.5 for both (the seed gives no other value). The
@@ -64,7 +64,7 @@ impl ForceTerms {
 
 /// Geometry of a grain as the fluid sees it.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct GrainShape {
+pub struct FluidGeometry {
     /// V, m³.
     pub volume: f64,
     /// Projected area A for drag, m² (πD²/4 for a sphere; a representative value
@@ -74,10 +74,10 @@ pub struct GrainShape {
     pub diameter: f64,
 }
 
-impl GrainShape {
+impl FluidGeometry {
     /// A sphere of radius `r` (m): V = 4πr³/3, A = πr², D = 2r (eqs 3.12–3.13).
-    pub fn sphere(r: f64) -> GrainShape {
-        GrainShape {
+    pub fn sphere(r: f64) -> FluidGeometry {
+        FluidGeometry {
             volume: 4.0 / 3.0 * PI * r * r * r,
             area: PI * r * r,
             diameter: 2.0 * r,
@@ -90,10 +90,10 @@ impl GrainShape {
     /// areas of [`ball_pair_projected_areas`] and w = `area_weight` in [0, 1] (seed
     /// §5.6.1), and D = (6V/π)^{1/3}, the equal-volume (nominal) diameter, for the
     /// Reynolds number of eq 3.13 (spec/coupling.md).
-    pub fn ball_pair(r1: f64, r2: f64, d: f64, area_weight: f64) -> GrainShape {
+    pub fn ball_pair(r1: f64, r2: f64, d: f64, area_weight: f64) -> FluidGeometry {
         let volume = ball_pair_volume(d, r1, r2);
         let [min, max] = ball_pair_projected_areas(d, r1, r2);
-        GrainShape {
+        FluidGeometry {
             volume,
             area: min + area_weight * (max - min),
             diameter: (6.0 * volume / PI).cbrt(),
@@ -150,7 +150,7 @@ impl FluidForce {
 #[inline]
 pub fn drag_force(
     fluid: &FluidProperties,
-    shape: &GrainShape,
+    shape: &FluidGeometry,
     relative_velocity: &Vector3<f64>,
 ) -> Vector3<f64> {
     let speed = relative_velocity.norm();
@@ -164,7 +164,7 @@ pub fn fluid_force(
     terms: ForceTerms,
     fluid: &FluidProperties,
     gravity: &Vector3<f64>,
-    shape: &GrainShape,
+    shape: &FluidGeometry,
     u_s: &Vector3<f64>,
     at: &FluidAtGrain,
 ) -> FluidForce {
