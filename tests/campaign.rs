@@ -220,6 +220,46 @@ fn resume_after_kill_9_equals_an_uninterrupted_campaign() {
     assert_eq!((v["runs"].as_u64(), v["done"].as_u64()), (Some(2), Some(2)));
 }
 
+/// results.csv is pooled whenever a run finishes: while the second of two runs is
+/// running, it already holds the first run's periods, and only those.
+#[test]
+fn results_are_pooled_as_each_run_finishes() {
+    let dir = scratch("campaign_pooled");
+    // A 3 ms wave period: each 6 ms run has two whole periods to pool.
+    write_campaign(
+        &dir,
+        &format!("{SWEEP}\"forcing.eq_2_1.period_s\" = [0.003]\n"),
+        "",
+    );
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_surfdem"))
+        .current_dir(&dir)
+        .args([
+            "campaign", "c.toml", "--out", "out", "--quiet", "--jobs", "1",
+        ])
+        .spawn()
+        .unwrap();
+    let second =
+        dir.join("out/runs/beta_deg=5,period_s=0.003,checkpoint_interval_s=0.001,duration_s=0.006");
+    let t0 = std::time::Instant::now();
+    while !second.join("checkpoint.bin").exists() {
+        assert!(
+            t0.elapsed().as_secs() < 120,
+            "the second run never checkpointed"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    let results = read(&dir.join("out/results.csv"));
+    child.kill().unwrap();
+    child.wait().unwrap();
+    assert!(
+        !second.join("summary.json").exists(),
+        "the second run finished too soon to test"
+    );
+    let rows: Vec<&str> = results.lines().skip(1).collect();
+    assert!(!rows.is_empty(), "{results}");
+    assert!(rows.iter().all(|r| r.contains("beta_deg=0,")), "{results}");
+}
+
 #[test]
 fn collect_rebuilds_the_same_manifest_and_results_from_the_run_folders() {
     let dir = scratch("campaign_collect");

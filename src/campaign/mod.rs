@@ -353,7 +353,7 @@ pub fn run_campaign(
     let errors = Mutex::new(Vec::new());
     pool.scope_fifo(|s| {
         for (k, dir) in &pending {
-            let (k, update, errors, state) = (*k, &update, &errors, &state);
+            let (k, update, errors, state, axes) = (*k, &update, &errors, &state, &axes);
             s.spawn_fifo(move |_| {
                 let record = |f: &dyn Fn(&mut Row)| {
                     if let Err(e) = update(k, f) {
@@ -364,7 +364,14 @@ pub fn run_campaign(
                 let result = std::panic::catch_unwind(|| run_one(dir))
                     .unwrap_or_else(|_| Err("the run panicked".into()));
                 match result {
-                    Ok(summary) => record(&|r| finished(r, &summary)),
+                    Ok(summary) => {
+                        record(&|r| finished(r, &summary));
+                        // results.csv is pooled again whenever a run finishes.
+                        let rows = state.lock().expect("manifest lock");
+                        if let Err(e) = write_results(out, axes, &rows) {
+                            errors.lock().expect("error list").push(e);
+                        }
+                    }
                     Err(m) => record(&|r| r.status = Status::Failed(m.clone())),
                 }
                 if !quiet {
