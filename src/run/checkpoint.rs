@@ -4,7 +4,6 @@
 //! the text), the body's length and FNV-1a 64 checksum (u64 each), then the body: the
 //! [`Checkpoint`] in postcard (f64 as raw bits). All integers little-endian.
 
-use super::outputs::Outputs;
 use super::settle::SettleReport;
 use super::{RunError, RunOptions};
 use crate::observe::periods::Sample;
@@ -65,14 +64,15 @@ impl Checkpoint {
         out: &Path,
         step: u64,
         model: &Model,
-        outputs: &mut Outputs,
+        lengths: Vec<(String, u64)>,
+        vtk_frames: Vec<(f64, String)>,
         wall_s: f64,
     ) -> Result<(), RunError> {
         let snapshot = Checkpoint {
             step,
             model: Some(model.state()),
-            lengths: outputs.lengths()?,
-            vtk_frames: outputs.vtk_frames(),
+            lengths,
+            vtk_frames,
             wall_time_s: self.wall_time_s + wall_s,
             ..self.clone()
         };

@@ -110,7 +110,8 @@ pub fn resume(out: &Path, options: RunOptions) -> Result<serde_json::Value, RunE
         vtk: cp.vtk,
         ..options
     };
-    let outputs = Outputs::reopen(out, &model, &cp)?;
+    let vtk = cp.vtk.then(|| cp.vtk_frames.clone());
+    let outputs = Outputs::reopen(out, &model, &cp.lengths, cp.trace, vtk)?;
     drive(&scene, model, cp, outputs, out, options, true)
 }
 
@@ -142,7 +143,14 @@ fn drive(
         if let Err(reason) = guard::check(scene, &model, guard::due(step, &steps)) {
             // Stop: the state for inspection, the reason, no statistics (spec/run.md).
             let wall = clock.elapsed().as_secs_f64();
-            cp.save(out, step, &model, &mut outputs, wall)?;
+            cp.save(
+                out,
+                step,
+                &model,
+                outputs.lengths()?,
+                outputs.vtk_frames(),
+                wall,
+            )?;
             outputs::write_summary(out, &summary::failed(scene, &model, &reason))?;
             bar.finish_and_clear();
             return Err(RunError::Failed {
@@ -160,7 +168,14 @@ fn drive(
         let stop = options.stop_after.is_some_and(|n| step >= first + n);
         if stop || (step > first && steps.checkpoint.is_some_and(|c| step.is_multiple_of(c))) {
             let wall = clock.elapsed().as_secs_f64();
-            cp.save(out, step, &model, &mut outputs, wall)?;
+            cp.save(
+                out,
+                step,
+                &model,
+                outputs.lengths()?,
+                outputs.vtk_frames(),
+                wall,
+            )?;
         }
         if stop {
             return Ok(serde_json::json!({ "stopped_at_step": step }));

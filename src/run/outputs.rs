@@ -1,6 +1,5 @@
 //! The files a run writes, as `.part` files until the run completes (see `run`).
 
-use super::checkpoint::Checkpoint;
 use super::{RunError, RunOptions, Steps};
 use crate::forcing::Forcing;
 use crate::observe::measure::{bedload_flux, grain_velocity_profile, sheet_thickness};
@@ -44,11 +43,10 @@ impl Part {
         Ok(part)
     }
 
-    /// Reopens a partial output truncated to the checkpoint length.
-    fn reopen(dir: &Path, name: &'static str, cp: &Checkpoint) -> Result<Part, RunError> {
+    /// Reopens a partial output truncated to its checkpointed length.
+    fn reopen(dir: &Path, name: &'static str, lengths: &[(String, u64)]) -> Result<Part, RunError> {
         let path = dir.join(format!("{name}.part"));
-        let len = cp
-            .lengths
+        let len = lengths
             .iter()
             .find(|(n, _)| n == name)
             .map(|l| l.1)
@@ -161,9 +159,17 @@ impl Outputs {
         Ok(Outputs::new(dir, model, parts, vtk))
     }
 
-    pub fn reopen(dir: &Path, model: &Model, cp: &Checkpoint) -> Result<Outputs, RunError> {
-        let parts = Self::parts(model, cp.trace, |name, _| Part::reopen(dir, name, cp))?;
-        let vtk = (cp.vtk && model.world().is_some()).then(|| cp.vtk_frames.clone());
+    /// The outputs of a checkpointed run: each partial file truncated to its length in
+    /// `lengths`; `trace` as the run chose; `vtk` the frames written so far, if any.
+    pub fn reopen(
+        dir: &Path,
+        model: &Model,
+        lengths: &[(String, u64)],
+        trace: bool,
+        vtk: Option<Vec<(f64, String)>>,
+    ) -> Result<Outputs, RunError> {
+        let parts = Self::parts(model, trace, |name, _| Part::reopen(dir, name, lengths))?;
+        let vtk = vtk.filter(|_| model.world().is_some());
         Ok(Outputs::new(dir, model, parts, vtk))
     }
 
