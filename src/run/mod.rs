@@ -138,19 +138,22 @@ fn drive(
     let clock = Instant::now();
     let forcing = scene.forcing.as_ref();
     let first = cp.step;
+    let save = |cp: &Checkpoint, outputs: &mut Outputs, model: &Model, step: u64| {
+        let wall = clock.elapsed().as_secs_f64();
+        cp.save(
+            out,
+            step,
+            model,
+            outputs.lengths()?,
+            outputs.vtk_frames(),
+            wall,
+        )
+    };
     loop {
         let step = model.steps();
         if let Err(reason) = guard::check(scene, &model, guard::due(step, &steps)) {
             // Stop: the state for inspection, the reason, no statistics (spec/run.md).
-            let wall = clock.elapsed().as_secs_f64();
-            cp.save(
-                out,
-                step,
-                &model,
-                outputs.lengths()?,
-                outputs.vtk_frames(),
-                wall,
-            )?;
+            save(&cp, &mut outputs, &model, step)?;
             outputs::write_summary(out, &summary::failed(scene, &model, &reason))?;
             bar.finish_and_clear();
             return Err(RunError::Failed {
@@ -167,15 +170,7 @@ fn drive(
         }
         let stop = options.stop_after.is_some_and(|n| step >= first + n);
         if stop || (step > first && steps.checkpoint.is_some_and(|c| step.is_multiple_of(c))) {
-            let wall = clock.elapsed().as_secs_f64();
-            cp.save(
-                out,
-                step,
-                &model,
-                outputs.lengths()?,
-                outputs.vtk_frames(),
-                wall,
-            )?;
+            save(&cp, &mut outputs, &model, step)?;
         }
         if stop {
             return Ok(serde_json::json!({ "stopped_at_step": step }));
