@@ -11,10 +11,10 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use surfdem::bed::bed_file::{self, BedSphere};
 use surfdem::engine::Engine;
 use surfdem::scene::file::{
-    AccelerationSource, BedSection, CompositeShape, DistributionSection, DomainSection,
-    DtPolicyName, EffectsSection, FixedSection, FluidSection, FluidStart, ForcingSection,
-    GrainEntry, HalfSineWave, MaterialSection, RunSection, SceneFile, SeriesFile, SeriesWave,
-    SettleSection, SteadyGradient, StepperName,
+    AccelerationSource, BedSection, CompositeShape, DistributionSection, DomainSection, DtPolicy,
+    EffectsSection, FixedSection, FluidSection, FluidStart, ForcingSection, GrainEntry,
+    HalfSineWave, MaterialSection, RunSection, SceneFile, SeriesFile, SeriesWave, SettleSection,
+    SteadyGradient, Stepper,
 };
 
 /// Number of random cases per property: enough to hit subnormals, −0 and 17-digit values
@@ -129,14 +129,10 @@ fn run_section(g: &mut Gen) -> RunSection {
     RunSection {
         duration_s: finite(g),
         dt_s: maybe(g, finite),
-        stepper: *g
-            .choose(&[StepperName::VelocityVerlet, StepperName::Gear])
-            .unwrap(),
+        stepper: *g.choose(&[Stepper::VelocityVerlet, Stepper::Gear]).unwrap(),
         steps_per_collision: finite(g),
         overlap_limit: finite(g),
-        dt_policy: *g
-            .choose(&[DtPolicyName::Refuse, DtPolicyName::Warn])
-            .unwrap(),
+        dt_policy: *g.choose(&[DtPolicy::Refuse, DtPolicy::Warn]).unwrap(),
         output_interval_s: finite(g),
         profile_interval_s: maybe(g, finite),
         checkpoint_interval_s: maybe(g, finite),

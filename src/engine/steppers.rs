@@ -15,6 +15,7 @@ use std::ops::{Add, Mul};
 
 /// Which integrator a world uses.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum Stepper {
     /// Velocity Verlet, second order, symplectic.
     VelocityVerlet,

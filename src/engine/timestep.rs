@@ -5,6 +5,7 @@ use std::f64::consts::PI;
 
 /// What to do when dt exceeds the limit.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
 pub enum DtPolicy {
     /// `World::new` returns `EngineError::TimeStepTooLarge`.
     Refuse,

@@ -213,10 +213,7 @@ impl Scene {
                 "run.steps_per_collision",
                 f.run.steps_per_collision,
             )?,
-            policy: match f.run.dt_policy {
-                DtPolicyName::Refuse => DtPolicy::Refuse,
-                DtPolicyName::Warn => DtPolicy::Warn,
-            },
+            policy: f.run.dt_policy,
         };
         let contacts = fx.contacts || fx.plane;
         let limit = match (&material, &set, contacts) {
@@ -276,10 +273,7 @@ impl Scene {
             forcing,
             dt,
             dt_limit: limit.map(|(_, max)| max),
-            stepper: match f.run.stepper {
-                StepperName::VelocityVerlet => Stepper::VelocityVerlet,
-                StepperName::Gear => Stepper::Gear,
-            },
+            stepper: f.run.stepper,
             engine: f.run.engine,
             dt_check,
             duration,

@@ -3,6 +3,7 @@
 //! checked afterwards by `build`, which names the field. spec/scene.md documents each
 //! key with an annotated example.
 
+pub use crate::engine::{DtPolicy, Stepper};
 use serde::{Deserialize, Serialize};
 
 /// A whole scene file.
@@ -20,20 +21,6 @@ pub struct SceneFile {
     pub grains: Vec<GrainEntry>,
 }
 
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum StepperName {
-    VelocityVerlet,
-    Gear,
-}
-
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum DtPolicyName {
-    Refuse,
-    Warn,
-}
-
 /// `[run]`: time stepping, duration and output cadences.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -43,7 +30,7 @@ pub struct RunSection {
     /// Time step (s); default: collision time / steps_per_collision (required without contacts).
     pub dt_s: Option<f64>,
     #[serde(default = "default_stepper")]
-    pub stepper: StepperName,
+    pub stepper: Stepper,
     #[serde(default = "default_steps_per_collision")]
     pub steps_per_collision: f64,
     /// The run stops if a contact overlaps by more than this fraction of the smaller
@@ -51,7 +38,7 @@ pub struct RunSection {
     #[serde(default = "default_overlap_limit")]
     pub overlap_limit: f64,
     #[serde(default = "default_dt_policy")]
-    pub dt_policy: DtPolicyName,
+    pub dt_policy: DtPolicy,
     /// Cadence of flux.csv rows (s).
     pub output_interval_s: f64,
     /// Cadence of profiles.csv blocks (s); default: output_interval_s.
@@ -69,8 +56,8 @@ pub struct RunSection {
     pub engine: crate::engine::Engine,
 }
 
-fn default_stepper() -> StepperName {
-    StepperName::VelocityVerlet
+fn default_stepper() -> Stepper {
+    Stepper::VelocityVerlet
 }
 fn default_overlap_limit() -> f64 {
     0.05
@@ -78,8 +65,8 @@ fn default_overlap_limit() -> f64 {
 fn default_steps_per_collision() -> f64 {
     crate::engine::DtCheck::default().steps_per_collision
 }
-fn default_dt_policy() -> DtPolicyName {
-    DtPolicyName::Refuse
+fn default_dt_policy() -> DtPolicy {
+    DtPolicy::Refuse
 }
 
 /// `[domain]`: the periodic box and the bed angles of eq 4.4.
