@@ -89,7 +89,7 @@ fn battery(scene: &str, run: bool) -> (usize, usize) {
             Some(0) => {
                 accepted += 1;
                 if run {
-                    let short = text.replace("duration_s = 0.2", "duration_s = 0.002");
+                    let short = text.replace("duration_s = 0.8", "duration_s = 0.002");
                     std::fs::write(dir.join(&path), short).unwrap();
                     let o = format!("o{k}");
                     let r = surfdem(&dir, &["run", &path, "--out", &o, "--quiet"]);
