@@ -70,7 +70,7 @@ fn scene_subject(path: &Path) -> Result<Subject, CliError> {
     let (scene, settle) = match &scene.settle {
         Some(spec) => {
             let start = Instant::now();
-            let (bed, report) = settle::settle(&scene, spec).map_err(|e| err(&e))?;
+            let (bed, report) = settle::settle(&scene, spec, true).map_err(|e| err(&e))?;
             let wall = start.elapsed().as_secs_f64();
             let mut v = json!(report);
             v["wall_s"] = json!(wall);

@@ -45,6 +45,9 @@ pub struct SettleArgs {
     /// Bed file to write (CSV, for `[bed] file = ...`).
     #[arg(long)]
     pub out: PathBuf,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
 }
 
 pub(super) fn load(path: &std::path::Path) -> Result<Scene, CliError> {
@@ -150,7 +153,8 @@ pub fn settle(args: &SettleArgs) -> Result<Value, CliError> {
             args.scene.display()
         ))
     })?;
-    let (bed, report) = run::settle::settle(&scene, &spec).map_err(|e| CliError(e.to_string()))?;
+    let (bed, report) =
+        run::settle::settle(&scene, &spec, args.quiet).map_err(|e| CliError(e.to_string()))?;
     let io = |e: std::io::Error| CliError(format!("{}: {e}", args.out.display()));
     let mut text = Vec::new();
     bed_file::write(&mut text, &bed).map_err(io)?;

@@ -78,12 +78,24 @@ impl Steps {
     }
 }
 
+/// A progress bar of `total` steps on stderr, `label` after the bar (indicatif template
+/// syntax, `{msg}` set by the caller); hidden when `quiet` or stderr is not a terminal.
+pub(crate) fn progress_bar(total: u64, quiet: bool, label: &str) -> indicatif::ProgressBar {
+    if quiet || !std::io::stderr().is_terminal() {
+        return indicatif::ProgressBar::hidden();
+    }
+    let template = format!("{{bar:40}} {label}  steps: {{per_sec}}  ETA {{eta}}");
+    let style =
+        indicatif::ProgressStyle::with_template(&template).expect("the progress template is valid");
+    indicatif::ProgressBar::new(total).with_style(style)
+}
+
 /// Runs `scene` into `out` (a new run) and returns the summary JSON.
 pub fn run(scene: &Scene, out: &Path, options: RunOptions) -> Result<serde_json::Value, RunError> {
     outputs::prepare_folder(out)?;
     let (scene, settle) = match &scene.settle {
         Some(spec) => {
-            let (bed, report) = settle::settle(scene, spec)?;
+            let (bed, report) = settle::settle(scene, spec, options.quiet)?;
             (settle::with_bed(scene, &bed), Some(report))
         }
         None => (scene.clone(), None),
@@ -125,15 +137,7 @@ fn drive(
     resumed: bool,
 ) -> Result<serde_json::Value, RunError> {
     let steps = Steps::of(scene);
-    let bar = if options.quiet || !std::io::stderr().is_terminal() {
-        indicatif::ProgressBar::hidden()
-    } else {
-        let style = indicatif::ProgressStyle::with_template(
-            "{bar:40} t = {msg} s  {per_sec} steps/s  ETA {eta}",
-        )
-        .expect("the progress template is valid");
-        indicatif::ProgressBar::new(steps.total).with_style(style)
-    };
+    let bar = progress_bar(steps.total, options.quiet, "t = {msg} s");
     bar.set_position(cp.step);
     let clock = Instant::now();
     let forcing = scene.forcing.as_ref();

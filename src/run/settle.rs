@@ -36,10 +36,12 @@ fn rms_speed(model: &Model) -> f64 {
     }
 }
 
-/// Settles `scene`'s bodies under `settle` and returns the resting bed.
+/// Settles `scene`'s bodies under `settle` and returns the resting bed (a progress bar
+/// on stderr unless `quiet`).
 pub fn settle(
     scene: &Scene,
     settle: &SettleSection,
+    quiet: bool,
 ) -> Result<(Vec<BedSphere>, SettleReport), SceneError> {
     let s = &scene.loaded;
     for (field, v) in [
@@ -71,6 +73,7 @@ pub fn settle(
     let check_every = ((settle.check_interval_s / scene.dt).round() as u64).max(1);
     let max_steps = (settle.max_time_s / scene.dt).ceil() as u64;
     let mut rms = rms_speed(&model);
+    let bar = super::progress_bar(max_steps, quiet, "settling: rms speed {msg} m/s");
     while model.steps() < max_steps {
         for _ in 0..check_every {
             model.step(still.forcing.as_ref());
@@ -79,10 +82,13 @@ pub fn settle(
             }
         }
         rms = rms_speed(&model);
+        bar.set_position(model.steps());
+        bar.set_message(format!("{rms:.2e}"));
         if rms < settle.rms_speed_m_s {
             break;
         }
     }
+    bar.finish_and_clear();
     let report = SettleReport {
         time_s: model.time(),
         rms_speed_m_s: rms,
