@@ -390,3 +390,66 @@ fn gentle_deposition_keeps_composite_overlaps_below_one_percent() {
         assert!(o_gentle < 0.01, "gentle deposition overlap {o_gentle}");
     }
 }
+
+/// `surfdem repose --threads 2` gives the same runs as `--threads 1` (rayon pool, results
+/// in job order): repose.csv equal but for its wall-time column, holds.csv equal.
+/// A 20-grain bed, two repeats, three short holds: about a second.
+#[test]
+fn cli_runs_the_same_on_one_or_two_threads() {
+    let mut text = scene_text("");
+    for (key, value) in [
+        ("grains", "20"),
+        ("box_d", "[4.0, 3.0]"),
+        ("repeats", "2"),
+        ("max_s", "0.2"),
+        ("start_deg", "20.0"),
+        ("step_deg", "10.0"),
+        ("hold_s", "0.05"),
+        ("max_deg", "40.0"),
+        ("ramp_s", "0.05"),
+        ("sustain_s", "0.05"),
+    ] {
+        let start = text.find(&format!("\n{key} = ")).unwrap() + 1;
+        let end = start + text[start..].find('\n').unwrap();
+        text.replace_range(start..end, &format!("{key} = {value}"));
+    }
+    let dir = std::env::temp_dir().join(format!("surfdem-repose-threads-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("s.toml"), &text).unwrap();
+    let run = |threads: &str| {
+        let out = dir.join(format!("o{threads}"));
+        let status = Command::new(env!("CARGO_BIN_EXE_surfdem"))
+            .args([
+                "repose",
+                "s.toml",
+                "--out",
+                out.to_str().unwrap(),
+                "--threads",
+                threads,
+            ])
+            .current_dir(&dir)
+            .output()
+            .unwrap();
+        assert_eq!(
+            status.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&status.stderr)
+        );
+        let read = |f: &str| std::fs::read_to_string(out.join(f)).unwrap();
+        let header = read("repose.csv").lines().next().unwrap().to_string();
+        let wall = header.split(',').position(|c| c == "wall_s").unwrap();
+        let rows: Vec<Vec<String>> = read("repose.csv")
+            .lines()
+            .map(|l| {
+                let mut cells: Vec<String> = l.split(',').map(String::from).collect();
+                cells.remove(wall);
+                cells
+            })
+            .collect();
+        (rows, read("holds.csv"))
+    };
+    let (one, two) = (run("1"), run("2"));
+    assert_eq!(one.0.len(), 3, "a header and two runs");
+    assert_eq!(one, two);
+}

@@ -13,8 +13,6 @@ use crate::repose::{self, Failure, GrainShape, ReposeResult, ReposeSetup, Tilt};
 use serde::Deserialize;
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
-use std::sync::atomic::{AtomicUsize, Ordering};
-use std::sync::Mutex;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -259,16 +257,18 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
             })
         })
         .collect();
-    let next = AtomicUsize::new(0);
-    let results: Mutex<Vec<Option<Result<ReposeResult, String>>>> =
-        Mutex::new(vec![None; jobs.len()]);
-    std::thread::scope(|scope| {
-        for _ in 0..args.threads.min(jobs.len()) {
-            scope.spawn(|| loop {
-                let k = next.fetch_add(1, Ordering::Relaxed);
-                let Some(job) = jobs.get(k) else { break };
-                let r = repose::run(job).map_err(|e| e.to_string());
-                if let Ok(r) = &r {
+    // Each run is independent and deterministic: `--threads` at once on a rayon pool,
+    // results in job order whatever the order they finish in.
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(args.threads)
+        .build()
+        .map_err(|e| CliError(format!("cannot start {} threads: {e}", args.threads)))?;
+    let results: Vec<ReposeResult> = pool
+        .install(|| {
+            use rayon::prelude::*;
+            jobs.par_iter()
+                .map(|job| {
+                    let r = repose::run(job).map_err(|e| CliError(e.to_string()))?;
                     let (kind, ratio, g2) = shape_cols(&job.shape);
                     eprintln!(
                         "surfdem repose: {kind} ratio {ratio} gamma2 {g2:.4} seed {}: angle {} deg, stop {} deg, {:.1} s wall",
@@ -277,17 +277,10 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
                         fmt_angle(r.stop_by_threshold[0]),
                         r.wall_s
                     );
-                }
-                results.lock().expect("no worker panics")[k] = Some(r);
-            });
-        }
-    });
-    let results: Vec<ReposeResult> = results
-        .into_inner()
-        .expect("no worker panics")
-        .into_iter()
-        .map(|r| r.expect("every job ran").map_err(CliError))
-        .collect::<Result<_, _>>()?;
+                    Ok(r)
+                })
+                .collect::<Result<Vec<_>, CliError>>()
+        })?;
 
     let thresholds = &setups[0].failure.speeds;
     let mut csv = String::from(
