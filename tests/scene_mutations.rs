@@ -13,23 +13,35 @@ const MUTATIONS: [&str; 10] = [
     "1e300", "-1e300", "0", "-1", "1e6", "1e-300", "\"one\"", "nan", "inf", "[1.0]",
 ];
 
-/// Each numbered `key = value` line of `text` with its value replaced by each mutation.
+/// Each `key = number` line of `text` with its value replaced by each mutation, and each
+/// component of each `key = [numbers]` line likewise.
 fn mutants(text: &str) -> Vec<(String, String)> {
     let lines: Vec<&str> = text.lines().collect();
     let mut out = Vec::new();
+    let mut push = |n: usize, mutated: String| {
+        let mut copy: Vec<String> = lines.iter().map(|l| l.to_string()).collect();
+        copy[n] = mutated.clone();
+        out.push((mutated, copy.join("\n") + "\n"));
+    };
     for (n, line) in lines.iter().enumerate() {
         let Some((key, value)) = line.split_once('=') else {
             continue;
         };
         let value = value.split('#').next().unwrap().trim();
-        if value.parse::<f64>().is_err() {
-            continue;
-        }
+        let array: Option<Vec<&str>> = value
+            .strip_prefix('[')
+            .and_then(|v| v.strip_suffix(']'))
+            .map(|v| v.split(',').map(str::trim).collect())
+            .filter(|items: &Vec<&str>| items.iter().all(|x| x.parse::<f64>().is_ok()));
         for m in MUTATIONS {
-            let mut copy = lines.clone();
-            let mutated = format!("{}= {m}", key);
-            copy[n] = &mutated;
-            out.push((format!("{} = {m}", key.trim()), copy.join("\n") + "\n"));
+            if value.parse::<f64>().is_ok() {
+                push(n, format!("{key}= {m}"));
+            }
+            for k in 0..array.as_ref().map_or(0, Vec::len) {
+                let mut items = array.clone().unwrap();
+                items[k] = m;
+                push(n, format!("{key}= [{}]", items.join(", ")));
+            }
         }
     }
     out
@@ -55,18 +67,29 @@ fn no_bad_numbers(dir: &Path) {
     }
 }
 
+/// Mutates the bundled scene `scene` (see [`battery_of`]).
 fn battery(scene: &str, run: bool) -> (usize, usize) {
-    let base = read(&Path::new(ROOT).join("scenes").join(scene));
-    let dir = scratch(&format!("mutations_{scene}"));
-    std::fs::create_dir_all(dir.join("beds")).unwrap();
-    let bed = "quickstart-bed.csv";
-    std::fs::copy(
-        Path::new(ROOT).join("scenes/beds").join(bed),
-        dir.join("beds").join(bed),
+    battery_of(
+        scene,
+        &read(&Path::new(ROOT).join("scenes").join(scene)),
+        run,
     )
-    .unwrap();
+}
+
+/// Checks every mutant of `base` (and runs the accepted ones when `run`), in a folder
+/// named after `name` that holds the bundled beds.
+fn battery_of(name: &str, base: &str, run: bool) -> (usize, usize) {
+    let dir = scratch(&format!("mutations_{name}"));
+    std::fs::create_dir_all(dir.join("beds")).unwrap();
+    for bed in ["quickstart-bed.csv", "seed-scale-bed.csv"] {
+        std::fs::copy(
+            Path::new(ROOT).join("scenes/beds").join(bed),
+            dir.join("beds").join(bed),
+        )
+        .unwrap();
+    }
     let (mut refused, mut accepted) = (0, 0);
-    for (k, (what, text)) in mutants(&base).into_iter().enumerate() {
+    for (k, (what, text)) in mutants(base).into_iter().enumerate() {
         let path = format!("m{k}.toml");
         std::fs::write(dir.join(&path), &text).unwrap();
         let clock = Instant::now();
@@ -89,7 +112,9 @@ fn battery(scene: &str, run: bool) -> (usize, usize) {
             Some(0) => {
                 accepted += 1;
                 if run {
-                    let short = text.replace("duration_s = 0.8", "duration_s = 0.002");
+                    let short = text
+                        .replace("duration_s = 0.8", "duration_s = 0.002")
+                        .replace("duration_s = 0.01", "duration_s = 0.002");
                     std::fs::write(dir.join(&path), short).unwrap();
                     let o = format!("o{k}");
                     let r = surfdem(&dir, &["run", &path, "--out", &o, "--quiet"]);
@@ -120,6 +145,28 @@ fn mutated_generated_bed_scenes_are_refused_clearly_or_accepted() {
     let (refused, accepted) = battery("quickstart-bed.toml", false);
     println!("quickstart-bed: {refused} refused, {accepted} accepted");
     assert!(refused > 0);
+}
+
+/// King's pulses on the seed-scale bed (the forcing and bed of the issue's crash at a
+/// huge `u_max_m_s`): checked only (a run is 10 s).
+#[test]
+fn mutated_king_scenes_are_refused_clearly_or_accepted() {
+    let (refused, _) = battery("king-half-sine.toml", false);
+    assert!(refused > 0);
+}
+
+/// Explicit grains with positions, velocities and spins (a huge initial velocity once
+/// wrote NaN into flux.csv): every mutant refused or run 2 ms with finite outputs.
+#[test]
+fn mutated_explicit_grains_are_refused_clearly_or_run_cleanly() {
+    let base = "[run]\nduration_s = 0.01\noutput_interval_s = 0.001\n\n[domain]\nlx_m = 0.005\nly_m = 0.005\n\n\
+                [effects]\ngravity = true\ncontacts = true\nplane = true\nrotation = true\n\n\
+                [material]\nk1_n_m = 10000.0\nrestitution = 0.6\nfriction = 1.0\n\n\
+                [[grains]]\ndiameter_m = 0.001\nposition_m = [0.002, 0.002, 0.001]\nvelocity_m_s = [0.1, 0.0, -0.2]\nomega_rad_s = [0.0, 5.0, 0.0]\n\n\
+                [[grains]]\ndiameter_m = 0.0012\nposition_m = [0.0032, 0.002, 0.001]\nvelocity_m_s = [-0.1, 0.0, 0.0]\n";
+    let (refused, accepted) = battery_of("explicit", base, true);
+    println!("explicit grains: {refused} refused, {accepted} accepted and run");
+    assert!(refused > 0 && accepted > 0);
 }
 
 /// A reader that closes the pipe early (`surfdem check s.toml | head -1`) gets no panic
