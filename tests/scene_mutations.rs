@@ -186,3 +186,21 @@ fn a_closed_stdout_is_not_a_crash() {
     assert!(stderr.is_empty(), "{stderr}");
     assert_eq!(out.status.code(), Some(0));
 }
+
+/// `surfdem check` prints the run's cost, so that an absurd duration shows before
+/// anything runs: steps = duration / dt, particle-steps = mobile grains × steps, and the
+/// estimated wall time = the measured seconds a step × steps.
+#[test]
+fn check_prints_the_cost_of_the_run() {
+    let dir = scratch("check_cost");
+    let v = ok(&dir, &["check", &format!("{ROOT}/scenes/quickstart.toml")]);
+    let c = &v["cost"];
+    let dt = v["time_step"]["dt_s"].as_f64().unwrap();
+    let steps = c["steps"].as_f64().unwrap();
+    assert_eq!(steps, (0.8 / dt).round());
+    assert_eq!(c["particle_steps"].as_f64().unwrap(), 200.0 * steps);
+    let per_step = c["seconds_per_step"].as_f64().unwrap();
+    assert!(per_step > 0.0 && c["probe_steps"].as_u64().unwrap() > 0);
+    let wall = c["estimated_wall_s"].as_f64().unwrap();
+    assert!((wall / (per_step * steps) - 1.0).abs() < 1e-12, "{wall}");
+}
