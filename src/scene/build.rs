@@ -300,12 +300,10 @@ impl Scene {
             contact,
             box_lengths: self.box_lengths,
             skin: None,
-            // `Scene::new` already refused dt over the limit (or the scene chose "warn"):
-            // the engine need not refuse it again.
-            dt_check: DtCheck {
-                policy: DtPolicy::Warn,
-                ..self.dt_check
-            },
+            // The scene's own check: `Scene::new` decided dt with the engine's formula
+            // (`timestep::smallest_collision_time` / steps_per_collision on the same
+            // bodies), so the engine's check agrees with it and refuses nothing new.
+            dt_check: self.dt_check,
         })
     }
 
