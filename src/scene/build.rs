@@ -625,20 +625,18 @@ fn check_bed_file(
 ) -> Result<(), SceneError> {
     let line = |k: usize| k + 2;
     let bad = |m: String| Err(s.error("bed.file", format!("bed.file: {file}: {m}")));
-    within(s, "bed.grains", "bed.file", spheres.len() as f64).map_err(|_| {
-        s.error(
-            "bed.file",
-            format!(
-                "bed.file: {file}: {} spheres: allowed {}",
-                spheres.len(),
-                super::limits::limit("bed.grains").range()
-            ),
-        )
-    })?;
-    let (d, p) = (
+    let (count, d, p) = (
+        super::limits::limit("bed.grains"),
         super::limits::limit("grains.diameter_m"),
         super::limits::limit("grains.position_m"),
     );
+    if !count.contains(spheres.len() as f64) {
+        return bad(format!(
+            "{} spheres: allowed {}",
+            spheres.len(),
+            count.range()
+        ));
+    }
     for (k, b) in spheres.iter().enumerate() {
         if !d.contains(b.diameter) {
             return bad(format!(
