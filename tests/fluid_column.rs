@@ -1,5 +1,6 @@
 //! The slab fluid (spec/fluid.md): tridiagonal solver, Stokes' second problem,
-//! steady laminar flow, the law of the wall under eq 3.11, momentum budget.
+//! steady laminar flow, the law of the wall under eq 3.11, momentum budget, and the two
+//! tops (stress-free, held at the free stream) against their finite-depth solutions.
 use approx::{assert_abs_diff_eq, assert_relative_eq};
 use surfdem::fluid::column::{FluidProperties, SlabColumn};
 use surfdem::fluid::eddy_viscosity::MixingLength;
@@ -183,47 +184,136 @@ fn eddy_viscosity_gives_the_law_of_the_wall_with_slope_u_star_over_kappa() {
 
 #[test]
 fn momentum_budget_closes_to_round_off() {
-    let n = 40;
-    let mut col = SlabColumn::new(
-        n,
-        1e-3,
-        FluidProperties::default(),
-        Some(MixingLength {
-            kappa: 0.41,
-            z0: 0.004,
-        }),
-        1.0,
-    )
-    .unwrap();
-    for i in 0..n {
-        col.concentration_mut()[i] = if i < 8 {
-            0.55
-        } else {
-            0.3 * (-(i as f64 - 8.0) / 3.0).exp()
-        };
-        col.grain_force_mut(0)[i] = 0.3 * (i as f64 * 0.37).sin();
-        col.grain_force_mut(1)[i] = -0.1 * (i as f64 * 0.91).cos();
-    }
-    let dt = 1e-4;
-    for s in 0..500 {
-        let a = [2.0 * (s as f64 * 0.01).cos(), 0.3];
-        let before = col.momentum();
-        col.step(dt, a);
-        let after = col.momentum();
-        for c in 0..2 {
-            let pressure: f64 = (0..n).map(|i| col.slab_mass(i) * a[c]).sum();
-            let grains: f64 = (0..n)
-                .map(|i| {
-                    [
-                        0.3 * (i as f64 * 0.37).sin(),
-                        -0.1 * (i as f64 * 0.91).cos(),
-                    ][c]
-                })
-                .sum();
-            let expected = before[c] + dt * (pressure + grains + col.bottom_stress()[c]);
-            // Round-off of a sum of ~40 terms of momentum ~1e-1 kg/(m s).
-            assert_abs_diff_eq!(after[c], expected, epsilon = 1e-12);
+    // Under either top: the momentum changes by the pressure gradient, the grains, the wall
+    // and, for a free-stream top, the stress through the top face.
+    for free_stream_top in [false, true] {
+        let n = 40;
+        let mut col = SlabColumn::new(
+            n,
+            1e-3,
+            FluidProperties::default(),
+            Some(MixingLength {
+                kappa: 0.41,
+                z0: 0.004,
+            }),
+            1.0,
+        )
+        .unwrap();
+        if free_stream_top {
+            col.hold_top_at_free_stream([0.2, -0.1]);
         }
+        for i in 0..n {
+            col.concentration_mut()[i] = if i < 8 {
+                0.55
+            } else {
+                0.3 * (-(i as f64 - 8.0) / 3.0).exp()
+            };
+            col.grain_force_mut(0)[i] = 0.3 * (i as f64 * 0.37).sin();
+            col.grain_force_mut(1)[i] = -0.1 * (i as f64 * 0.91).cos();
+        }
+        let dt = 1e-4;
+        for s in 0..500 {
+            let a = [2.0 * (s as f64 * 0.01).cos(), 0.3];
+            let before = col.momentum();
+            col.step(dt, a);
+            let after = col.momentum();
+            assert_eq!(col.top_stress() == [0.0; 2], !free_stream_top);
+            for c in 0..2 {
+                let pressure: f64 = (0..n).map(|i| col.slab_mass(i) * a[c]).sum();
+                let grains: f64 = (0..n)
+                    .map(|i| {
+                        [
+                            0.3 * (i as f64 * 0.37).sin(),
+                            -0.1 * (i as f64 * 0.91).cos(),
+                        ][c]
+                    })
+                    .sum();
+                let walls = col.bottom_stress()[c] + col.top_stress()[c];
+                let expected = before[c] + dt * (pressure + grains + walls);
+                // Round-off of a sum of ~40 terms of momentum ~1e-1 kg/(m s).
+                assert_abs_diff_eq!(after[c], expected, epsilon = 1e-12);
+            }
+        }
+    }
+}
+
+#[test]
+fn free_stream_top_gives_the_linear_couette_profile() {
+    // Steady free stream U, no pressure gradient, u = 0 at z = 0 and u = U at z = H:
+    // u = U z / H, wall stress −ρνU/H and top stress +ρνU/H. The cell-centred stencil with
+    // half-cell faces at both ends is exact for a linear profile.
+    let (h, n, u_inf) = (1.0e-3, 40, 0.3);
+    let height = h * n as f64;
+    let mut col = SlabColumn::new(n, h, WATER, None, 1.0).unwrap();
+    col.hold_top_at_free_stream([u_inf, 0.0]);
+    // Backward Euler with steps of 20 s: the slowest mode decays over H²/(π²ν) ≈ 160 s.
+    for _ in 0..1500 {
+        col.step(20.0, [0.0, 0.0]);
+    }
+    for i in 0..n {
+        // Exact up to round-off in the 40-slab solve.
+        assert_abs_diff_eq!(
+            col.velocity(0)[i],
+            u_inf * col.z_centre(i) / height,
+            epsilon = 1e-12
+        );
+    }
+    let tau = WATER.density * WATER.kinematic_viscosity * u_inf / height;
+    assert_relative_eq!(col.bottom_stress()[0], -tau, max_relative = 1e-9);
+    assert_relative_eq!(col.top_stress()[0], tau, max_relative = 1e-9);
+}
+
+/// Stokes' second problem in a column of height H: the deficit w = u − u∞ obeys
+/// w_t = ν w_zz with w(0) = −u∞ = −U0 cos ωt, so w = Re{W(z) e^{iωt}} with k = (1 + i)/δ and
+/// W = −U0 sinh(k(H − z))/sinh(kH) under a free-stream top (w(H) = 0) or
+/// W = −U0 cosh(k(H − z))/cosh(kH) under a stress-free top (w_z(H) = 0).
+fn finite_stokes(free_stream_top: bool, height: f64, omega: f64, z: f64, t: f64) -> f64 {
+    use nalgebra::Complex;
+    let delta = (2.0 * WATER.kinematic_viscosity / omega).sqrt();
+    let k = Complex::new(1.0, 1.0) / delta;
+    let w = if free_stream_top {
+        -(k * (height - z)).sinh() / (k * height).sinh()
+    } else {
+        -(k * (height - z)).cosh() / (k * height).cosh()
+    };
+    (omega * t).cos() + (w * Complex::new(0.0, omega * t).exp()).re
+}
+
+#[test]
+fn both_tops_match_their_finite_depth_stokes_solutions() {
+    // H = 3 mm ≈ 2.2 δ (T = 6 s), where the two tops differ by tens of per cent of U0, resolved
+    // by 24 slabs of 0.125 mm: the discrete Laplacian's error 2(h/δ)²/12 ≈ 1.4e-3 of U0.
+    let (h, n, period) = (0.125e-3, 24, 6.0);
+    let height = h * n as f64;
+    let omega = 2.0 * std::f64::consts::PI / period;
+    for free_stream_top in [true, false] {
+        let mut col = SlabColumn::new(n, h, WATER, None, 0.5).unwrap();
+        if free_stream_top {
+            col.hold_top_at_free_stream([1.0, 0.0]);
+        }
+        for i in 0..n {
+            col.velocity_mut(0)[i] =
+                finite_stokes(free_stream_top, height, omega, col.z_centre(i), 0.0);
+        }
+        let steps = 4000;
+        let dt = period / steps as f64;
+        let (mut own, mut other): (f64, f64) = (0.0, 0.0);
+        for s in 0..2 * steps {
+            let t_mid = (s as f64 + 0.5) * dt;
+            col.step(dt, [-omega * (omega * t_mid).sin(), 0.0]);
+            let t = (s + 1) as f64 * dt;
+            for i in 0..n {
+                let (z, u) = (col.z_centre(i), col.velocity(0)[i]);
+                own = own.max((u - finite_stokes(free_stream_top, height, omega, z, t)).abs());
+                other = other.max((u - finite_stokes(!free_stream_top, height, omega, z, t)).abs());
+            }
+        }
+        println!("free-stream top {free_stream_top}: max error {own:.2e} (against the other top's solution {other:.2e})");
+        assert!(own < 3e-3, "max error {own}");
+        assert!(
+            other > 30.0 * own,
+            "the two tops are not told apart: {other} vs {own}"
+        );
     }
 }
 

@@ -328,7 +328,8 @@ fn a_grain_on_a_slab_face_settles_cleanly() {
 /// scene allows) under a steady gradient a: the implicit step stays stable at
 /// dt = 10⁻⁴ s (the explicit limit would be h²/2ν = 5·10⁻⁵ s) and after 10⁵ steps (10 s,
 /// 60 diffusion times H²/ν) holds the steady laminar profile u = (a/ν)(Hz − z²/2) of a
-/// no-slip bottom and a stress-free top, within 1 % of its top value.
+/// no-slip bottom and a stress-free top (a steady gradient's default), within 1 % of its
+/// top value.
 #[test]
 fn a_stiff_viscous_column_reaches_the_laminar_profile() {
     let nu = 1e-2;
@@ -359,9 +360,8 @@ fn a_stiff_viscous_column_reaches_the_laminar_profile() {
 
 /// The column alone under eq 2.1 with the eddy viscosity, 10⁵ steps of 1 ms (16 periods
 /// of 6 s): no grains, so the mixing-length origin is the bottom; every slab stays finite
-/// and bounded by 2 U_max (a boundary layer lags the free stream and overshoots it by
-/// ~10 %; the stress-free top lets the column keep a current of the momentum the bottom
-/// took, spec/fluid.md, so the bound is not U_max itself).
+/// and within 1.15 U_max (a boundary layer lags the free stream and overshoots it, by
+/// 2.6 % here; the top is held at u∞, so no current builds up, spec/fluid.md "The top").
 #[test]
 fn a_turbulent_column_without_grains_stays_bounded() {
     let text = "[run]\nduration_s = 100.0\ndt_s = 1e-3\noutput_interval_s = 0.1\n\n[domain]\nlx_m = 0.01\nly_m = 0.01\n\n\
@@ -376,7 +376,8 @@ fn a_turbulent_column_without_grains_stays_bounded() {
         worst = c.velocity(0).iter().fold(worst, |m, u| m.max(u.abs()));
         assert!(worst.is_finite());
     }
-    assert!(worst < 2.0 * 1.5, "{worst}");
+    println!("largest slab speed {worst}");
+    assert!(worst < 1.15 * 1.5, "{worst}");
 }
 
 /// The smallest grain in the largest box (1 µm in 1 m × 1 m, both at the edge of the

@@ -12,7 +12,7 @@ use surfdem::bed::bed_file::{self, BedSphere};
 use surfdem::engine::Engine;
 use surfdem::scene::file::{
     AccelerationSource, BedSection, CompositeShape, DistributionSection, DomainSection, DtPolicy,
-    EffectsSection, FixedSection, FluidSection, FluidStart, ForcingSection, GrainEntry,
+    EffectsSection, FixedSection, FluidSection, FluidStart, FluidTop, ForcingSection, GrainEntry,
     HalfSineWave, MaterialSection, RunSection, SceneFile, SeriesFile, SeriesWave, SettleSection,
     SteadyGradient, Stepper,
 };
@@ -185,6 +185,9 @@ fn fluid(g: &mut Gen) -> FluidSection {
             .choose(&[AccelerationSource::FreeStream, AccelerationSource::Slabs])
             .unwrap(),
         start: *g.choose(&[FluidStart::Rest, FluidStart::Plug]).unwrap(),
+        top: *g
+            .choose(&[None, Some(FluidTop::FreeStream), Some(FluidTop::StressFree)])
+            .unwrap(),
     }
 }
 

@@ -168,3 +168,48 @@ fn seeded_shift_keeps_the_packing_and_changes_the_run() {
     };
     assert_ne!(hash(1), hash(2));
 }
+
+/// The column's mean velocity over the second period of eq 2.1 (T = 6 s, U_max = 1 m/s,
+/// φ = 0) above the bare wall with the eddy viscosity, 40 slabs of 1 mm, under `top`
+/// (None: the scene's default), relative to U_max; and the top the scene chose.
+fn mean_current(top: Option<&str>) -> (f64, surfdem::fluid::column::Top) {
+    let top_line = top.map_or(String::new(), |t| format!("top = \"{t}\"\n"));
+    let text = COLUMN
+        .replace("duration_s = 0.5", "duration_s = 12.0")
+        .replace("fluid = true\n", "fluid = true\neddy_viscosity = true\n")
+        .replace("slabs = 20\n", &format!("slabs = 40\n{top_line}"))
+        .replace("period_s = 0.2", "period_s = 6.0");
+    let scene = scene(&text);
+    let mut model = surfdem::scene::model::Model::new(&scene).unwrap();
+    let steps_per_period = 6000;
+    let mut sum = 0.0;
+    for s in 0..2 * steps_per_period {
+        model.step(scene.forcing.as_ref());
+        if s >= steps_per_period {
+            let u = model.column().unwrap().velocity(0);
+            sum += u.iter().sum::<f64>() / u.len() as f64;
+        }
+    }
+    let top = model.column().unwrap().top();
+    (sum / steps_per_period as f64, top)
+}
+
+/// spec/fluid.md "The top": a top held at u∞ (the default under a wave) lets the wall's
+/// stress be carried down from the free stream, so no mean current builds up; a
+/// stress-free top takes the momentum the wall removes from the column itself, and the
+/// skewed wave's net wall stress leaves an offshore current.
+#[test]
+fn the_free_stream_top_leaves_no_mean_current() {
+    use surfdem::fluid::column::Top;
+    let (held, top) = mean_current(None);
+    assert!(matches!(top, Top::FreeStream { .. }), "default top {top:?}");
+    let (free, top) = mean_current(Some("stress_free"));
+    assert_eq!(top, Top::StressFree);
+    println!(
+        "second-period mean velocity / U_max: free-stream top {held:.4}, stress-free {free:.4}"
+    );
+    // Measured −0.0039 (the oscillating boundary layer's own period-mean deficit) and
+    // −0.0175: the bounds sit a factor 2.5 and 1.75 from them.
+    assert!(held.abs() < 0.01, "free-stream top: {held}");
+    assert!(free < -0.01, "stress-free top: {free}");
+}

@@ -92,6 +92,15 @@ fn bad_scenes_give_one_clear_line_each() {
             base.replace("ly_m = 0.005", "ly_m = 0.003"),
             None,
         ),
+        (
+            "free-stream top under a steady pressure gradient",
+            base.replace("top = \"stress_free\"", "top = \"free_stream\"")
+                .replace(
+                    "[forcing.eq_2_1]\nperiod_s = 6.0\nphi_deg = 0\nu_max_m_s = 1.0",
+                    "[forcing.steady_pressure_gradient]\na_x_m_s2 = 0.1",
+                ),
+            None,
+        ),
     ];
     let mut lines = Vec::new();
     for (label, text, csv) in cases {

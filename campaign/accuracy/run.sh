@@ -3,14 +3,14 @@
 #   bash campaign/accuracy/run.sh BINARY OUT a &   bash campaign/accuracy/run.sh BINARY OUT b &
 # BINARY is a copied release build (cp target/release/surfdem /tmp/surfdem); OUT/<campaign>/
 # gets each campaign's runs, manifest.csv and results.csv. Rerunning resumes (checkpoints).
-# Lane a: k1 (the seed's 1e5 is the reference); lane b: the cheaper settings, then the
-# larger domains.
+# Lane a: k1 (its 1e4 runs are the base; the seed's 1e5 is the reference); lane b: the
+# column height, the cheaper settings, then the larger domains.
 set -euo pipefail
 bin=$1 out=$2 lane=$3
 here=$(cd "$(dirname "$0")" && pwd)
 case $lane in
   a) list="k1 steps-60 length" ;;
-  b) list="steps-15 height depth slab-2mm slab-0.5mm width" ;;
+  b) list="height steps-15 depth slab-2mm slab-0.5mm width" ;;
   *) echo "lane a or b" >&2; exit 2 ;;
 esac
 for c in $list; do

@@ -1,6 +1,7 @@
 //! The slab column (seed §3.2.2): `n` horizontal slabs of thickness `h` over a
 //! no-slip bottom plane at z = 0, each with a bed-parallel velocity (x along the
-//! wave, y transverse), a zero-stress top, and momentum per unit bed area
+//! wave, y transverse), a top that is stress-free or held at the free stream
+//! ([`Top`]), and momentum per unit bed area
 //!
 //!   ρ(1 − N_i) h du_i/dt = ρ(1 − N_i) h a∞(t) + τ_{i+½} − τ_{i−½} + f_i,
 //!
@@ -14,7 +15,7 @@
 //! the start of the step (see `step`):
 //! θ = 1 (backward Euler) is L-stable and is the default; θ = ½ (Crank–Nicolson)
 //! is second order in time. The discrete momentum budget closes exactly:
-//! the viscous fluxes telescope to the bottom stress, which `step` records.
+//! the viscous fluxes telescope to the bottom and top stresses, which `step` records.
 
 use super::eddy_viscosity::MixingLength;
 use super::tridiagonal;
@@ -70,6 +71,17 @@ fn check(
     }
 }
 
+/// What bounds the column above (spec/fluid.md, "The top").
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub enum Top {
+    /// τ = 0 at z = n h: no momentum enters through the top.
+    StressFree,
+    /// The free stream held at the top face z = n h (u = u∞ there, like the wall's u = 0
+    /// half a slab below slab 0). `velocity` is u∞ at the column's time, advanced by the
+    /// same a∞ dt the pressure gradient gives every slab, so a plug flow stays a plug.
+    FreeStream { velocity: [f64; 2] },
+}
+
 /// The stack of fluid slabs and the scratch its implicit step needs.
 #[derive(Clone, serde::Serialize, serde::Deserialize)]
 pub struct SlabColumn {
@@ -77,6 +89,7 @@ pub struct SlabColumn {
     props: FluidProperties,
     mixing: Option<MixingLength>,
     theta: f64,
+    top: Top,
     /// Slab velocities, x and y components (m s⁻¹).
     velocity: [Vec<f64>; 2],
     /// Slab accelerations over the last step, (u' − u)/dt (m s⁻²): Du_f/Dt for the coupling.
@@ -89,9 +102,15 @@ pub struct SlabColumn {
     nu_eff: Vec<f64>,
     /// Stress the wall exerts on the fluid over the last step, N m⁻² (θ-weighted).
     bottom_stress: [f64; 2],
-    // Scratch for the tridiagonal solve: conductance K and, per component, K' (see `step`).
+    /// Stress the free stream exerts on the fluid through the top over the last step
+    /// (N m⁻², θ-weighted; zero for a stress-free top).
+    top_stress: [f64; 2],
+    // Scratch for the tridiagonal solve: conductance K and, per component, K' (see
+    // `step`), at the bottom interface of each slab and at the top face.
     conductance: Vec<f64>,
     stiffness: [Vec<f64>; 2],
+    top_conductance: f64,
+    top_stiffness: [f64; 2],
     lower: Vec<f64>,
     diag: Vec<f64>,
     upper: Vec<f64>,
@@ -138,20 +157,33 @@ impl SlabColumn {
             props,
             mixing,
             theta,
+            top: Top::StressFree,
             velocity: [zeros(), zeros()],
             acceleration: [zeros(), zeros()],
             concentration: zeros(),
             grain_force: [zeros(), zeros()],
             nu_eff: vec![props.kinematic_viscosity; n_slabs],
             bottom_stress: [0.0; 2],
+            top_stress: [0.0; 2],
             conductance: zeros(),
             stiffness: [zeros(), zeros()],
+            top_conductance: 0.0,
+            top_stiffness: [0.0; 2],
             lower: zeros(),
             diag: zeros(),
             upper: zeros(),
             sweep: zeros(),
             rhs: zeros(),
         })
+    }
+
+    /// Holds the top face at the free stream, `u_inf` now (see [`Top::FreeStream`]).
+    pub fn hold_top_at_free_stream(&mut self, u_inf: [f64; 2]) {
+        self.top = Top::FreeStream { velocity: u_inf };
+    }
+
+    pub fn top(&self) -> Top {
+        self.top
     }
 
     pub fn len(&self) -> usize {
@@ -212,6 +244,12 @@ impl SlabColumn {
         self.bottom_stress
     }
 
+    /// Stress the free stream exerted on the fluid through the top over the last step
+    /// (N m⁻²; zero for a stress-free top).
+    pub fn top_stress(&self) -> [f64; 2] {
+        self.top_stress
+    }
+
     pub fn set_mixing_origin(&mut self, z0: f64) {
         if let Some(m) = &mut self.mixing {
             m.z0 = z0;
@@ -238,35 +276,57 @@ impl SlabColumn {
     /// conductance K = ρν_eff/Δz and, per component, the derivative of the
     /// stress with respect to the shear, K'_c = ρ ∂τ_c/∂(∂u_c/∂z)/Δz: K' = K where
     /// ν_eff = ν, and K'_c = ρ l²(|u'| + u'_c²/|u'|)/Δz where the eddy viscosity
-    /// wins (τ = ρ l²|u'|u', the diagonal of its Jacobian).
+    /// wins (τ = ρ l²|u'|u', the diagonal of its Jacobian). A free-stream top is one
+    /// more interface, at z = n h, half a slab above the top slab's centre.
     fn update_viscosity(&mut self) {
-        let nu = self.props.kinematic_viscosity;
-        let (h, rho) = (self.thickness, self.props.density);
-        for i in 0..self.len() {
-            let (below_x, below_y, dist) = if i == 0 {
-                (0.0, 0.0, 0.5 * h)
+        let (h, n) = (self.thickness, self.len());
+        for i in 0..n {
+            let (below, dist) = if i == 0 {
+                ([0.0, 0.0], 0.5 * h)
             } else {
-                (self.velocity[0][i - 1], self.velocity[1][i - 1], h)
+                ([self.velocity[0][i - 1], self.velocity[1][i - 1]], h)
             };
-            let shear = [
-                (self.velocity[0][i] - below_x) / dist,
-                (self.velocity[1][i] - below_y) / dist,
-            ];
-            let magnitude = (shear[0] * shear[0] + shear[1] * shear[1]).sqrt();
-            let nu_eff = match &self.mixing {
-                Some(m) => m.effective_viscosity(nu, i as f64 * h, magnitude),
-                None => nu,
-            };
+            let above = [self.velocity[0][i], self.velocity[1][i]];
+            let (nu_eff, k, kp) = self.interface(i as f64 * h, dist, below, above);
             self.nu_eff[i] = nu_eff;
-            self.conductance[i] = rho * nu_eff / dist;
-            for (c, s) in shear.iter().enumerate() {
-                self.stiffness[c][i] = if nu_eff > nu && magnitude > 0.0 {
-                    rho * (nu_eff + nu_eff * s * s / (magnitude * magnitude)) / dist
-                } else {
-                    self.conductance[i]
-                };
-            }
+            self.conductance[i] = k;
+            self.stiffness[0][i] = kp[0];
+            self.stiffness[1][i] = kp[1];
         }
+        if let Top::FreeStream { velocity } = self.top {
+            let below = [self.velocity[0][n - 1], self.velocity[1][n - 1]];
+            let (_, k, kp) = self.interface(n as f64 * h, 0.5 * h, below, velocity);
+            self.top_conductance = k;
+            self.top_stiffness = kp;
+        }
+    }
+
+    /// (ν_eff, K, K') of the interface at height `z` between velocities `below` and
+    /// `above` a distance `dist` apart (see `update_viscosity`).
+    fn interface(
+        &self,
+        z: f64,
+        dist: f64,
+        below: [f64; 2],
+        above: [f64; 2],
+    ) -> (f64, f64, [f64; 2]) {
+        let nu = self.props.kinematic_viscosity;
+        let rho = self.props.density;
+        let shear = [(above[0] - below[0]) / dist, (above[1] - below[1]) / dist];
+        let magnitude = (shear[0] * shear[0] + shear[1] * shear[1]).sqrt();
+        let nu_eff = match &self.mixing {
+            Some(m) => m.effective_viscosity(nu, z, magnitude),
+            None => nu,
+        };
+        let k = rho * nu_eff / dist;
+        let kp = shear.map(|s| {
+            if nu_eff > nu && magnitude > 0.0 {
+                rho * (nu_eff + nu_eff * s * s / (magnitude * magnitude)) / dist
+            } else {
+                k
+            }
+        });
+        (nu_eff, k, kp)
     }
 
     /// Advance the column by `dt` under the free-stream acceleration `a_inf`
@@ -276,7 +336,8 @@ impl SlabColumn {
     /// with Δu the velocity jump across the interface at the start (Δu) and end
     /// (Δu') of the step. For a constant viscosity this is the plain θ-method;
     /// with the eddy viscosity it converges to the steady state where a lagged
-    /// (Picard) viscosity would oscillate from step to step at large dt.
+    /// (Picard) viscosity would oscillate from step to step at large dt. At a
+    /// free-stream top the jump is u∞ − u_top, with u∞ at the end of the step known.
     // Slab-indexed parallel arrays read best with an index.
     #[allow(clippy::needless_range_loop)]
     pub fn step(&mut self, dt: f64, a_inf: [f64; 2]) {
@@ -284,6 +345,16 @@ impl SlabColumn {
         self.update_viscosity();
         let theta = self.theta;
         for (c, &a) in a_inf.iter().enumerate() {
+            // The top face: its conductances and u∞ at the start and end of the step.
+            let top = match self.top {
+                Top::StressFree => None,
+                Top::FreeStream { velocity } => Some((
+                    self.top_conductance,
+                    self.top_stiffness[c],
+                    velocity[c],
+                    velocity[c] + a * dt,
+                )),
+            };
             let u = &self.velocity[c];
             let jump = |j: usize| if j == 0 { u[0] } else { u[j] - u[j - 1] };
             for i in 0..n {
@@ -295,6 +366,8 @@ impl SlabColumn {
                         self.stiffness[c][i + 1],
                         jump(i + 1),
                     )
+                } else if let Some((k, kp, u_inf, _)) = top {
+                    (k, kp, u_inf - u[i])
                 } else {
                     (0.0, 0.0, 0.0) // zero stress at the top
                 };
@@ -304,6 +377,10 @@ impl SlabColumn {
                 self.upper[i] = -theta * kp_above;
                 self.diag[i] = m / dt + theta * (kp_below + kp_above);
                 self.rhs[i] = m * u[i] / dt + m * a + self.grain_force[c][i] + explicit;
+            }
+            // At a free-stream top Δu' = u∞' − u'_top with u∞' known: θK'u∞' is a load.
+            if let Some((_, kp, _, u_inf_end)) = top {
+                self.rhs[n - 1] += theta * kp * u_inf_end;
             }
             tridiagonal::solve_in_place(
                 &self.lower,
@@ -316,9 +393,19 @@ impl SlabColumn {
             let wall_flux = self.conductance[0] * old_u0
                 + theta * self.stiffness[c][0] * (self.rhs[0] - old_u0);
             self.bottom_stress[c] = -wall_flux;
+            self.top_stress[c] = top.map_or(0.0, |(k, kp, u_inf, u_inf_end)| {
+                let (before, after) =
+                    (u_inf - self.velocity[c][n - 1], u_inf_end - self.rhs[n - 1]);
+                k * before + theta * kp * (after - before)
+            });
             for i in 0..n {
                 self.acceleration[c][i] = (self.rhs[i] - self.velocity[c][i]) / dt;
                 self.velocity[c][i] = self.rhs[i];
+            }
+        }
+        if let Top::FreeStream { velocity } = &mut self.top {
+            for (v, a) in velocity.iter_mut().zip(a_inf) {
+                *v += a * dt;
             }
         }
     }

@@ -100,8 +100,8 @@ impl Checkpoint {
 /// The first bytes of every checkpoint file.
 pub const MAGIC: &[u8] = b"surfdem checkpoint\n";
 /// The layout this build writes and reads (1 was the unversioned bincode file of
-/// surfdem before 2026-12-18).
-pub const FORMAT_VERSION: u32 = 2;
+/// surfdem before 2026-12-18; 2 had no `fluid.top` in the slab column).
+pub const FORMAT_VERSION: u32 = 3;
 
 fn fnv1a(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {

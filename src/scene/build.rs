@@ -53,6 +53,7 @@ pub struct ColumnSpec {
     pub area_weight: f64,
     pub fluid_acceleration: crate::coupling::coupled::FluidAcceleration,
     pub start: FluidStart,
+    pub top: FluidTop,
 }
 
 /// Output and checkpoint cadences (s).
@@ -179,6 +180,20 @@ impl Scene {
                 Some(fo.starting_at(t0))
             }
             (_, fo) => fo,
+        };
+        // A steady pressure gradient's free stream u∞ = a t is unbounded: its column is the
+        // open channel, with a stress-free top (spec/fluid.md, "The top").
+        let column = match (column, &forcing) {
+            (Some(c), Some(Forcing::PressureGradient { .. })) if c.top == FluidTop::FreeStream => {
+                if f.fluid.as_ref().is_some_and(|fl| fl.top.is_some()) {
+                    return Err(s.error("fluid.top", "fluid.top = \"free_stream\" needs a bounded free stream: a steady pressure gradient's u∞ = a t grows without bound (use top = \"stress_free\", the open channel)"));
+                }
+                Some(ColumnSpec {
+                    top: FluidTop::StressFree,
+                    ..c
+                })
+            }
+            (c, _) => c,
         };
         let duration = within(s, "run.duration_s", "run.duration_s", f.run.duration_s)?;
         let overlap_limit = within(
@@ -370,6 +385,7 @@ fn column_spec(s: &LoadedScene, f: &FluidSection, eddy: bool) -> Result<ColumnSp
             AccelerationSource::Slabs => crate::coupling::coupled::FluidAcceleration::Slabs,
         },
         start: f.start,
+        top: f.top.unwrap_or(FluidTop::FreeStream),
     })
 }
 

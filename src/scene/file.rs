@@ -172,6 +172,20 @@ pub struct FluidSection {
     /// The column's state at t = 0 (spec/forcing.md, "The start").
     #[serde(default)]
     pub start: FluidStart,
+    /// What bounds the column above (spec/fluid.md, "The top"); default: the free stream,
+    /// or stress-free under a steady pressure gradient (whose u∞ = a t is unbounded).
+    #[serde(default)]
+    pub top: Option<FluidTop>,
+}
+
+/// The top of the column: held at the free stream u∞(t) (the seed's strictly oscillatory
+/// flow, no mean current), or stress-free (the column's momentum changes only by the
+/// pressure gradient, the grains and the wall).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FluidTop {
+    FreeStream,
+    StressFree,
 }
 
 /// How the fluid starts: at rest at a zero up-crossing of u∞ (the run's t = 0 is that

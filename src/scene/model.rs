@@ -4,7 +4,7 @@
 //! what a checkpoint stores.
 
 use super::build::Scene;
-use super::file::FluidStart;
+use super::file::{FluidStart, FluidTop};
 use super::load::SceneError;
 use crate::contact::ContactError;
 use crate::coupling::coupled::{CoupledState, CoupledWorld, FreeStream};
@@ -58,7 +58,7 @@ impl HeapBytes for Model {
 
 impl Model {
     /// Builds the model of `scene` from its bodies, its fluid at rest or as a plug at u∞(0)
-    /// (`fluid.start`).
+    /// (`fluid.start`), its top stress-free or held at u∞ (`fluid.top`).
     pub fn new(scene: &Scene) -> Result<Model, SceneError> {
         let engine_error = |e: &dyn std::fmt::Display| {
             scene
@@ -85,11 +85,14 @@ impl Model {
                     SlabColumn::new(c.slabs, c.thickness, c.properties, c.mixing, c.theta)
                         .map_err(|e| scene.loaded.error("fluid", e.to_string()))?;
                 // A new column is at rest; a plug start fills it with u∞(0).
+                let u0 = forcing.velocity(0.0);
                 if c.start == FluidStart::Plug {
-                    let u0 = forcing.velocity(0.0);
                     for (k, u) in u0.iter().enumerate() {
                         column.velocity_mut(k).fill(*u);
                     }
+                }
+                if c.top == FluidTop::FreeStream {
+                    column.hold_top_at_free_stream(u0);
                 }
                 Some((column, *c, forcing))
             }

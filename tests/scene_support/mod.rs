@@ -68,7 +68,8 @@ fluid_acceleration = true
 
 /// A small coupled scene: `grains` King-like grains on a lattice (no settle) in a
 /// 6 mm x 5 mm box under eq 2.1 with phase `phi_deg`, for `duration` s. Its fluid starts
-/// as a plug at u∞(0) (`fluid.start = "plug"`), the start these tests were written for.
+/// as a plug at u∞(0) (`fluid.start = "plug"`) under a stress-free top
+/// (`fluid.top = "stress_free"`), the column these tests were written for.
 pub fn coupled_scene(grains: usize, duration: f64, phi_deg: f64, beta_deg: f64) -> String {
     let box_and_effects = box_and_effects(beta_deg);
     format!(
@@ -87,6 +88,7 @@ k1_n_m = 1e4
 [fluid]
 slabs = 20
 start = "plug"
+top = "stress_free"
 
 [forcing.eq_2_1]
 period_s = 6.0
@@ -117,7 +119,8 @@ pub enum Bed {
 /// The composite shape of the composite bed (seed §5.5.1: sphericity 0.8).
 pub const COMPOSITE: &str = "{ r1_m = 0.00055, ratio = 0.5, gamma2_rad = 1.9634954084936207 }";
 
-/// A snapshot scene (fluid started as a plug at u∞(0), as when the snapshots were made):
+/// A snapshot scene (fluid started as a plug at u∞(0) under a stress-free top, as when the
+/// snapshots were made):
 /// eq 2.1 at phase `phi_deg` (T = 6 s, U_max = 1 m/s) over a bed on
 /// slope `beta_deg`, 10 ms from the settled bed, in a 6 mm × 5 mm box with 20 slabs.
 /// dt is given, so that a change of k1 changes the physics and not the step count: the
@@ -150,6 +153,7 @@ seed = 7
 [fluid]
 slabs = 20
 start = "plug"
+top = "stress_free"
 
 {forcing}
 {bed}"#
