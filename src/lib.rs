@@ -24,3 +24,4 @@ pub mod run;
 pub mod scene;
 pub mod shape;
 pub mod theory;
+pub mod validate;

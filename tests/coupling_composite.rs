@@ -7,7 +7,7 @@ use nalgebra::{UnitQuaternion, Vector3};
 use proptest::prelude::*;
 use std::f64::consts::PI;
 use surfdem::constants::{GRAVITY, QUARTZ_DENSITY};
-use surfdem::coupling::coupled::{CoupledWorld, CouplingError, FreeStream, DEFAULT_AREA_WEIGHT};
+use surfdem::coupling::coupled::{CoupledWorld, FreeStream, DEFAULT_AREA_WEIGHT};
 use surfdem::coupling::grain_force::{ball_pair_projected_areas, FluidGeometry, ForceTerms};
 use surfdem::coupling::slab_volume::BallPair;
 use surfdem::engine::World;
@@ -283,8 +283,8 @@ fn eq_5_2_and_section_5_6_1_shape_from_the_elements_matches_shape_composite() {
     let coupled = coupled.with_area_weight(1.0).unwrap();
     assert!((coupled.fluid_geometry(0).area / c.projected_area_max() - 1.0).abs() < 1e-12);
     assert_eq!(
-        coupled.with_area_weight(1.5).err(),
-        Some(CouplingError::BadAreaWeight(1.5))
+        coupled.with_area_weight(1.5).err().map(|e| e.to_string()),
+        Some("coupling.area_weight = 1.5 is out of range: allowed [0, 1]".to_string())
     );
 }
 

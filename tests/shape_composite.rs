@@ -7,7 +7,6 @@ use proptest::prelude::*;
 use std::f64::consts::PI;
 use surfdem::shape::composite::Composite;
 use surfdem::shape::sphere::Sphere;
-use surfdem::shape::ShapeError;
 
 const QUARTZ: f64 = surfdem::constants::QUARTZ_DENSITY;
 
@@ -411,7 +410,7 @@ fn invalid_parameters_name_parameter_and_range() {
     ];
     for (r1, ratio, gamma2, name, range) in cases {
         let err = Composite::new(r1, ratio, gamma2).unwrap_err();
-        assert!(matches!(err, ShapeError::OutOfRange { name: n, .. } if n == name));
+        assert_eq!(err.name, name);
         let msg = err.to_string();
         assert!(msg.starts_with(name) && msg.contains(range), "{msg}");
     }

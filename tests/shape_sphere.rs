@@ -2,7 +2,6 @@
 
 use std::f64::consts::PI;
 use surfdem::shape::sphere::Sphere;
-use surfdem::shape::ShapeError;
 
 const RADII: [f64; 4] = [1e-4, 5.5e-4, 2.5e-3, 1.7];
 const QUARTZ: f64 = surfdem::constants::QUARTZ_DENSITY;
@@ -71,7 +70,7 @@ fn projected_area_equals_strip_integral() {
 fn invalid_radius_is_rejected_naming_radius_and_range() {
     for bad in [0.0, -1e-3, f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
         let err = Sphere::new(bad).unwrap_err();
-        assert!(matches!(err, ShapeError::OutOfRange { name: "radius", .. }));
+        assert_eq!(err.name, "radius");
         let msg = err.to_string();
         assert!(msg.contains("radius") && msg.contains("> 0"), "{msg}");
     }

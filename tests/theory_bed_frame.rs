@@ -141,11 +141,11 @@ fn slope_rejects_vertical_or_overturned_beds() {
     assert_eq!(
         Slope::new(std::f64::consts::FRAC_PI_2, 0.0)
             .unwrap_err()
-            .param,
+            .name,
         "alpha"
     );
-    assert_eq!(Slope::new(0.0, -2.0).unwrap_err().param, "beta");
-    assert_eq!(Slope::new(f64::NAN, 0.0).unwrap_err().param, "alpha");
+    assert_eq!(Slope::new(0.0, -2.0).unwrap_err().name, "beta");
+    assert_eq!(Slope::new(f64::NAN, 0.0).unwrap_err().name, "alpha");
     let e = Slope::from_degrees(0.0, 95.0).unwrap_err();
-    assert_eq!((e.param, e.value), ("beta", 95.0), "{e}");
+    assert_eq!((e.name.as_ref(), e.value.as_str()), ("beta", "95"), "{e}");
 }

@@ -111,23 +111,23 @@ fn ferguson_church_2004_for_1_1_mm_in_fresh_water() {
 #[test]
 fn settler_rejects_bad_input() {
     let e = Settler::new(1e-3, 900.0, 1000.0, 1e-6, 9.81).unwrap_err();
-    assert_eq!(e.param, "grain_density", "{e}");
+    assert_eq!(e.name, "grain_density", "{e}");
     assert_eq!(
         Settler::new(0.0, 2650.0, 1000.0, 1e-6, 9.81)
             .unwrap_err()
-            .param,
+            .name,
         "diameter"
     );
     assert_eq!(
         Settler::new(1e-3, 2650.0, 1000.0, -1.0, 9.81)
             .unwrap_err()
-            .param,
+            .name,
         "kinematic_viscosity"
     );
     assert_eq!(
         Settler::new(1e-3, 2650.0, f64::NAN, 1e-6, 9.81)
             .unwrap_err()
-            .param,
+            .name,
         "fluid_density"
     );
 }

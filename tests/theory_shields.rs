@@ -210,7 +210,7 @@ fn eq_4_11_rejects_alpha_at_or_beyond_repose() {
             repose(),
         )
         .unwrap_err();
-        assert_eq!(e.param, "alpha", "{e}");
+        assert_eq!(e.name, "alpha", "{e}");
     }
 }
 
@@ -232,7 +232,7 @@ fn eq_4_11_rejects_beta_where_bed_is_unstable_at_rest() {
         assert_eq!(
             critical_shields_ratio(&Slope { alpha, beta }, repose())
                 .unwrap_err()
-                .param,
+                .name,
             "beta"
         );
     }
@@ -252,7 +252,7 @@ fn eq_4_11_rejects_repose_outside_0_90() {
     };
     for phi in [0.0, -0.1, std::f64::consts::FRAC_PI_2, f64::NAN] {
         assert_eq!(
-            critical_shields_ratio(&flat, phi).unwrap_err().param,
+            critical_shields_ratio(&flat, phi).unwrap_err().name,
             "repose"
         );
     }
@@ -331,18 +331,18 @@ proptest! {
 #[test]
 fn eq_4_3_rejects_bad_grain_and_inputs() {
     assert_eq!(
-        Grain::new(1.0, 1e-3, 9.81).unwrap_err().param,
+        Grain::new(1.0, 1e-3, 9.81).unwrap_err().name,
         "relative_density"
     );
-    assert_eq!(Grain::new(2.65, 0.0, 9.81).unwrap_err().param, "diameter");
+    assert_eq!(Grain::new(2.65, 0.0, 9.81).unwrap_err().name, "diameter");
     let grain = Grain::new(2.65, 1e-3, 9.81).unwrap();
     assert_eq!(
-        grain.friction_factor(0.05, 0.0).unwrap_err().param,
+        grain.friction_factor(0.05, 0.0).unwrap_err().name,
         "velocity"
     );
-    assert_eq!(grain.velocity(-0.1, 0.002).unwrap_err().param, "theta");
+    assert_eq!(grain.velocity(-0.1, 0.002).unwrap_err().name, "theta");
     assert_eq!(
-        grain.shields_number(-1.0, 1.0).unwrap_err().param,
+        grain.shields_number(-1.0, 1.0).unwrap_err().name,
         "friction_factor"
     );
 }
@@ -387,7 +387,7 @@ fn soulsby_1997_limits() {
     // D* = 2.5e5: the first term is 1e-6 and exp(−5000) = 0.
     assert_abs_diff_eq!(coarse, 0.055, epsilon = 2e-6);
     assert_eq!(
-        dimensionless_grain_size(&tiny, 0.0).unwrap_err().param,
+        dimensionless_grain_size(&tiny, 0.0).unwrap_err().name,
         "kinematic_viscosity"
     );
 }

@@ -51,8 +51,8 @@ fn ribberink_1998_coefficient_and_exponent() {
     let bad = BedloadLaw::Ribberink1998 { theta_c: -0.1 }
         .phi(1.0)
         .unwrap_err();
-    assert_eq!(bad.param, "theta_c");
-    assert_eq!(law.phi(f64::INFINITY).unwrap_err().param, "theta");
+    assert_eq!(bad.name, "theta_c");
+    assert_eq!(law.phi(f64::INFINITY).unwrap_err().name, "theta");
 }
 
 #[test]
@@ -70,7 +70,7 @@ fn flux_scale_for_1_1_mm_quartz_in_fresh_water() {
     assert_eq!(
         FluxScale::new(1e-3, 1000.0, 1000.0, 9.81)
             .unwrap_err()
-            .param,
+            .name,
         "grain_density"
     );
 }
@@ -80,9 +80,9 @@ fn eq_4_2_transverse_flux_at_10_degrees() {
     // q_t = 0.5 · (10π/180) · q_c; with q_c = 1 kg/m/s that is π/36.
     let q_t = transverse_flux(10f64.to_radians(), 1.0, TRANSVERSE_FLUX_K).unwrap();
     assert!((q_t - PI / 36.0).abs() <= 1e-15);
-    assert_eq!(transverse_flux(2.0, 1.0, 0.5).unwrap_err().param, "alpha");
+    assert_eq!(transverse_flux(2.0, 1.0, 0.5).unwrap_err().name, "alpha");
     assert_eq!(
-        transverse_flux(0.1, -1.0, 0.5).unwrap_err().param,
+        transverse_flux(0.1, -1.0, 0.5).unwrap_err().name,
         "total_along_flux"
     );
 }

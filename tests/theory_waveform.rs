@@ -5,7 +5,7 @@ use proptest::prelude::*;
 use proptest::test_runner::{Config, FileFailurePersistence};
 use std::f64::consts::{FRAC_PI_2, FRAC_PI_4, PI, TAU};
 use surfdem::theory::wave_stats::{self, WaveStats};
-use surfdem::theory::waveform::{HarmonicSeries, Waveform, WaveformError};
+use surfdem::theory::waveform::{HarmonicSeries, Waveform};
 
 const T: f64 = 6.0; // seed: T = 6 s for every waveform
 const PHIS: [f64; 5] = [0.0, PI / 8.0, FRAC_PI_4, 3.0 * PI / 8.0, FRAC_PI_2];
@@ -337,8 +337,8 @@ fn steady_flow_statistics() {
 #[test]
 fn invalid_parameters_are_errors_naming_the_parameter() {
     assert_eq!(
-        Waveform::eq_2_1(-1.0, 0.0, 1.0),
-        Err(WaveformError::Period(-1.0))
+        Waveform::eq_2_1(-1.0, 0.0, 1.0).unwrap_err().to_string(),
+        "period = -1 s is out of range: allowed finite and > 0"
     );
     assert!(Waveform::eq_2_1(f64::NAN, 0.0, 1.0)
         .unwrap_err()

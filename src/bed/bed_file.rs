@@ -3,6 +3,7 @@
 //! it back (grains start at rest). Positions are written with Rust's shortest
 //! round-trip formatting, so a bed reloads bit for bit.
 
+use crate::validate::OutOfRange;
 use nalgebra::Vector3;
 use std::io::Write;
 use std::path::{Path, PathBuf};
@@ -81,10 +82,7 @@ pub fn read(path: &Path) -> Result<Vec<BedSphere>, BedFileError> {
                 .ok_or_else(|| bad(format!("{name} = {field:?} is not a finite number")))?;
         }
         if v[0] <= 0.0 {
-            return Err(bad(format!(
-                "diameter_m = {} is out of range: allowed > 0",
-                v[0]
-            )));
+            return Err(bad(OutOfRange::new("diameter_m", v[0], "> 0").to_string()));
         }
         spheres.push(BedSphere {
             fixed,

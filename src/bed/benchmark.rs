@@ -13,6 +13,7 @@ use crate::engine::{
     Config, ContactModel, DtCheck, DtPolicy, Effects, EngineError, Stepper, World,
 };
 use crate::particle::ParticleSet;
+use crate::validate::OutOfRange;
 use nalgebra::Vector3;
 use std::path::Path;
 
@@ -95,10 +96,7 @@ pub fn read(path: &Path) -> Result<BenchmarkBed, BedFileError> {
                     .ok_or_else(|| bad(n, format!("{name} = {field:?} is not a finite number")))?;
             }
             if v[3] <= 0.0 {
-                return Err(bad(
-                    n,
-                    format!("diameter = {} is out of range: allowed > 0", v[3]),
-                ));
+                return Err(bad(n, OutOfRange::new("diameter", v[3], "> 0").to_string()));
             }
             spheres.push((Vector3::new(v[0], v[1], v[2]), v[3]));
         }

@@ -6,7 +6,7 @@
 //! [0.7, 1.7] mm (≈ ±3σ; spec/bed.md). Sampling is by rejection from the untruncated
 //! law with a seeded generator, so a bed is reproducible from its seed.
 
-use super::BedError;
+use crate::validate::OutOfRange;
 use rand::RngExt;
 use rand_pcg::Pcg64;
 
@@ -52,12 +52,12 @@ impl SizeDistribution {
     }
 
     /// Checks the parameters; `field` prefixes the names in the error.
-    pub fn validate(&self, field: &str) -> Result<(), BedError> {
+    pub fn validate(&self, field: &str) -> Result<(), OutOfRange> {
         let positive = |name: &str, v: f64| {
             if v.is_finite() && v > 0.0 {
                 Ok(())
             } else {
-                Err(BedError::new(
+                Err(OutOfRange::new(
                     format!("{field}.{name}"),
                     v,
                     "finite and > 0 m",
@@ -71,7 +71,7 @@ impl SizeDistribution {
                 positive("min_m", *min)?;
                 positive("max_m", *max)?;
                 if max < min {
-                    return Err(BedError::new(
+                    return Err(OutOfRange::new(
                         format!("{field}.max_m"),
                         max,
                         format!(">= min_m = {min}"),
@@ -83,14 +83,14 @@ impl SizeDistribution {
                 {
                     positive("median_m", *median)?;
                     if !(sigma_ln.is_finite() && *sigma_ln >= 0.0) {
-                        return Err(BedError::new(
+                        return Err(OutOfRange::new(
                             format!("{field}.sigma_ln"),
                             sigma_ln,
                             "finite and >= 0",
                         ));
                     }
                     if *sigma_ln == 0.0 && !(min..=max).contains(&median) {
-                        return Err(BedError::new(
+                        return Err(OutOfRange::new(
                             format!("{field}.median_m"),
                             median,
                             "inside [min_m, max_m] when sigma_ln = 0",
@@ -104,7 +104,7 @@ impl SizeDistribution {
                 mass_fractions,
             } => {
                 if diameters.is_empty() || diameters.len() != mass_fractions.len() {
-                    return Err(BedError::new(
+                    return Err(OutOfRange::new(
                         format!("{field}.mass_fractions"),
                         format!("{} entries", mass_fractions.len()),
                         format!(
@@ -119,7 +119,7 @@ impl SizeDistribution {
                 if mass_fractions.iter().any(|w| !(w.is_finite() && *w >= 0.0))
                     || mass_fractions.iter().sum::<f64>() <= 0.0
                 {
-                    return Err(BedError::new(
+                    return Err(OutOfRange::new(
                         format!("{field}.mass_fractions"),
                         format!("{mass_fractions:?}"),
                         "finite, >= 0, not all 0",

@@ -3,7 +3,7 @@
 //! above them, one grain per cell, with a small seeded jitter that breaks the
 //! lattice's symmetry without creating overlaps.
 
-use super::BedError;
+use crate::validate::OutOfRange;
 use nalgebra::Vector3;
 use rand::RngExt;
 use rand_pcg::Pcg64;
@@ -18,10 +18,14 @@ pub struct FixedLayer {
 }
 
 /// Centres of the fixed spheres (touching z = 0) for a box `lx` × `ly`.
-pub fn fixed_centres(layer: &FixedLayer, lx: f64, ly: f64) -> Result<Vec<Vector3<f64>>, BedError> {
+pub fn fixed_centres(
+    layer: &FixedLayer,
+    lx: f64,
+    ly: f64,
+) -> Result<Vec<Vector3<f64>>, OutOfRange> {
     let r = 0.5 * layer.diameter;
     if !(layer.diameter.is_finite() && layer.diameter > 0.0) {
-        return Err(BedError::new(
+        return Err(OutOfRange::new(
             "bed.fixed.diameter_m",
             layer.diameter,
             "finite and > 0 m",
@@ -36,7 +40,7 @@ pub fn fixed_centres(layer: &FixedLayer, lx: f64, ly: f64) -> Result<Vec<Vector3
     .enumerate()
     {
         if !(s.is_finite() && s >= layer.diameter) {
-            return Err(BedError::new(
+            return Err(OutOfRange::new(
                 format!("bed.fixed.{name}"),
                 s,
                 format!(">= the fixed diameter {} m", layer.diameter),
@@ -76,22 +80,22 @@ pub fn lattice_centres(
     [lx, ly]: [f64; 2],
     z_base: f64,
     rng: &mut Pcg64,
-) -> Result<Vec<Vector3<f64>>, BedError> {
+) -> Result<Vec<Vector3<f64>>, OutOfRange> {
     let Lattice { d_max, gap, jitter } = *lattice;
     if !(gap.is_finite() && gap > 0.0) {
-        return Err(BedError::new(
+        return Err(OutOfRange::new(
             "bed.lattice_gap",
             gap,
             "finite and > 0 (fraction of the largest diameter)",
         ));
     }
     if !(0.0..=1.0).contains(&jitter) {
-        return Err(BedError::new("bed.lattice_jitter", jitter, "[0, 1]"));
+        return Err(OutOfRange::new("bed.lattice_jitter", jitter, "[0, 1]"));
     }
     let s = d_max * (1.0 + gap);
     let (nx, ny) = ((lx / s).floor() as usize, (ly / s).floor() as usize);
     if nx == 0 || ny == 0 {
-        return Err(BedError::new(
+        return Err(OutOfRange::new(
             "domain.lx_m / domain.ly_m",
             format!("{lx} x {ly}"),
             format!(">= one lattice cell of {s} m (largest diameter x (1 + lattice_gap))"),

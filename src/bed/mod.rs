@@ -8,22 +8,3 @@ pub mod bed_file;
 pub mod benchmark;
 pub mod distribution;
 pub mod lattice;
-
-/// A bed parameter outside its allowed range.
-#[derive(Debug, Clone, PartialEq, thiserror::Error)]
-#[error("{field} = {value} is out of range: allowed {allowed}")]
-pub struct BedError {
-    pub field: String,
-    pub value: String,
-    pub allowed: String,
-}
-
-impl BedError {
-    pub fn new(field: impl Into<String>, value: impl ToString, allowed: impl Into<String>) -> Self {
-        BedError {
-            field: field.into(),
-            value: value.to_string(),
-            allowed: allowed.into(),
-        }
-    }
-}

@@ -107,9 +107,7 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
         ),
     };
     if args.steps == 0 {
-        return Err(CliError(
-            "--steps 0 is out of range: allowed an integer >= 1".into(),
-        ));
+        return Err(CliError::flag_out_of_range("steps", 0, "an integer >= 1"));
     }
     let mut subject = match (&args.scene, &args.bed) {
         (None, Some(bed)) => bed_subject(bed)?,

@@ -40,9 +40,7 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
         .jobs
         .unwrap_or_else(|| std::thread::available_parallelism().map_or(1, |n| n.get()));
     if jobs == 0 {
-        return Err(CliError(
-            "--jobs 0 is out of range: allowed an integer >= 1".into(),
-        ));
+        return Err(CliError::flag_out_of_range("jobs", 0, "an integer >= 1"));
     }
     let err = |e: campaign::expand::CampaignError| CliError(e.to_string());
     if let Some(dir) = &args.collect {

@@ -4,7 +4,7 @@
 use super::CliError;
 use crate::constants::QUARTZ_DENSITY;
 use crate::shape::composite::Composite;
-use crate::shape::ShapeError;
+use crate::validate::OutOfRange;
 use serde_json::{json, Value};
 
 #[derive(clap::Args)]
@@ -24,25 +24,18 @@ pub struct Args {
 }
 
 /// Library errors name the parameter as the flag does; prefix it with `--`.
-fn flag_error(e: ShapeError) -> CliError {
-    let ShapeError::OutOfRange {
-        name,
-        value,
-        allowed,
-    } = e;
-    CliError(format!(
-        "--{name} {value} is out of range: allowed {allowed}"
-    ))
+fn flag_error(e: OutOfRange) -> CliError {
+    CliError::flag_out_of_range(&e.name, e.value, &e.allowed)
 }
 
 /// Builds the particle and reports every mass property of seed §5.2 and §5.4 (SI units).
 pub fn run(args: &Args) -> Result<Value, CliError> {
     if !(args.density.is_finite() && args.density > 0.0) {
-        return Err(flag_error(ShapeError::OutOfRange {
-            name: "density",
-            value: args.density,
-            allowed: "finite and > 0 (kg/m3)",
-        }));
+        return Err(flag_error(OutOfRange::new(
+            "density",
+            args.density,
+            "finite and > 0 (kg/m3)",
+        )));
     }
     let p = Composite::new(args.r1, args.ratio, args.gamma2).map_err(flag_error)?;
     let rho = args.density;

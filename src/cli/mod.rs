@@ -51,6 +51,15 @@ enum Command {
 #[error("{0}")]
 pub struct CliError(pub String);
 
+impl CliError {
+    /// A command-line flag out of range: `--flag value is out of range: allowed …`.
+    pub fn flag_out_of_range(flag: &str, value: impl std::fmt::Display, allowed: &str) -> CliError {
+        CliError(format!(
+            "--{flag} {value} is out of range: allowed {allowed}"
+        ))
+    }
+}
+
 /// Entry point used by `src/main.rs`.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();

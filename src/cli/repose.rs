@@ -150,10 +150,8 @@ fn load(path: &Path) -> Result<(Vec<ReposeSetup>, usize), CliError> {
         }
     };
     if !(1..=10_000).contains(&scene.repeats) {
-        return Err(CliError(format!(
-            "{name}: repeats = {} is out of range: allowed [1, 10000]",
-            scene.repeats
-        )));
+        let e = crate::validate::OutOfRange::new("repeats", scene.repeats, "[1, 10000]");
+        return Err(CliError(format!("{name}: {e}")));
     }
     let setups: Vec<ReposeSetup> = shapes
         .into_iter()
@@ -236,15 +234,18 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
     let (setups, scene_repeats) = load(&args.scene)?;
     let repeats = args.repeats.unwrap_or(scene_repeats);
     if !(1..=10_000).contains(&repeats) {
-        return Err(CliError(format!(
-            "--repeats {repeats} is out of range: allowed [1, 10000]"
-        )));
+        return Err(CliError::flag_out_of_range(
+            "repeats",
+            repeats,
+            "[1, 10000]",
+        ));
     }
     if !(1..=64).contains(&args.threads) {
-        return Err(CliError(format!(
-            "--threads {} is out of range: allowed [1, 64]",
-            args.threads
-        )));
+        return Err(CliError::flag_out_of_range(
+            "threads",
+            args.threads,
+            "[1, 64]",
+        ));
     }
     std::fs::create_dir_all(&args.out)
         .map_err(|e| CliError(format!("{}: cannot create: {e}", args.out.display())))?;

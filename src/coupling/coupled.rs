@@ -28,8 +28,8 @@ use super::slab_volume::{for_each_body_slab, BallPair, SlabBody};
 use crate::engine::{Engine, World};
 use crate::fluid::column::SlabColumn;
 use crate::particle::{Bodies, BodyKind, Elements};
+use crate::validate::{require, OutOfRange};
 use nalgebra::Vector3;
-use thiserror::Error;
 
 /// N_z: concentration above which a slab counts as bed for the mixing-length origin
 /// (seed §3.2.2).
@@ -37,15 +37,6 @@ pub const DEFAULT_MIXING_THRESHOLD: f64 = 0.4;
 
 /// Free-stream acceleration a∞(t) (m s⁻², x and y) of the imposed pressure gradient.
 pub type FreeStream = Box<dyn Fn(f64) -> [f64; 2]>;
-
-/// Invalid coupled set-up.
-#[derive(Debug, Error, PartialEq)]
-pub enum CouplingError {
-    #[error("coupling.area_weight = {0} is out of range: allowed [0, 1]")]
-    BadAreaWeight(f64),
-    #[error("coupling.mixing_threshold = {0} is out of range: allowed (0, 1)")]
-    BadMixingThreshold(f64),
-}
 
 /// Which fluid acceleration Du_f/Dt eq 3.12's fluid-acceleration and added-mass terms use.
 ///
@@ -138,7 +129,7 @@ impl CoupledWorld {
         column: SlabColumn,
         terms: ForceTerms,
         free_stream: FreeStream,
-    ) -> Result<CoupledWorld, CouplingError> {
+    ) -> Result<CoupledWorld, OutOfRange> {
         world.enable_external();
         let state = CoupledState {
             world,
@@ -154,11 +145,13 @@ impl CoupledWorld {
 
     /// Replaces w in a composite's drag area A = A_min + w (A_max − A_min) (w in [0, 1];
     /// seed §5.6.1). Spheres are unaffected.
-    pub fn with_area_weight(mut self, w: f64) -> Result<CoupledWorld, CouplingError> {
-        if !(0.0..=1.0).contains(&w) {
-            return Err(CouplingError::BadAreaWeight(w));
-        }
-        self.state.area_weight = w;
+    pub fn with_area_weight(mut self, w: f64) -> Result<CoupledWorld, OutOfRange> {
+        self.state.area_weight = require(
+            "coupling.area_weight",
+            w,
+            (0.0..=1.0).contains(&w),
+            "[0, 1]",
+        )?;
         self.update_shapes();
         Ok(self)
     }
@@ -176,11 +169,13 @@ impl CoupledWorld {
     }
 
     /// Replaces N_z (in (0, 1)).
-    pub fn with_mixing_threshold(mut self, n_z: f64) -> Result<CoupledWorld, CouplingError> {
-        if !(n_z > 0.0 && n_z < 1.0) {
-            return Err(CouplingError::BadMixingThreshold(n_z));
-        }
-        self.state.mixing_threshold = n_z;
+    pub fn with_mixing_threshold(mut self, n_z: f64) -> Result<CoupledWorld, OutOfRange> {
+        self.state.mixing_threshold = require(
+            "coupling.mixing_threshold",
+            n_z,
+            n_z > 0.0 && n_z < 1.0,
+            "(0, 1)",
+        )?;
         self.update_concentration();
         Ok(self)
     }

@@ -19,6 +19,7 @@
 
 use super::eddy_viscosity::MixingLength;
 use super::tridiagonal;
+use crate::validate::{require, OutOfRange};
 
 /// Smallest fluid fraction 1 − N used in a slab's mass (a guard: packed
 /// spheres never exceed N ≈ 0.74, so this only acts on corrupted input).
@@ -40,34 +41,6 @@ impl Default for FluidProperties {
             density: crate::constants::SEAWATER_DENSITY,
             kinematic_viscosity: crate::constants::SEAWATER_KINEMATIC_VISCOSITY,
         }
-    }
-}
-
-/// Invalid fluid set-up.
-#[derive(Debug, thiserror::Error, PartialEq)]
-pub enum FluidError {
-    #[error("fluid.{field} = {value} is out of range: allowed {allowed}")]
-    OutOfRange {
-        field: &'static str,
-        value: f64,
-        allowed: &'static str,
-    },
-}
-
-fn check(
-    field: &'static str,
-    value: f64,
-    ok: bool,
-    allowed: &'static str,
-) -> Result<(), FluidError> {
-    if ok && value.is_finite() {
-        Ok(())
-    } else {
-        Err(FluidError::OutOfRange {
-            field,
-            value,
-            allowed,
-        })
     }
 }
 
@@ -131,25 +104,50 @@ impl SlabColumn {
         props: FluidProperties,
         mixing: Option<MixingLength>,
         theta: f64,
-    ) -> Result<SlabColumn, FluidError> {
-        check("n_slabs", n_slabs as f64, n_slabs >= 1, "at least 1 slab")?;
-        check("slab_thickness_m", thickness, thickness > 0.0, "> 0 m")?;
-        check(
-            "density_kg_m3",
+    ) -> Result<SlabColumn, OutOfRange> {
+        require(
+            "fluid.n_slabs",
+            n_slabs as f64,
+            n_slabs >= 1,
+            "at least 1 slab",
+        )?;
+        require(
+            "fluid.slab_thickness_m",
+            thickness,
+            thickness > 0.0,
+            "> 0 m",
+        )?;
+        require(
+            "fluid.density_kg_m3",
             props.density,
             props.density > 0.0,
             "> 0 kg/m3",
         )?;
-        check(
-            "kinematic_viscosity_m2_s",
+        require(
+            "fluid.kinematic_viscosity_m2_s",
             props.kinematic_viscosity,
             props.kinematic_viscosity > 0.0,
             "> 0 m2/s",
         )?;
-        check("theta", theta, (0.5..=1.0).contains(&theta), "[0.5, 1]")?;
+        require(
+            "fluid.theta",
+            theta,
+            (0.5..=1.0).contains(&theta),
+            "[0.5, 1]",
+        )?;
         if let Some(m) = mixing {
-            check("mixing_length_constant", m.kappa, m.kappa >= 0.0, ">= 0")?;
-            check("mixing_length_origin_m", m.z0, true, "a finite height in m")?;
+            require(
+                "fluid.mixing_length_constant",
+                m.kappa,
+                m.kappa >= 0.0,
+                ">= 0",
+            )?;
+            require(
+                "fluid.mixing_length_origin_m",
+                m.z0,
+                true,
+                "a finite height in m",
+            )?;
         }
         let zeros = || vec![0.0; n_slabs];
         Ok(SlabColumn {

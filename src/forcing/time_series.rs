@@ -3,6 +3,7 @@
 //! so the slabs, integrating a∞, follow the samples exactly (no differentiation noise
 //! is invented between samples).
 
+use crate::validate::OutOfRange;
 use std::path::{Path, PathBuf};
 
 /// A CSV forcing that cannot be used; every variant names the file.
@@ -71,10 +72,9 @@ impl TimeSeries {
             let speed = |k: usize, name: &str| -> Result<f64, TimeSeriesError> {
                 let v = value(k, name)?;
                 if v.abs() > super::MAX_SPEED_M_S {
-                    return Err(bad(format!(
-                        "{name} = {v} is out of range: allowed [-{m}, {m}] m/s",
-                        m = super::MAX_SPEED_M_S
-                    )));
+                    let m = super::MAX_SPEED_M_S;
+                    let e = OutOfRange::new(name.to_string(), v, format!("[-{m}, {m}] m/s"));
+                    return Err(bad(e.to_string()));
                 }
                 Ok(v)
             };

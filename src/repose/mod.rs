@@ -30,30 +30,22 @@ pub use failure::{critical_angle, stop_angle, Failure, Hold};
 pub use protocol::{run, settled_bed};
 pub use validate::validate;
 
-use crate::bed::BedError;
 use crate::constants::QUARTZ_DENSITY;
 use crate::contact::ContactError;
 use crate::engine::EngineError;
 use crate::particle::ParticleError;
-use crate::shape::ShapeError;
+use crate::validate::OutOfRange;
 
 /// A parameter outside its range, or a failure of a lower layer.
 #[derive(Debug, thiserror::Error)]
 pub enum ReposeError {
-    #[error("{field} = {value} is out of range: allowed {allowed}")]
-    OutOfRange {
-        field: &'static str,
-        value: f64,
-        allowed: &'static str,
-    },
+    /// A parameter, a bed or a shape out of range.
     #[error(transparent)]
-    Bed(#[from] BedError),
+    OutOfRange(#[from] OutOfRange),
     #[error(transparent)]
     Engine(#[from] EngineError),
     #[error(transparent)]
     Contact(#[from] ContactError),
-    #[error(transparent)]
-    Shape(#[from] ShapeError),
     #[error(transparent)]
     Particle(#[from] ParticleError),
 }

@@ -3,6 +3,7 @@
 
 use super::{GrainShape, ReposeError, ReposeSetup};
 use crate::shape::composite::Composite;
+use crate::validate::{require, OutOfRange};
 
 fn check(
     field: &'static str,
@@ -10,15 +11,7 @@ fn check(
     ok: bool,
     allowed: &'static str,
 ) -> Result<f64, ReposeError> {
-    if ok && value.is_finite() {
-        Ok(value)
-    } else {
-        Err(ReposeError::OutOfRange {
-            field,
-            value,
-            allowed,
-        })
-    }
+    Ok(require(field, value, ok, allowed)?)
 }
 
 /// Every field of `s` in its allowed range.
@@ -92,11 +85,12 @@ pub fn validate(s: &ReposeSetup) -> Result<(), ReposeError> {
         "[tilt.start_deg, 90) deg",
     )?;
     if s.failure.speeds.is_empty() {
-        return Err(ReposeError::OutOfRange {
-            field: "failure.speeds_sqrt_gd",
-            value: f64::NAN,
-            allowed: "a non-empty list of values > 0 (units of sqrt(g d))",
-        });
+        return Err(OutOfRange::new(
+            "failure.speeds_sqrt_gd",
+            f64::NAN,
+            "a non-empty list of values > 0 (units of sqrt(g d))",
+        )
+        .into());
     }
     for &v in &s.failure.speeds {
         check(

@@ -6,9 +6,9 @@
 use super::file::*;
 use super::limits::within;
 use super::load::{LoadedScene, SceneError};
+use crate::bed::bed_file;
 use crate::bed::distribution::SizeDistribution;
 use crate::bed::lattice::{fixed_centres, lattice_centres, FixedLayer, Lattice};
-use crate::bed::{bed_file, BedError};
 use crate::coupling::grain_force::ForceTerms;
 use crate::engine::{timestep, Config, ContactModel, DtCheck, DtPolicy, Effects, Engine, Stepper};
 use crate::fluid::column::FluidProperties;
@@ -18,6 +18,7 @@ use crate::particle::ParticleSet;
 use crate::shape::composite::Composite;
 use crate::theory::bed_frame::Slope;
 use crate::theory::waveform::Waveform;
+use crate::validate::{require, OutOfRange};
 use nalgebra::{UnitQuaternion, Vector3};
 use rand::SeedableRng;
 use rand_pcg::Pcg64;
@@ -92,7 +93,7 @@ pub struct Scene {
     pub settle: Option<SettleSection>,
 }
 
-/// Range check helper: `Err` names the field and the allowed range.
+/// [`crate::validate::require`] for a scene key: `Err` names the key (and its line).
 fn check(
     scene: &LoadedScene,
     field: &str,
@@ -100,19 +101,12 @@ fn check(
     ok: bool,
     allowed: &str,
 ) -> Result<f64, SceneError> {
-    if ok && value.is_finite() {
-        Ok(value)
-    } else {
-        Err(scene.error(
-            field,
-            format!("{field} = {value} is out of range: allowed {allowed}"),
-        ))
-    }
+    require(field.to_string(), value, ok, allowed.to_string()).map_err(|e| range_error(scene, e))
 }
 
-fn bed_error(scene: &LoadedScene, e: BedError) -> SceneError {
-    let field = e.field.clone();
-    scene.error(&field, e.to_string())
+/// A range error at its scene key.
+fn range_error(scene: &LoadedScene, e: OutOfRange) -> SceneError {
+    scene.error(&e.name, e.to_string())
 }
 
 impl Scene {
@@ -242,9 +236,11 @@ impl Scene {
             (Some(dt), Some((tc, max))) => {
                 let dt = within(s, "run.dt_s", "run.dt_s", dt)?;
                 if dt > max && dt_check.policy == DtPolicy::Refuse {
-                    return Err(s.error("run.dt_s", format!(
-                        "run.dt_s = {dt:e} is out of range: allowed <= {max:e} s = collision time {tc:e} s / steps_per_collision {} (or set run.dt_policy = \"warn\")",
-                        dt_check.steps_per_collision)));
+                    let allowed = format!(
+                        "<= {max:e} s = collision time {tc:e} s / steps_per_collision {} (or set run.dt_policy = \"warn\")",
+                        dt_check.steps_per_collision);
+                    let e = OutOfRange::new("run.dt_s", format!("{dt:e}"), allowed);
+                    return Err(range_error(s, e));
                 }
                 dt
             }
@@ -655,12 +651,8 @@ fn check_bed_file(
     }
     for (k, b) in spheres.iter().enumerate() {
         if !d.contains(b.diameter) {
-            return bad(format!(
-                "line {}: diameter_m = {} is out of range: allowed {}",
-                line(k),
-                b.diameter,
-                d.range()
-            ));
+            let e = OutOfRange::new("diameter_m", b.diameter, d.range());
+            return bad(format!("line {}: {e}", line(k)));
         }
         if !b.centre.iter().all(|&c| p.contains(c)) {
             return bad(format!(
@@ -790,7 +782,7 @@ fn generated_bed(
         ),
     };
     dist.validate(&format!("bed.distribution.{kind}"))
-        .map_err(|e| bed_error(s, e))?;
+        .map_err(|e| range_error(s, e))?;
     let mut rng = Pcg64::seed_from_u64(seed);
     let mut out = Vec::new();
     let mut z_base = 0.0;
@@ -817,7 +809,7 @@ fn generated_bed(
             diameter: fx.diameter_m,
             spacing: [fx.spacing_x_m, fx.spacing_y_m],
         };
-        for c in fixed_centres(&layer, lx, ly).map_err(|e| bed_error(s, e))? {
+        for c in fixed_centres(&layer, lx, ly).map_err(|e| range_error(s, e))? {
             out.push(BodySpec::Sphere {
                 fixed: true,
                 diameter: fx.diameter_m,
@@ -841,7 +833,7 @@ fn generated_bed(
         jitter: bed.lattice_jitter,
     };
     let centres =
-        lattice_centres(&lattice, n, [lx, ly], z_base, &mut rng).map_err(|e| bed_error(s, e))?;
+        lattice_centres(&lattice, n, [lx, ly], z_base, &mut rng).map_err(|e| range_error(s, e))?;
     for c in centres {
         let diameter = dist.sample(&mut rng);
         out.push(BodySpec::Sphere {

@@ -6,6 +6,7 @@
 
 use super::load::{LoadedScene, SceneError};
 use crate::forcing::MAX_SPEED_M_S;
+use crate::validate::OutOfRange;
 
 /// An interval of allowed values, with its unit and the reason for its bounds.
 #[derive(Debug, Clone, Copy)]
@@ -153,11 +154,12 @@ pub fn within(s: &LoadedScene, key: &str, field: &str, value: f64) -> Result<f64
     } else {
         Err(s.error(
             field,
-            format!(
-                "{field} = {value} is out of range: allowed {} ({})",
-                l.range(),
-                l.why
-            ),
+            OutOfRange::new(
+                field.to_string(),
+                value,
+                format!("{} ({})", l.range(), l.why),
+            )
+            .to_string(),
         ))
     }
 }

@@ -7,7 +7,7 @@
 //! (ball 1 ∩ z ≤ 0) ∪ (ball 2 ∩ z ≥ 0), the intersection circle having radius
 //! R1 sin γ1 = R2 sin γ2.
 
-pub use super::ShapeError;
+use crate::validate::OutOfRange;
 use std::f64::consts::PI;
 
 /// Composite particle. Build it with [`Composite::new`], which enforces the
@@ -68,21 +68,17 @@ impl Composite {
     /// Validated constructor. `r1` finite and > 0 (m); `ratio` = R2:R1 in (0, 1];
     /// `gamma2` in [0, π] (rad). Then R2 = ratio·R1 and γ1 = asin(ratio·sin γ2) ∈ [0, π/2]
     /// (the intersection circle R1 sin γ1 = R2 sin γ2, seed Fig. 5.1).
-    pub fn new(r1: f64, ratio: f64, gamma2: f64) -> Result<Composite, ShapeError> {
+    pub fn new(r1: f64, ratio: f64, gamma2: f64) -> Result<Composite, OutOfRange> {
         let r1 = super::positive_length("r1", r1)?;
         if !(ratio > 0.0 && ratio <= 1.0) {
-            return Err(ShapeError::OutOfRange {
-                name: "ratio",
-                value: ratio,
-                allowed: "(0, 1] (R2:R1)",
-            });
+            return Err(OutOfRange::new("ratio", ratio, "(0, 1] (R2:R1)"));
         }
         if !(0.0..=PI).contains(&gamma2) {
-            return Err(ShapeError::OutOfRange {
-                name: "gamma2",
-                value: gamma2,
-                allowed: "[0, π] rad (π = 3.141592653589793)",
-            });
+            return Err(OutOfRange::new(
+                "gamma2",
+                gamma2,
+                "[0, π] rad (π = 3.141592653589793)",
+            ));
         }
         // asin(ratio·sin γ2) written as an atan2 whose cosine argument
         // 1 − ratio² sin² γ2 = (1 − ratio)(1 + ratio) + ratio² cos² γ2 has no

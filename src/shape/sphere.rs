@@ -1,7 +1,7 @@
 //! Solid homogeneous sphere: the seed's default particle (chs. 2–4) and the
 //! γ2 = 0 limit of the composite particle (Fig. 5.2a). Spec: `spec/shape-sphere.md`.
 
-pub use super::ShapeError;
+use crate::validate::OutOfRange;
 use std::f64::consts::PI;
 
 /// A solid sphere of radius `radius` (m).
@@ -12,7 +12,7 @@ pub struct Sphere {
 
 impl Sphere {
     /// Validated constructor: `radius` must be finite and > 0 (m).
-    pub fn new(radius: f64) -> Result<Sphere, ShapeError> {
+    pub fn new(radius: f64) -> Result<Sphere, OutOfRange> {
         super::positive_length("radius", radius).map(|radius| Sphere { radius })
     }
 

@@ -34,12 +34,12 @@ impl Slope {
     /// Same as [`Slope::new`] with the angles in degrees.
     pub fn from_degrees(alpha_deg: f64, beta_deg: f64) -> Result<Self, OutOfRange> {
         Self::new(alpha_deg.to_radians(), beta_deg.to_radians()).map_err(|e| {
-            let value = if e.param == "alpha" {
+            let value = if e.name == "alpha" {
                 alpha_deg
             } else {
                 beta_deg
             };
-            OutOfRange::new(e.param, value, "(-90, 90) degrees")
+            OutOfRange::new(e.name, value, "(-90, 90) degrees")
         })
     }
 

@@ -1,6 +1,8 @@
 //! Energetics (Bagnold/Bowen/Bailard) bedload laws and equilibrium slopes (seed eqs 2.2, 2.3,
 //! 3.1, 3.2, 3.18, 3.19). Fluxes are mass per unit width per unit time, kg m⁻¹ s⁻¹.
 
+use crate::validate::{require, require_positive, OutOfRange};
+
 /// Best-fit k of eq 3.18 (seed §3.4.2, Fig. 3.8), kg s² m⁻⁴.
 pub const SEED_K: f64 = 0.8;
 /// Best-fit K_a of eq 3.18, kg s m⁻².
@@ -10,42 +12,17 @@ pub const SEED_A_CRIT: f64 = 1.0;
 /// tan φ_r of eqs 2.2, 2.3 (Bagnold 1956).
 pub const TAN_PHI_R: f64 = 0.63;
 
-/// Invalid parameter; each variant names the parameter and its allowed range.
+/// Invalid parameter (naming it and its allowed range), or no samples.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum EnergeticsError {
-    #[error("{name} = {value} is out of range: allowed {allowed}")]
-    OutOfRange {
-        name: &'static str,
-        value: f64,
-        allowed: &'static str,
-    },
+    #[error(transparent)]
+    OutOfRange(#[from] OutOfRange),
     #[error("velocity samples are empty")]
     NoSamples,
 }
 
-fn require(
-    name: &'static str,
-    value: f64,
-    allowed: &'static str,
-    ok: bool,
-) -> Result<f64, EnergeticsError> {
-    if ok && value.is_finite() {
-        Ok(value)
-    } else {
-        Err(EnergeticsError::OutOfRange {
-            name,
-            value,
-            allowed,
-        })
-    }
-}
-
-fn positive(name: &'static str, value: f64) -> Result<f64, EnergeticsError> {
-    require(name, value, "finite and > 0", value > 0.0)
-}
-
-fn finite(name: &'static str, value: f64) -> Result<f64, EnergeticsError> {
-    require(name, value, "finite", true)
+fn finite(name: &'static str, value: f64) -> Result<f64, OutOfRange> {
+    require(name, value, true, "finite")
 }
 
 /// Sediment, fluid and bed constants of eqs 3.1 and 3.19 (SI units).
@@ -65,17 +42,17 @@ pub struct Energetics {
 
 impl Energetics {
     fn validated(&self) -> Result<Self, EnergeticsError> {
-        positive("rho_s", self.rho_s)?;
-        positive("rho", self.rho)?;
+        require_positive("rho_s", self.rho_s)?;
+        require_positive("rho", self.rho)?;
         require(
             "rho",
             self.rho,
-            "finite, > 0 and < rho_s",
             self.rho < self.rho_s,
+            "finite, > 0 and < rho_s",
         )?;
-        positive("g", self.g)?;
-        positive("c_f", self.c_f)?;
-        positive("tan_phi", self.tan_phi)?;
+        require_positive("g", self.g)?;
+        require_positive("c_f", self.c_f)?;
+        require_positive("tan_phi", self.tan_phi)?;
         Ok(*self)
     }
 
@@ -87,12 +64,12 @@ impl Energetics {
 
     /// Eq 3.19: k = ρs ρ c_f e_b / (g (ρs − ρ) tan φ), kg s² m⁻⁴.
     pub fn k(&self, e_b: f64) -> Result<f64, EnergeticsError> {
-        Ok(positive("e_b", e_b)? * self.k_per_efficiency()?)
+        Ok(require_positive("e_b", e_b)? * self.k_per_efficiency()?)
     }
 
     /// Eq 3.19 solved for the bedload efficiency: e_b = k g (ρs − ρ) tan φ / (ρs ρ c_f).
     pub fn bedload_efficiency(&self, k: f64) -> Result<f64, EnergeticsError> {
-        Ok(positive("k", k)? / self.k_per_efficiency()?)
+        Ok(require_positive("k", k)? / self.k_per_efficiency()?)
     }
 }
 
@@ -130,11 +107,7 @@ pub fn bailard_flux<const D: usize>(
         return Err(EnergeticsError::NoSamples);
     }
     if let Some(bad) = u.iter().flatten().find(|x| !x.is_finite()) {
-        return Err(EnergeticsError::OutOfRange {
-            name: "u",
-            value: *bad,
-            allowed: "finite",
-        });
+        return Err(OutOfRange::new("u", bad, "finite").into());
     }
     let n = u.len() as f64;
     let mut u_bar = [0.0; D];
@@ -165,7 +138,7 @@ pub fn bailard_flux<const D: usize>(
 
 /// Eq 3.2: ⟨q⟩ = k ⟨u³⟩ (horizontal bed, no mean current, cross-shore), kg m⁻¹ s⁻¹.
 pub fn bailard_oscillatory(k: f64, u3: f64) -> Result<f64, EnergeticsError> {
-    Ok(positive("k", k)? * finite("u3", u3)?)
+    Ok(require_positive("k", k)? * finite("u3", u3)?)
 }
 
 /// Eq 3.18, literal: ⟨q⟩ = k⟨u³⟩ + K_a (a_spike − a_crit) if a_spike ≥ a_crit, else k⟨u³⟩.
@@ -182,9 +155,9 @@ pub fn modified_bailard(
     let velocity_term = bailard_oscillatory(k, u3)?;
     let (a_spike, k_a) = (
         finite("a_spike", a_spike)?,
-        require("k_a", k_a, "finite and >= 0", k_a >= 0.0)?,
+        require("k_a", k_a, k_a >= 0.0, "finite and >= 0")?,
     );
-    let a_crit = require("a_crit", a_crit, "finite and >= 0", a_crit >= 0.0)?;
+    let a_crit = require("a_crit", a_crit, a_crit >= 0.0, "finite and >= 0")?;
     Ok(velocity_term
         + if a_spike >= a_crit {
             k_a * (a_spike - a_crit)
@@ -195,19 +168,19 @@ pub fn modified_bailard(
 
 /// Eq 2.2 (Inman & Bagnold 1963): tan β = tan φ_r (1 − c)/(1 + c), c = offshore/onshore dissipation.
 pub fn inman_bagnold_slope(c: f64, tan_phi_r: f64) -> Result<f64, EnergeticsError> {
-    let c = require("c", c, "finite and >= 0", c >= 0.0)?;
-    Ok(positive("tan_phi_r", tan_phi_r)? * (1.0 - c) / (1.0 + c))
+    let c = require("c", c, c >= 0.0, "finite and >= 0")?;
+    Ok(require_positive("tan_phi_r", tan_phi_r)? * (1.0 - c) / (1.0 + c))
 }
 
 /// Eq 2.3 (Bailard & Inman 1981): tan β = tan φ_r ⟨u³⟩/⟨|u|³⟩.
 pub fn bailard_inman_slope(u3: f64, abs_u3: f64, tan_phi_r: f64) -> Result<f64, EnergeticsError> {
-    let abs_u3 = positive("abs_u3", abs_u3)?;
+    let abs_u3 = require_positive("abs_u3", abs_u3)?;
     // |⟨u³⟩| ≤ ⟨|u|³⟩ always; allow round-off of a few ulps.
     let u3 = require(
         "u3",
         u3,
-        "finite with |u3| <= abs_u3",
         u3.abs() <= abs_u3 * (1.0 + 1e-12),
+        "finite with |u3| <= abs_u3",
     )?;
-    Ok(positive("tan_phi_r", tan_phi_r)? * u3 / abs_u3)
+    Ok(require_positive("tan_phi_r", tan_phi_r)? * u3 / abs_u3)
 }

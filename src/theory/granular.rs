@@ -121,11 +121,11 @@ mod tests {
         // 1/((1 + 1.54e-6)^{1/3} − 1) ≈ 3/1.54e-6 ≈ 1.95e6.
         assert!(near > 1e6, "{near}");
         assert_eq!(
-            linear_concentration(0.65, 0.65).unwrap_err().param,
+            linear_concentration(0.65, 0.65).unwrap_err().name,
             "concentration"
         );
         assert_eq!(
-            linear_concentration(0.3, 1.0).unwrap_err().param,
+            linear_concentration(0.3, 1.0).unwrap_err().name,
             "max_concentration"
         );
     }
@@ -141,7 +141,7 @@ mod tests {
         assert_eq!(
             bagnold_number(RHO_S, 1.1e-3, 1.0, 1.0, 0.0)
                 .unwrap_err()
-                .param,
+                .name,
             "dynamic_viscosity"
         );
     }
@@ -162,7 +162,7 @@ mod tests {
         assert_eq!(
             dingler_inman_number(1.0, 1e-3, 900.0, RHO, G)
                 .unwrap_err()
-                .param,
+                .name,
             "grain_density"
         );
     }

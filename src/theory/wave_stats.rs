@@ -12,6 +12,8 @@ use super::waveform::{wrap_time, Waveform};
 pub const MIN_SAMPLES: usize = 16;
 
 /// Relative variance below which a series counts as constant and has no skewness.
+use crate::validate::OutOfRange;
+
 const CONSTANT_RELATIVE_VARIANCE: f64 = 1e-20;
 
 /// Invalid input to the statistics.
@@ -19,12 +21,11 @@ const CONSTANT_RELATIVE_VARIANCE: f64 = 1e-20;
 pub enum StatsError {
     #[error("samples are empty: need at least one sample per period")]
     Empty,
-    #[error("samples = {0} is out of range: allowed >= {MIN_SAMPLES}")]
-    TooFewSamples(usize),
+    /// Too few samples, or a bad time step.
+    #[error(transparent)]
+    OutOfRange(#[from] OutOfRange),
     #[error("velocity and acceleration series differ in length ({u} and {a})")]
     LengthMismatch { u: usize, a: usize },
-    #[error("dt = {0} s is out of range: allowed finite and > 0")]
-    TimeStep(f64),
     #[error("sample {index} is not finite ({value})")]
     NonFinite { index: usize, value: f64 },
 }
@@ -42,11 +43,16 @@ fn check_samples(x: &[f64]) -> Result<(), StatsError> {
     }
 }
 
+/// The error for `n` samples, fewer than [`MIN_SAMPLES`].
+fn too_few(n: usize) -> StatsError {
+    OutOfRange::new("samples", n, format!(">= {MIN_SAMPLES}")).into()
+}
+
 fn check_dt(dt: f64) -> Result<(), StatsError> {
     if dt.is_finite() && dt > 0.0 {
         Ok(())
     } else {
-        Err(StatsError::TimeStep(dt))
+        Err(OutOfRange::new("dt", format!("{dt} s"), "finite and > 0").into())
     }
 }
 
@@ -222,7 +228,7 @@ fn bisect_sign_change(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
 /// analytic acceleration, and I = ∫ a dt by composite Gauss–Legendre quadrature of a(t).
 pub fn waveform_impulse(w: &Waveform, n: usize) -> Result<Option<Impulse>, StatsError> {
     if n < MIN_SAMPLES {
-        return Err(StatsError::TooFewSamples(n));
+        return Err(too_few(n));
     }
     let (dt, _, a) = w.sample(n);
     let Some((peak, first, last)) = positive_lobe(&a) else {
@@ -292,7 +298,7 @@ impl WaveStats {
     /// (kinked u, jumping a) converges as O(1/n²) for u moments and O(1/n) for a moments.
     pub fn of_waveform(w: &Waveform, n: usize) -> Result<Self, StatsError> {
         if n < MIN_SAMPLES {
-            return Err(StatsError::TooFewSamples(n));
+            return Err(too_few(n));
         }
         let (dt, u, a) = w.sample(n);
         Ok(Self {

@@ -14,46 +14,46 @@ use std::f64::consts::{FRAC_PI_2, TAU};
 /// Number of harmonics in the seed's truncated series (eqs 2.1, 3.14, 4.1).
 pub const SEED_HARMONICS: usize = 5;
 
+use crate::validate::OutOfRange;
+
 /// Samples per period used to bracket every local maximum before refinement.
 const BRACKET_SAMPLES: usize = 1024;
 
-/// Invalid waveform parameters; each variant names the parameter and its allowed range.
+/// Invalid waveform parameters, naming the parameter and its allowed range.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum WaveformError {
-    #[error("period = {0} s is out of range: allowed finite and > 0")]
-    Period(f64),
-    #[error("u_max = {0} m/s is out of range: allowed finite and >= 0")]
-    UMax(f64),
-    #[error("phi = {0} rad is out of range: allowed finite")]
-    Phi(f64),
-    #[error("u = {0} m/s is out of range: allowed finite")]
-    Velocity(f64),
+    /// period, u_max, phi or a velocity sample out of range (the value with its unit).
+    #[error(transparent)]
+    OutOfRange(#[from] OutOfRange),
     #[error("harmonic amplitudes and phases must be finite and equally many (got {amplitudes} and {phases})")]
     Harmonics { amplitudes: usize, phases: usize },
 }
 
-fn check_period(period: f64) -> Result<f64, WaveformError> {
-    if period.is_finite() && period > 0.0 {
-        Ok(period)
+/// `value` if `ok` and finite; the message gives the value with its unit.
+fn check(
+    name: &'static str,
+    value: f64,
+    unit: &str,
+    ok: bool,
+    allowed: &'static str,
+) -> Result<f64, WaveformError> {
+    if ok && value.is_finite() {
+        Ok(value)
     } else {
-        Err(WaveformError::Period(period))
+        Err(OutOfRange::new(name, format!("{value} {unit}"), allowed).into())
     }
+}
+
+fn check_period(period: f64) -> Result<f64, WaveformError> {
+    check("period", period, "s", period > 0.0, "finite and > 0")
 }
 
 fn check_u_max(u_max: f64) -> Result<f64, WaveformError> {
-    if u_max.is_finite() && u_max >= 0.0 {
-        Ok(u_max)
-    } else {
-        Err(WaveformError::UMax(u_max))
-    }
+    check("u_max", u_max, "m/s", u_max >= 0.0, "finite and >= 0")
 }
 
 fn check_phi(phi: f64) -> Result<f64, WaveformError> {
-    if phi.is_finite() {
-        Ok(phi)
-    } else {
-        Err(WaveformError::Phi(phi))
-    }
+    check("phi", phi, "rad", true, "finite")
 }
 
 /// t reduced to [0, period) (`rem_euclid` can round a tiny negative t up to `period` itself).
@@ -242,9 +242,7 @@ impl Waveform {
 
     /// Steady flow u = U (any sign); `period` is the averaging window used by the statistics.
     pub fn steady(period: f64, u: f64) -> Result<Self, WaveformError> {
-        if !u.is_finite() {
-            return Err(WaveformError::Velocity(u));
-        }
+        check("u", u, "m/s", true, "finite")?;
         Ok(Self {
             period: check_period(period)?,
             shape: Shape::Steady { u },

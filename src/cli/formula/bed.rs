@@ -87,7 +87,7 @@ fn viscosity() -> Param {
 
 /// A library range error as a CLI error naming the command-line flag.
 fn cli_err(e: OutOfRange) -> CliError {
-    let flag = match e.param {
+    let flag = match e.name.as_ref() {
         "grain_density" => "density",
         "alpha" => "alpha-deg",
         "beta" => "beta-deg",
@@ -124,10 +124,11 @@ fn critical_shields(v: &Values) -> Result<Value, CliError> {
         return Err(beta_error());
     }
     let slope = Slope::from_degrees(a, b).map_err(cli_err)?;
-    let ratio = shields::critical_shields_ratio(&slope, repose_rad).map_err(|e| match e.param {
-        "beta" => beta_error(),
-        _ => cli_err(e),
-    })?;
+    let ratio =
+        shields::critical_shields_ratio(&slope, repose_rad).map_err(|e| match e.name.as_ref() {
+            "beta" => beta_error(),
+            _ => cli_err(e),
+        })?;
     let theta_c = ratio * v.num("theta-c0");
     Ok(json!({"ratio": ratio, "theta_c": theta_c, "velocity_ratio": ratio.sqrt()}))
 }
@@ -238,7 +239,7 @@ fn transverse_flux(v: &Values) -> Result<Value, CliError> {
         v.num("total-flux"),
         v.num("k"),
     )
-    .map_err(|e| match e.param {
+    .map_err(|e| match e.name.as_ref() {
         "alpha" => out_of_range("alpha-deg", v.num("alpha-deg"), "(-90, 90) deg"),
         _ => cli_err(e),
     })?;

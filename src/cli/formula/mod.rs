@@ -85,10 +85,11 @@ impl Values {
 }
 
 /// An out-of-range error for a constraint that depends on several parameters.
-pub fn out_of_range(param: &str, value: f64, allowed: &str) -> CliError {
-    CliError(format!(
-        "--{param} = {value} is out of range: allowed {allowed}"
-    ))
+pub fn out_of_range(param: &str, value: impl std::fmt::Display, allowed: &str) -> CliError {
+    CliError(
+        crate::validate::OutOfRange::new(format!("--{param}"), value, allowed.to_string())
+            .to_string(),
+    )
 }
 
 fn registry() -> Vec<Formula> {
