@@ -359,3 +359,36 @@ fn summarise_gives_the_mean_and_student_t_interval_over_seeds() {
         "{e}"
     );
 }
+
+/// `--summarise A B --period 0`: the runs of two folders pooled, each contributing its
+/// period 0 (transient or not: King's single pulse from rest); a run in both is refused.
+#[test]
+fn summarise_pools_folders_and_takes_one_period() {
+    let dir = scratch("campaign_summarise_pooled");
+    let header = "name,material.k1_n_m,seed,period,transient,onshore_transport_kg_m\n";
+    for (folder, rows) in [
+        ("a", "s1,1000,1,0,true,1\ns1,1000,1,1,false,100\n"),
+        ("b", "s2,1000,2,0,true,3\ns2,1000,2,1,false,300\n"),
+        ("c", "s2,1000,2,0,true,5\n"),
+    ] {
+        std::fs::create_dir_all(dir.join(folder)).unwrap();
+        std::fs::write(dir.join(folder).join("results.csv"), format!("{header}{rows}")).unwrap();
+    }
+    let args = |folders: &[&'static str], period: &'static str| {
+        let mut a = vec!["campaign", "--summarise"];
+        a.extend_from_slice(folders);
+        a.extend_from_slice(&["--x", "material.k1_n_m", "--y", "onshore_transport_kg_m"]);
+        if !period.is_empty() {
+            a.extend_from_slice(&["--period", period]);
+        }
+        a
+    };
+    let v = ok(&dir, &args(&["a", "b"], "0"));
+    let p = &v["points"][0];
+    assert_eq!((p["n"].as_u64(), p["mean"].as_f64()), (Some(2), Some(2.0)), "{v}");
+    // Without --period: the non-transient periods, 100 and 300.
+    let v = ok(&dir, &args(&["a", "b"], ""));
+    assert_eq!(v["points"][0]["mean"].as_f64(), Some(200.0), "{v}");
+    let e = error(&dir, &args(&["b", "c"], "0"));
+    assert!(e.contains("c/results.csv") && e.contains("\"s2\" is also in b"), "{e}");
+}

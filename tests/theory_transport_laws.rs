@@ -68,9 +68,7 @@ fn flux_scale_for_1_1_mm_quartz_in_fresh_water() {
     // Mass flux is ρs times volume flux.
     assert!((scale.mass_flux(1.0) - 2650.0 * scale.volume_flux(1.0)).abs() <= 1e-15);
     assert_eq!(
-        FluxScale::new(1e-3, 1000.0, 1000.0, 9.81)
-            .unwrap_err()
-            .name,
+        FluxScale::new(1e-3, 1000.0, 1000.0, 9.81).unwrap_err().name,
         "grain_density"
     );
 }

@@ -1,31 +1,45 @@
 #!/usr/bin/env bash
-# The accuracy-cost table (spec/accuracy.md) from the campaign folders in OUT, as
-# Markdown: per setting, the second period's onshore transport of King's half-sine (mean
-# and 95 % interval over seeds, `surfdem campaign --summarise`), n, the mean wall time of a
-# run and the largest overlap. Works on a running campaign: each folder is collected into
-# a copy without checkpoints first.
-#   bash campaign/accuracy/table.sh BINARY OUT
+# The accuracy-cost table (spec/accuracy.md) as Markdown, from the campaign folders under
+# ROOT: per setting, the measure's mean and 95 % interval over seeds (`surfdem campaign
+# --summarise`, pooling a setting's folders), n, the mean wall time per simulated second
+# and the largest overlap of its runs. Works on running campaigns: each folder is
+# collected into a copy without checkpoints first.
+#   bash campaign/accuracy/table.sh BINARY ROOT
+# Rows: "label|swept key|period (0: King's pulse; empty: non-transient periods)|column|folders".
 set -euo pipefail
-bin=$1 out=$2
+shopt -s nullglob
+bin=$1 root=$2
+rows=(
+  "King, k1 (round 1 seed 1 + round 3)|material.k1_n_m|0|onshore_transport_kg_m|accuracy/k1 accuracy-3/k1-ref accuracy-3/k1-rest"
+  "King, 15 steps a collision (round 1)|run.steps_per_collision|0|onshore_transport_kg_m|accuracy/steps-15"
+  "King, cheap: k1 3e3 + 15 steps|material.k1_n_m|0|onshore_transport_kg_m|accuracy-3/cheap"
+  "King, column height (round 1, stress-free top)|fluid.slabs|0|onshore_transport_kg_m|accuracy/height"
+  "Sawtooth eq 2.1, base|material.k1_n_m||net_flux_kg_m_s|accuracy-3/sawtooth-base"
+  "Sawtooth eq 2.1, cheap: k1 3e3 + 15 steps|material.k1_n_m||net_flux_kg_m_s|accuracy-3/sawtooth-cheap"
+)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-echo "| campaign | setting | n | onshore transport, period 2 (kg/m) | wall time a run (s) | largest overlap (% of d) |"
+echo "| measure and setting | value | n | mean ± 95 % CI | wall s per simulated s | largest overlap (% of d) |"
 echo "|---|---|---|---|---|---|"
-for dir in "$out"/*/; do
-  c=$(basename "$dir")
-  [ -f "$dir/campaign.json" ] || continue
-  mkdir -p "$tmp/$c"
-  tar -C "$dir" --exclude checkpoint.bin --exclude '*.tmp' -cf - . | tar -C "$tmp/$c" -xf -
-  "$bin" campaign --collect "$tmp/$c" >/dev/null
-  axis=$(jq -r '.axes[0]' "$tmp/$c/campaign.json")
-  "$bin" campaign --summarise "$tmp/$c" --x "$axis" --y onshore_transport_kg_m > "$tmp/$c.json" 2>/dev/null || continue
-  jq -r --arg c "$c" --arg axis "$axis" '.points[] | "\($c)|\($axis) = \(.x)|\(.n)|\(.mean * 1000 | round / 1000)\(if .ci95 then " ± \(.ci95 * 1000 | round / 1000)" else "" end)"' "$tmp/$c.json" |
-  while IFS='|' read -r name setting n value; do
-    x=${setting##* = }
-    # Mean wall time and largest overlap of the finished runs at this value.
-    stats=$(for s in "$tmp/$c"/runs/*/summary.json; do
-        jq -r --arg axis "$axis" --arg x "$x" 'select(.status == "completed") | select(((.scene | getpath($axis | split("."))) | tostring) == $x or ((.scene | getpath($axis | split("."))) | tostring | tonumber? // null) == ($x | tonumber? // "none")) | "\(.wall_time_s) \(.run.max_overlap_fraction)"' "$s"
-      done | awk '{w += $1; if ($2 > o) o = $2; n++} END {if (n) printf "%.0f|%.2f", w / n, 100 * o; else printf "–|–"}')
-    echo "| $name | $setting | $n | $value | ${stats%%|*} | ${stats##*|} |"
+for row in "${rows[@]}"; do
+  IFS='|' read -r label key period column folders <<<"$row"
+  copies=()
+  for f in $folders; do
+    [ -f "$root/$f/campaign.json" ] || continue
+    c="$tmp/${f//\//_}"
+    mkdir -p "$c"
+    tar -C "$root/$f" --exclude checkpoint.bin --exclude '*.tmp' -cf - . | tar -C "$c" -xf -
+    "$bin" campaign --collect "$c" >/dev/null
+    [ -s "$c/results.csv" ] && copies+=("$c")
+  done
+  [ ${#copies[@]} -gt 0 ] || continue
+  "$bin" campaign --summarise "${copies[@]}" --x "$key" --y "$column" ${period:+--period $period} > "$tmp/s.json"
+  jq -r '.points[] | "\(.x)|\(.n)|\(.mean * 1000 | round / 1000)\(if .ci95 then " ± \(.ci95 * 1000 | round / 1000)" else "" end)"' "$tmp/s.json" |
+  while IFS='|' read -r x n value; do
+    # Wall time per simulated second and the largest overlap of the finished runs at x.
+    stats=$(for c in "${copies[@]}"; do for s in "$c"/runs/*/summary.json; do
+        jq -r --arg key "$key" --arg x "$x" 'select(.status == "completed") | select(((.scene | getpath($key | split("."))) | tostring | tonumber? // null) == ($x | tonumber)) | "\(.wall_time_s / .simulated_time_s) \(.run.max_overlap_fraction)"' "$s"
+      done; done | awk '{w += $1; if ($2 > o) o = $2; n++} END {if (n) printf "%.0f|%.2f", w / n, 100 * o; else printf "–|–"}')
+    echo "| $label | $key = $x | $n | $value | ${stats%%|*} | ${stats##*|} |"
   done
 done

@@ -1,11 +1,14 @@
-//! `surfdem campaign --summarise DIR --x KEY --y COLUMN`: the mean of a results.csv
-//! column over seeds at each value of a swept key, with its 95 % confidence interval
-//! (spec/campaign.md).
+//! `surfdem campaign --summarise DIR… --x KEY --y COLUMN [--period N]`: the mean of a
+//! results.csv column over seeds at each value of a swept key, with its 95 % confidence
+//! interval (spec/campaign.md).
 //!
 //! A run contributes the mean of `y` over its non-transient periods (the seed reports
-//! the second period; the first is transient); runs at the same `x` (other axes
-//! pooled, so sweep only `x` and seeds for a clean curve) give n values, their mean m,
-//! sample standard deviation s and CI half-width t(0.975, n − 1) s / √n.
+//! the second period; the first is transient), or its period N alone (transient or not:
+//! King's single pulse from rest is period 0); runs at the same `x` (other axes pooled,
+//! so sweep only `x` and seeds for a clean curve) give n values, their mean m, sample
+//! standard deviation s and CI half-width t(0.975, n − 1) s / √n. Several folders pool
+//! their runs (repeats of one setting run in separate campaigns); a run name in two of
+//! them is refused.
 
 use super::expand::CampaignError;
 use std::collections::BTreeMap;
@@ -36,42 +39,27 @@ pub fn mean_ci(values: &[f64]) -> (f64, Option<f64>) {
     (m, t975(values.len() - 1).map(|t| t * var.sqrt() / n.sqrt()))
 }
 
+/// The summary of one campaign folder over its non-transient periods.
 pub fn summarise(dir: &Path, x: &str, y: &str) -> Result<serde_json::Value, CampaignError> {
-    let path = dir.join("results.csv");
-    let err = |m: String| CampaignError {
-        file: path.display().to_string(),
-        message: m,
-    };
-    let mut reader = csv::Reader::from_path(&path).map_err(|e| err(e.to_string()))?;
-    let header = reader.headers().map_err(|e| err(e.to_string()))?.clone();
-    let col = |name: &str| {
-        header.iter().position(|h| h == name).ok_or_else(|| {
-            let names: Vec<&str> = header.iter().collect();
-            err(format!("no column {name:?}: allowed {}", names.join(", ")))
-        })
-    };
-    let (cx, cy, cname, ctrans) = (col(x)?, col(y)?, col("name")?, col("transient")?);
-    // Per run: x and the y of its non-transient periods.
-    let mut runs: BTreeMap<String, (String, Vec<f64>)> = BTreeMap::new();
-    for (k, rec) in reader.records().enumerate() {
-        let rec = rec.map_err(|e| err(e.to_string()))?;
-        if &rec[ctrans] == "true" || rec[cy].is_empty() {
-            continue;
-        }
-        let v: f64 = rec[cy].parse().map_err(|_| {
-            err(format!(
-                "row {}: {y} = {:?} is not a number",
-                k + 2,
-                &rec[cy]
-            ))
-        })?;
-        runs.entry(rec[cname].to_string())
-            .or_insert_with(|| (rec[cx].to_string(), Vec::new()))
-            .1
-            .push(v);
+    summarise_pooled(&[dir], x, y, None)
+}
+
+/// The summary of the runs of several campaign folders, over their non-transient
+/// periods or over period `period` alone.
+pub fn summarise_pooled(
+    dirs: &[&Path],
+    x: &str,
+    y: &str,
+    period: Option<usize>,
+) -> Result<serde_json::Value, CampaignError> {
+    // Per run: its folder, x and the y of its periods.
+    let mut runs: BTreeMap<String, (usize, String, Vec<f64>)> = BTreeMap::new();
+    for d in 0..dirs.len() {
+        read_runs(dirs, d, x, y, period, &mut runs)?;
     }
+    let runs = runs.into_values().map(|(_, xv, ys)| (xv, ys));
     let mut points: BTreeMap<String, Vec<f64>> = BTreeMap::new();
-    for (xv, ys) in runs.into_values() {
+    for (xv, ys) in runs {
         points
             .entry(xv)
             .or_default()
@@ -86,10 +74,70 @@ pub fn summarise(dir: &Path, x: &str, y: &str) -> Result<serde_json::Value, Camp
         })
         .collect();
     out.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let results: Vec<String> = dirs
+        .iter()
+        .map(|d| d.join("results.csv").display().to_string())
+        .collect();
     Ok(serde_json::json!({
-        "results": path.display().to_string(),
+        "results": if results.len() == 1 { serde_json::json!(results[0]) } else { serde_json::json!(results) },
         "x": x,
         "y": y,
+        "period": period,
         "points": out.into_iter().map(|(_, v)| v).collect::<Vec<_>>(),
     }))
+}
+
+/// Reads the runs of `dirs[d]/results.csv` into `runs` (see [`summarise_pooled`]).
+fn read_runs(
+    dirs: &[&Path],
+    d: usize,
+    x: &str,
+    y: &str,
+    period: Option<usize>,
+    runs: &mut BTreeMap<String, (usize, String, Vec<f64>)>,
+) -> Result<(), CampaignError> {
+    let path = dirs[d].join("results.csv");
+    let err = |m: String| CampaignError {
+        file: path.display().to_string(),
+        message: m,
+    };
+    let mut reader = csv::Reader::from_path(&path).map_err(|e| err(e.to_string()))?;
+    let header = reader.headers().map_err(|e| err(e.to_string()))?.clone();
+    let col = |name: &str| {
+        header.iter().position(|h| h == name).ok_or_else(|| {
+            let names: Vec<&str> = header.iter().collect();
+            err(format!("no column {name:?}: allowed {}", names.join(", ")))
+        })
+    };
+    let (cx, cy, cname) = (col(x)?, col(y)?, col("name")?);
+    let (ctrans, cperiod) = (col("transient")?, col("period")?);
+    for (k, rec) in reader.records().enumerate() {
+        let rec = rec.map_err(|e| err(e.to_string()))?;
+        let wanted = match period {
+            Some(p) => rec[cperiod].parse::<usize>().ok() == Some(p),
+            None => &rec[ctrans] != "true",
+        };
+        if !wanted || rec[cy].is_empty() {
+            continue;
+        }
+        let v: f64 = rec[cy].parse().map_err(|_| {
+            err(format!(
+                "row {}: {y} = {:?} is not a number",
+                k + 2,
+                &rec[cy]
+            ))
+        })?;
+        let entry = runs
+            .entry(rec[cname].to_string())
+            .or_insert_with(|| (d, rec[cx].to_string(), Vec::new()));
+        if entry.0 != d {
+            return Err(err(format!(
+                "run {:?} is also in {}: pool folders of different runs",
+                &rec[cname],
+                dirs[entry.0].display()
+            )));
+        }
+        entry.2.push(v);
+    }
+    Ok(())
 }

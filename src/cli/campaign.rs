@@ -18,9 +18,14 @@ pub struct Args {
     /// Rebuild manifest.csv and results.csv of this campaign folder from its runs.
     #[arg(long, conflicts_with_all = ["campaign", "out", "emit", "summarise"])]
     pub collect: Option<PathBuf>,
-    /// Mean and 95 % CI over seeds of results.csv column --y at each value of --x.
-    #[arg(long, conflicts_with_all = ["campaign", "out", "emit"], requires_all = ["x", "y"])]
-    pub summarise: Option<PathBuf>,
+    /// Mean and 95 % CI over seeds of results.csv column --y at each value of --x (several
+    /// folders pool their runs).
+    #[arg(long, num_args = 1.., conflicts_with_all = ["campaign", "out", "emit"], requires_all = ["x", "y"])]
+    pub summarise: Vec<PathBuf>,
+    /// --summarise one period of each run (0 = the first, transient or not) instead of
+    /// the mean of its non-transient periods.
+    #[arg(long, requires = "summarise")]
+    pub period: Option<usize>,
     /// Swept key (a results.csv column) for --summarise.
     #[arg(long)]
     pub x: Option<String>,
@@ -46,8 +51,9 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
     if let Some(dir) = &args.collect {
         return campaign::collect(dir).map_err(err);
     }
-    if let (Some(dir), Some(x), Some(y)) = (&args.summarise, &args.x, &args.y) {
-        return campaign::summarise::summarise(dir, x, y).map_err(err);
+    if let (false, Some(x), Some(y)) = (args.summarise.is_empty(), &args.x, &args.y) {
+        let dirs: Vec<&std::path::Path> = args.summarise.iter().map(|d| d.as_path()).collect();
+        return campaign::summarise::summarise_pooled(&dirs, x, y, args.period).map_err(err);
     }
     let (Some(file), Some(out)) = (&args.campaign, &args.out) else {
         return Err(CliError(
