@@ -2,6 +2,8 @@
 //! that still separates spheres from dumbbell-like composites, determinism, and the
 //! CLI's error handling.
 
+mod scene_support;
+use scene_support::scratch;
 use std::f64::consts::PI;
 use std::process::Command;
 use surfdem::repose::{
@@ -227,9 +229,7 @@ fn scene_text(extra: &str) -> String {
 
 /// Runs the binary on a scene text; returns (exit code, stderr).
 fn cli(name: &str, text: &str) -> (Option<i32>, String) {
-    let dir =
-        std::env::temp_dir().join(format!("surfdem-repose-test-{name}-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch(&format!("repose-test-{name}"));
     let scene = dir.join("scene.toml");
     std::fs::write(&scene, text).unwrap();
     let out = Command::new(env!("CARGO_BIN_EXE_surfdem"))
@@ -413,8 +413,7 @@ fn cli_runs_the_same_on_one_or_two_threads() {
         let end = start + text[start..].find('\n').unwrap();
         text.replace_range(start..end, &format!("{key} = {value}"));
     }
-    let dir = std::env::temp_dir().join(format!("surfdem-repose-threads-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let dir = scratch("repose-threads");
     std::fs::write(dir.join("s.toml"), &text).unwrap();
     let run = |threads: &str| {
         let out = dir.join(format!("o{threads}"));
