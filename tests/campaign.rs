@@ -372,7 +372,11 @@ fn summarise_pools_folders_and_takes_one_period() {
         ("c", "s2,1000,2,0,true,5\n"),
     ] {
         std::fs::create_dir_all(dir.join(folder)).unwrap();
-        std::fs::write(dir.join(folder).join("results.csv"), format!("{header}{rows}")).unwrap();
+        std::fs::write(
+            dir.join(folder).join("results.csv"),
+            format!("{header}{rows}"),
+        )
+        .unwrap();
     }
     let args = |folders: &[&'static str], period: &'static str| {
         let mut a = vec!["campaign", "--summarise"];
@@ -385,10 +389,17 @@ fn summarise_pools_folders_and_takes_one_period() {
     };
     let v = ok(&dir, &args(&["a", "b"], "0"));
     let p = &v["points"][0];
-    assert_eq!((p["n"].as_u64(), p["mean"].as_f64()), (Some(2), Some(2.0)), "{v}");
+    assert_eq!(
+        (p["n"].as_u64(), p["mean"].as_f64()),
+        (Some(2), Some(2.0)),
+        "{v}"
+    );
     // Without --period: the non-transient periods, 100 and 300.
     let v = ok(&dir, &args(&["a", "b"], ""));
     assert_eq!(v["points"][0]["mean"].as_f64(), Some(200.0), "{v}");
     let e = error(&dir, &args(&["b", "c"], "0"));
-    assert!(e.contains("c/results.csv") && e.contains("\"s2\" is also in b"), "{e}");
+    assert!(
+        e.contains("c/results.csv") && e.contains("\"s2\" is also in b"),
+        "{e}"
+    );
 }

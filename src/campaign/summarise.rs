@@ -44,6 +44,68 @@ pub fn summarise(dir: &Path, x: &str, y: &str) -> Result<serde_json::Value, Camp
     summarise_pooled(&[dir], x, y, None)
 }
 
+/// One point of a summary: the runs at one value of the swept key.
+#[derive(Debug, Clone)]
+pub struct Point {
+    /// The swept value as results.csv spells it.
+    pub x: String,
+    /// Each run's mean of `y` over the periods taken.
+    pub values: Vec<f64>,
+    pub mean: f64,
+    /// The 95 % half-width; `None` for one run.
+    pub ci95: Option<f64>,
+}
+
+/// The points of `y` against `x` from the runs of several campaign folders (over their
+/// non-transient periods or over period `period` alone), one list per value of the
+/// `group` column (one list, named "", without a group); each list sorted by x and the
+/// lists by group value, numerically where the values are numbers (`surfdem plot
+/// --group`).
+pub fn grouped(
+    dirs: &[&Path],
+    x: &str,
+    y: &str,
+    group: Option<&str>,
+    period: Option<usize>,
+) -> Result<Vec<(String, Vec<Point>)>, CampaignError> {
+    // Per run: its folder, group, x and the y of its periods.
+    let mut runs: BTreeMap<String, Run> = BTreeMap::new();
+    for d in 0..dirs.len() {
+        read_runs(dirs, d, x, y, group, period, &mut runs)?;
+    }
+    let mut groups: BTreeMap<String, BTreeMap<String, Vec<f64>>> = BTreeMap::new();
+    for r in runs.into_values() {
+        groups
+            .entry(r.group)
+            .or_default()
+            .entry(r.x)
+            .or_default()
+            .push(r.y.iter().sum::<f64>() / r.y.len() as f64);
+    }
+    let numeric = |s: &str| s.parse::<f64>().unwrap_or(f64::NAN);
+    let mut out: Vec<(String, Vec<Point>)> = groups
+        .into_iter()
+        .map(|(g, points)| {
+            let mut points: Vec<Point> = points
+                .into_iter()
+                .map(|(xv, values)| {
+                    let (mean, ci95) = mean_ci(&values);
+                    Point {
+                        x: xv,
+                        values,
+                        mean,
+                        ci95,
+                    }
+                })
+                .collect();
+            points.sort_by(|a, b| numeric(&a.x).total_cmp(&numeric(&b.x)));
+            (g, points)
+        })
+        .collect();
+    out.sort_by(|a, b| numeric(&a.0).total_cmp(&numeric(&b.0)).then(a.0.cmp(&b.0)));
+    Ok(out)
+}
+
 /// The summary of the runs of several campaign folders, over their non-transient
 /// periods or over period `period` alone.
 pub fn summarise_pooled(
@@ -52,28 +114,13 @@ pub fn summarise_pooled(
     y: &str,
     period: Option<usize>,
 ) -> Result<serde_json::Value, CampaignError> {
-    // Per run: its folder, x and the y of its periods.
-    let mut runs: BTreeMap<String, (usize, String, Vec<f64>)> = BTreeMap::new();
-    for d in 0..dirs.len() {
-        read_runs(dirs, d, x, y, period, &mut runs)?;
-    }
-    let runs = runs.into_values().map(|(_, xv, ys)| (xv, ys));
-    let mut points: BTreeMap<String, Vec<f64>> = BTreeMap::new();
-    for (xv, ys) in runs {
-        points
-            .entry(xv)
-            .or_default()
-            .push(ys.iter().sum::<f64>() / ys.len() as f64);
-    }
-    let mut out: Vec<(f64, serde_json::Value)> = points
+    let points: Vec<serde_json::Value> = grouped(dirs, x, y, None, period)?
         .into_iter()
-        .map(|(xv, vals)| {
-            let (m, ci) = mean_ci(&vals);
-            let key = xv.parse::<f64>().unwrap_or(f64::NAN);
-            (key, serde_json::json!({ "x": xv, "n": vals.len(), "mean": m, "ci95": ci, "values": vals }))
+        .flat_map(|(_, points)| points)
+        .map(|p| {
+            serde_json::json!({ "x": p.x, "n": p.values.len(), "mean": p.mean, "ci95": p.ci95, "values": p.values })
         })
         .collect();
-    out.sort_by(|a, b| a.0.total_cmp(&b.0));
     let results: Vec<String> = dirs
         .iter()
         .map(|d| d.join("results.csv").display().to_string())
@@ -83,8 +130,17 @@ pub fn summarise_pooled(
         "x": x,
         "y": y,
         "period": period,
-        "points": out.into_iter().map(|(_, v)| v).collect::<Vec<_>>(),
+        "points": points,
     }))
+}
+
+/// One run as the summaries see it.
+struct Run {
+    /// Index of its folder in `dirs`.
+    dir: usize,
+    group: String,
+    x: String,
+    y: Vec<f64>,
 }
 
 /// Reads the runs of `dirs[d]/results.csv` into `runs` (see [`summarise_pooled`]).
@@ -93,8 +149,9 @@ fn read_runs(
     d: usize,
     x: &str,
     y: &str,
+    group: Option<&str>,
     period: Option<usize>,
-    runs: &mut BTreeMap<String, (usize, String, Vec<f64>)>,
+    runs: &mut BTreeMap<String, Run>,
 ) -> Result<(), CampaignError> {
     let path = dirs[d].join("results.csv");
     let err = |m: String| CampaignError {
@@ -111,6 +168,7 @@ fn read_runs(
     };
     let (cx, cy, cname) = (col(x)?, col(y)?, col("name")?);
     let (ctrans, cperiod) = (col("transient")?, col("period")?);
+    let cgroup = group.map(col).transpose()?;
     for (k, rec) in reader.records().enumerate() {
         let rec = rec.map_err(|e| err(e.to_string()))?;
         let wanted = match period {
@@ -127,17 +185,20 @@ fn read_runs(
                 &rec[cy]
             ))
         })?;
-        let entry = runs
-            .entry(rec[cname].to_string())
-            .or_insert_with(|| (d, rec[cx].to_string(), Vec::new()));
-        if entry.0 != d {
+        let entry = runs.entry(rec[cname].to_string()).or_insert_with(|| Run {
+            dir: d,
+            group: cgroup.map_or(String::new(), |c| rec[c].to_string()),
+            x: rec[cx].to_string(),
+            y: Vec::new(),
+        });
+        if entry.dir != d {
             return Err(err(format!(
                 "run {:?} is also in {}: pool folders of different runs",
                 &rec[cname],
-                dirs[entry.0].display()
+                dirs[entry.dir].display()
             )));
         }
-        entry.2.push(v);
+        entry.y.push(v);
     }
     Ok(())
 }

@@ -181,29 +181,36 @@ fn parse_values(f: &Formula, raw: &[String]) -> Result<Values, CliError> {
     Ok(values)
 }
 
-pub fn run(args: &Args) -> Result<Value, CliError> {
+/// Evaluates the law `name` with parameters as typed on the command line (`--theta 0.5`):
+/// its JSON output and its source, e.g. for the reference curves of `surfdem plot`.
+pub fn evaluate(name: &str, params: &[String]) -> Result<(Value, &'static str), CliError> {
     let all = registry();
-    if args.list {
-        return Ok(Value::Array(all.iter().map(describe).collect()));
-    }
     let names: Vec<&str> = all.iter().map(|f| f.name).collect();
-    let Some(name) = &args.name else {
-        return Err(CliError(format!(
-            "name a formula: one of {}",
-            names.join(", ")
-        )));
-    };
     let f = all.iter().find(|f| f.name == name).ok_or_else(|| {
         CliError(format!(
             "unknown formula `{name}`: choose one of {}",
             names.join(", ")
         ))
     })?;
-    let values = parse_values(f, &args.params)?;
-    let mut out = (f.eval)(&values)?;
+    let values = parse_values(f, params)?;
+    Ok(((f.eval)(&values)?, f.source))
+}
+
+pub fn run(args: &Args) -> Result<Value, CliError> {
+    if args.list {
+        return Ok(Value::Array(registry().iter().map(describe).collect()));
+    }
+    let Some(name) = &args.name else {
+        let names: Vec<&str> = registry().iter().map(|f| f.name).collect();
+        return Err(CliError(format!(
+            "name a formula: one of {}",
+            names.join(", ")
+        )));
+    };
+    let (mut out, source) = evaluate(name, &args.params)?;
     if let Value::Object(map) = &mut out {
-        map.insert("formula".into(), Value::String(f.name.into()));
-        map.insert("source".into(), Value::String(f.source.into()));
+        map.insert("formula".into(), Value::String(name.clone()));
+        map.insert("source".into(), Value::String(source.into()));
     }
     Ok(out)
 }

@@ -1,0 +1,140 @@
+//! `surfdem plot DIR` (spec/plots.md): every figure as SVG and, rasterised from it, PNG.
+//!
+//! - A `surfdem run` folder: flux.svg (u∞, a∞ and q_x against time, as seed Fig. 3.6),
+//!   profiles.svg (u(z) and N(z) at up to eight phases of the last complete period) and,
+//!   when it holds VTK frames (or with `--snapshot`), snapshot.svg (a side view of the
+//!   grains with the slab velocities, as seed Fig. 2.1).
+//! - A `surfdem repose` folder: repose.svg (seed Fig. 5.4).
+//! - A `surfdem campaign` folder with `--x KEY --y COLUMN [--group KEY2]`:
+//!   COLUMN-vs-KEY[-by-KEY2].svg, every run and the mean over seeds with its 95 % interval,
+//!   with an optional reference law or stated value.
+
+mod campaign;
+mod data;
+mod flux;
+mod output;
+mod profiles;
+mod reference;
+mod repose;
+mod snapshot;
+mod style;
+mod xy;
+
+use super::CliError;
+use serde_json::{json, Value};
+use std::path::{Path, PathBuf};
+
+#[derive(clap::Args)]
+pub struct Args {
+    /// A folder written by `surfdem run`, `surfdem repose` or `surfdem campaign`.
+    pub dir: PathBuf,
+    /// Campaign folder: the swept key to plot against (with --y).
+    #[arg(long, requires = "y")]
+    pub x: Option<String>,
+    /// Campaign folder: the results.csv column to plot (with --x).
+    #[arg(long, requires = "x")]
+    pub y: Option<String>,
+    /// Campaign folder: one series (colour, legend entry) per value of this swept key.
+    #[arg(long)]
+    pub group: Option<String>,
+    /// Campaign folder: a law of `surfdem formula` drawn over the x range, written as its
+    /// command line with {x} for the plotted x, e.g. "ribberink --theta {x}" (with
+    /// --reference-field; the legend names the law's source).
+    #[arg(long)]
+    pub reference: Option<String>,
+    /// The output of the --reference formula to draw, e.g. mass_flux.
+    #[arg(long)]
+    pub reference_field: Option<String>,
+    /// Campaign folder: reference points from a CSV file with columns x,y (with
+    /// --reference-label).
+    #[arg(long)]
+    pub reference_csv: Option<PathBuf>,
+    /// Campaign folder: a stated value of the plotted column, drawn as a horizontal line.
+    #[arg(long, allow_negative_numbers = true)]
+    pub reference_hline: Option<f64>,
+    /// Campaign folder: a stated value of the swept key, drawn as a vertical line.
+    #[arg(long, allow_negative_numbers = true)]
+    pub reference_vline: Option<f64>,
+    /// The legend entry of the reference: its source, e.g. "seed Fig. 2.3".
+    #[arg(long)]
+    pub reference_label: Option<String>,
+    /// Campaign folder: the figure's title (default: "COLUMN against KEY").
+    #[arg(long)]
+    pub title: Option<String>,
+    /// Campaign folder: the x axis label (default: from the key's name and unit suffix).
+    #[arg(long)]
+    pub x_label: Option<String>,
+    /// Campaign folder: the y axis label (default: from the column's name and unit suffix).
+    #[arg(long)]
+    pub y_label: Option<String>,
+    /// Run folder: draw snapshot.svg from the VTK frames (`surfdem run --vtk`); drawn
+    /// without asking when the folder has grains.pvd.
+    #[arg(long)]
+    pub snapshot: bool,
+    /// Run folder: the snapshot's frame is the one nearest this time (s); default the last.
+    #[arg(long)]
+    pub time: Option<f64>,
+    /// Run folder: the top of the profile plots (mm); default just above the moving layer.
+    #[arg(long)]
+    pub z_max_mm: Option<f64>,
+}
+
+/// The folder's name for titles (`.` resolved).
+fn folder_name(dir: &Path) -> String {
+    std::fs::canonicalize(dir)
+        .ok()
+        .and_then(|p| p.file_name().map(|n| n.to_string_lossy().into_owned()))
+        .unwrap_or_else(|| dir.display().to_string())
+}
+
+/// Options of a campaign plot given without --x and --y.
+fn campaign_only(args: &Args) -> Option<&'static str> {
+    [
+        ("--group", args.group.is_some()),
+        ("--reference", args.reference.is_some()),
+        ("--reference-field", args.reference_field.is_some()),
+        ("--reference-csv", args.reference_csv.is_some()),
+        ("--reference-hline", args.reference_hline.is_some()),
+        ("--reference-vline", args.reference_vline.is_some()),
+        ("--reference-label", args.reference_label.is_some()),
+        ("--title", args.title.is_some()),
+        ("--x-label", args.x_label.is_some()),
+        ("--y-label", args.y_label.is_some()),
+    ]
+    .into_iter()
+    .find_map(|(name, set)| set.then_some(name))
+}
+
+pub fn run(args: &Args) -> Result<Value, CliError> {
+    let mut written: Vec<PathBuf> = Vec::new();
+    let listed = |w: Vec<PathBuf>| json!({ "written": w.iter().map(|p| p.display().to_string()).collect::<Vec<_>>() });
+    if let (Some(x), Some(y)) = (&args.x, &args.y) {
+        if args.snapshot || args.time.is_some() || args.z_max_mm.is_some() {
+            return Err(CliError(
+                "--snapshot, --time and --z-max-mm are for a run folder, not with --x/--y".into(),
+            ));
+        }
+        reference::check(args)?;
+        return Ok(listed(campaign::figure(args, x, y)?));
+    }
+    if let Some(flag) = campaign_only(args) {
+        return Err(CliError(format!(
+            "{flag} is for a campaign folder: give --x KEY --y COLUMN too"
+        )));
+    }
+    let name = folder_name(&args.dir);
+    let repose = args.dir.join("repose.csv");
+    if repose.exists() {
+        written.extend(repose::figure(&repose, &args.dir.join("repose.svg"))?);
+    }
+    if args.dir.join("flux.csv").exists() || written.is_empty() {
+        written.extend(flux::figure(&args.dir, &name)?);
+    }
+    if args.dir.join("profiles.csv").exists() {
+        written.extend(profiles::figure(&args.dir, &name, args.z_max_mm)?);
+    }
+    if args.snapshot || args.time.is_some() || args.dir.join("grains.pvd").exists() {
+        written.extend(snapshot::figure(&args.dir, &name, args.time)?);
+    }
+    Ok(listed(written))
+}
