@@ -1,7 +1,9 @@
 //! `surfdem plot` on a repose folder draws seed Fig. 5.4: one dot per run, the mean ± sd
 //! per shape and the seed's quoted values.
 
+mod plot_support;
 mod scene_support;
+use plot_support::{attr, check_png, elements, polylines_with, texts};
 use scene_support::{ok, scratch};
 
 #[test]
@@ -24,12 +26,32 @@ fn repose_folder_plots_one_dot_per_run_against_sphericity() {
     let v = ok(&dir, &["plot", "."]);
     assert_eq!(
         v["written"].as_array().unwrap().len(),
-        1,
-        "only repose.svg: no flux.csv here"
+        2,
+        "only repose.svg and its PNG: no flux.csv here"
     );
     let svg = std::fs::read_to_string(dir.join("repose.svg")).unwrap();
-    // One dot per run with an angle, and one in the legend.
-    assert_eq!(svg.matches("<circle").count(), runs.len() + 1);
-    assert!(svg.contains("sphericity") && svg.contains("critical angle"));
-    assert!(svg.contains("mean ± sd") && svg.contains("32.9° at S = 0.8"));
+    // One hollow dot per run with an angle, and one in the legend.
+    let circles = elements(&svg, "circle");
+    let hollow = circles
+        .iter()
+        .filter(|c| attr(c, "fill") == Some("none"))
+        .count();
+    assert_eq!(hollow, runs.len() + 1);
+    // A filled mean per shape (and the legend's); a ± sd bar where a shape has two runs.
+    assert_eq!(circles.len() - hollow, 3 + 1);
+    assert_eq!(polylines_with(&svg, "#D55E00", 6).len(), 2);
+    let t = texts(&svg);
+    for want in [
+        "Wadell sphericity S",
+        "critical angle (°)",
+        "mean ± sd",
+        "seed §5.5 (26° spheres, 32.9° at S = 0.8)",
+    ] {
+        assert!(t.iter().any(|s| s == want), "no {want:?} in {t:?}");
+    }
+    check_png(
+        &dir.join("repose.svg"),
+        "Critical angle of repose against sphericity (seed Fig. 5.4)",
+        2,
+    );
 }

@@ -82,19 +82,19 @@ pub struct Profile {
 pub fn profiles(path: &Path) -> Result<Vec<Profile>, CliError> {
     let c = read_columns(path, &["t_s", "z_m", "u_fluid_m_s", "concentration"])?;
     let mut out: Vec<Profile> = Vec::new();
-    for i in 0..c[0].len() {
-        if out.last().is_none_or(|p| p.t != c[0][i]) {
+    for (((&t, &z), &u), &n) in c[0].iter().zip(&c[1]).zip(&c[2]).zip(&c[3]) {
+        if out.last().is_none_or(|p| p.t != t) {
             out.push(Profile {
-                t: c[0][i],
+                t,
                 z: Vec::new(),
                 u: Vec::new(),
                 concentration: Vec::new(),
             });
         }
         let p = out.last_mut().expect("pushed above");
-        p.z.push(c[1][i]);
-        p.u.push(c[2][i]);
-        p.concentration.push(c[3][i]);
+        p.z.push(z);
+        p.u.push(u);
+        p.concentration.push(n);
     }
     Ok(out)
 }

@@ -1,0 +1,510 @@
+//! `surfdem plot` figures (spec/plots.md): campaign summaries with error bars, groups and
+//! references; profiles at several phases; the Fig. 2.1-style snapshot; the PNG beside
+//! every SVG; one-line errors. Every folder is made by hand in a scratch dir.
+
+mod plot_support;
+mod scene_support;
+use plot_support::*;
+use scene_support::{error, ok, scratch};
+use std::path::Path;
+
+const BLUE: &str = "#0072B2"; // first series colour
+const VERMILLION: &str = "#D55E00"; // second series colour
+
+/// A hand-made campaign folder: net flux at β = −10 … 10° for φ = 0 and 90°, three seeds
+/// at every point but β = 10° (one seed: no interval), each run with a transient period.
+fn campaign(dir: &Path) {
+    let mut rows = String::from(
+        "name,forcing.eq_2_1.phi_deg,domain.beta_deg,seed,period,transient,net_flux_kg_m_s\n",
+    );
+    for phi in [0, 90] {
+        for beta in [-10, -5, 0, 5, 10] {
+            let seeds: &[i32] = if beta == 10 { &[1] } else { &[1, 2, 3] };
+            for &s in seeds {
+                let q = if phi == 0 { 0.07 } else { 0.12 } - 0.006 * beta as f64 + 0.003 * s as f64;
+                let name = format!("\"phi={phi},beta={beta},seed={s}\"");
+                rows += &format!(
+                    "{name},{phi},{beta},{s},0,true,9\n{name},{phi},{beta},{s},1,false,{q}\n"
+                );
+            }
+        }
+    }
+    std::fs::write(dir.join("results.csv"), rows).unwrap();
+}
+
+#[test]
+fn campaign_groups_have_one_error_bar_per_point_with_seeds_and_a_stated_reference() {
+    let dir = scratch("plot_campaign_groups");
+    campaign(&dir);
+    let v = ok(
+        &dir,
+        &[
+            "plot",
+            ".",
+            "--x",
+            "domain.beta_deg",
+            "--y",
+            "net_flux_kg_m_s",
+            "--group",
+            "forcing.eq_2_1.phi_deg",
+            "--reference-hline",
+            "0.072",
+            "--reference-label",
+            "seed eq 3.18",
+        ],
+    );
+    let name = "net_flux_kg_m_s-vs-domain.beta_deg-by-forcing.eq_2_1.phi_deg";
+    let written: Vec<&str> = v["written"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|w| w.as_str().unwrap())
+        .collect();
+    assert_eq!(written.len(), 2, "{written:?}");
+    assert!(
+        written[0].ends_with(&format!("{name}.svg"))
+            && written[1].ends_with(&format!("{name}.png"))
+    );
+    let svg_path = dir.join(format!("{name}.svg"));
+    let svg = std::fs::read_to_string(&svg_path).unwrap();
+    // Four of the five points per group have three seeds: four bars each, none at β = 10°.
+    for colour in [BLUE, VERMILLION] {
+        let bars = polylines_with(&svg, colour, 6);
+        assert_eq!(bars.len(), 4, "{colour}");
+        // Each bar is vertical (same x for its middle vertices) and centred on a mean
+        // marker: a filled circle of the group's colour.
+        let means: Vec<(f64, f64)> = elements(&svg, "circle")
+            .into_iter()
+            .filter(|c| attr(c, "fill") == Some(colour))
+            .map(|c| {
+                (
+                    attr(c, "cx").unwrap().parse().unwrap(),
+                    attr(c, "cy").unwrap().parse().unwrap(),
+                )
+            })
+            .collect();
+        assert_eq!(means.len(), 5 + 1, "five means and a legend marker");
+        for b in &bars {
+            assert_eq!(b[2].0, b[3].0);
+            let mid = 0.5 * (b[2].1 + b[3].1);
+            assert!(
+                means
+                    .iter()
+                    .any(|m| (m.0 - b[2].0).abs() <= 1.0 && (m.1 - mid).abs() <= 1.5),
+                "bar {b:?} is not centred on a mean"
+            );
+        }
+    }
+    // The seeds' spread is the same at every point (q = … + 0.003 s): equal bar lengths.
+    let bars = polylines_with(&svg, BLUE, 6);
+    let len = |b: &Vec<(f64, f64)>| (b[3].1 - b[2].1).abs();
+    assert!(bars.iter().all(|b| (len(b) - len(&bars[0])).abs() <= 1.0));
+    // Single runs: 29 hollow circles (4 x 3 + 1 per group, plus the legend's).
+    let hollow = elements(&svg, "circle")
+        .into_iter()
+        .filter(|c| attr(c, "fill") == Some("none"))
+        .count();
+    assert_eq!(hollow, 2 * 13 + 1);
+    let t = texts(&svg);
+    for want in [
+        "net flux against beta, by phi",
+        "beta (°)",
+        "net flux (kg m⁻¹ s⁻¹)",
+        "phi = 0°: mean ± 95 % CI",
+        "phi = 90°: mean ± 95 % CI",
+        "single runs (one per seed)",
+        "seed eq 3.18",
+    ] {
+        assert!(t.iter().any(|s| s == want), "no text {want:?} in {t:?}");
+    }
+    check_png(&svg_path, "net flux against beta, by phi", 2);
+}
+
+#[test]
+fn campaign_reference_law_comes_from_the_formula_registry_and_csv_points_are_drawn() {
+    let dir = scratch("plot_campaign_reference");
+    let mut rows = String::from("name,theta,seed,period,transient,q_kg_m_s\n");
+    for (k, th) in [0.2, 0.4, 0.6, 0.8].iter().enumerate() {
+        for s in 1..=2 {
+            rows += &format!(
+                "r{k}s{s},{th},{s},1,false,{}\n",
+                th * (1.0 + 0.01 * s as f64)
+            );
+        }
+    }
+    std::fs::write(dir.join("results.csv"), rows).unwrap();
+    ok(
+        &dir,
+        &[
+            "plot",
+            ".",
+            "--x",
+            "theta",
+            "--y",
+            "q_kg_m_s",
+            "--reference",
+            "wilson --theta {x}",
+            "--reference-field",
+            "mass_flux",
+            "--title",
+            "Wilson check",
+        ],
+    );
+    let svg_path = dir.join("q_kg_m_s-vs-theta.svg");
+    let svg = std::fs::read_to_string(&svg_path).unwrap();
+    // The law, sampled at 101 points over θ = 0.2 … 0.8, in black, named by its source.
+    let curve = polylines_with(&svg, "#000000", 101);
+    assert_eq!(curve.len(), 1);
+    // Φ = 12 θ^1.5 rises: screen y falls along the curve.
+    assert!(curve[0].windows(2).all(|w| w[1].1 <= w[0].1));
+    assert!(
+        texts(&svg).iter().any(|s| s == "Wilson 1987"),
+        "{:?}",
+        texts(&svg)
+    );
+    assert_eq!(
+        polylines_with(&svg, BLUE, 6).len(),
+        4,
+        "two seeds a point: four bars"
+    );
+    check_png(&svg_path, "Wilson check", 2);
+
+    std::fs::write(dir.join("seed.csv"), "x,y\n0.3,0.5\n0.5,0.9\n0.7,1.2\n").unwrap();
+    ok(
+        &dir,
+        &[
+            "plot",
+            ".",
+            "--x",
+            "theta",
+            "--y",
+            "q_kg_m_s",
+            "--reference-csv",
+            "seed.csv",
+            "--reference-label",
+            "seed Fig. 3.3",
+        ],
+    );
+    let svg = std::fs::read_to_string(&svg_path).unwrap();
+    let triangles = elements(&svg, "polygon")
+        .into_iter()
+        .filter(|p| attr(p, "fill") == Some("#000000"))
+        .count();
+    assert_eq!(triangles, 3 + 1, "three stated points and the legend's");
+    assert!(texts(&svg).iter().any(|s| s == "seed Fig. 3.3"));
+}
+
+/// A run folder by hand: a scene copy with a period of 1 s, flux.csv, and profiles.csv
+/// with ten 1 mm slabs at every `dt` s up to `end` s (grains in the lowest four).
+fn run_folder(dir: &Path, dt: f64, end: f64) {
+    std::fs::write(
+        dir.join("scene.toml"),
+        "[domain]\nlx_m = 0.01\nly_m = 0.005\n[forcing.eq_2_1]\nperiod_s = 1.0\nphi_deg = 0.0\nu_max_m_s = 1.0\n",
+    )
+    .unwrap();
+    let mut flux = String::from("t_s,u_inf_m_s,a_inf_x_m_s2,q_x_kg_m_s\n");
+    let mut prof = String::from("t_s,z_m,u_fluid_m_s,v_fluid_m_s,concentration\n");
+    let steps = (end / dt).round() as usize;
+    for k in 0..=steps {
+        let t = k as f64 * dt;
+        let u = (2.0 * std::f64::consts::PI * t).sin();
+        flux += &format!("{t},{u},0.0,{}\n", 0.1 * u);
+        for s in 0..10 {
+            let z = 0.0005 + 0.001 * s as f64;
+            let n = if s < 4 { 0.6 - 0.1 * s as f64 } else { 0.0 };
+            prof += &format!("{t},{z},{},0,{n}\n", u * (1.0 - (-(s as f64)).exp()));
+        }
+    }
+    std::fs::write(dir.join("flux.csv"), flux).unwrap();
+    std::fs::write(dir.join("profiles.csv"), prof).unwrap();
+}
+
+/// Profile curves: polylines of three or more vertices (axes and ticks have two).
+fn curves(svg: &str) -> Vec<&str> {
+    elements(svg, "polyline")
+        .into_iter()
+        .filter(|p| vertices(p).len() >= 3)
+        .collect()
+}
+
+#[test]
+fn profiles_are_drawn_at_eight_phases_of_the_last_complete_period() {
+    let dir = scratch("plot_profiles_phases");
+    // Profiles every 1/16 s over two periods and a bit: the last complete period is [1, 2).
+    run_folder(&dir, 0.0625, 2.25);
+    let v = ok(&dir, &["plot", ".", "--z-max-mm", "10"]);
+    assert_eq!(
+        v["written"].as_array().unwrap().len(),
+        4,
+        "flux and profiles, SVG and PNG"
+    );
+    let svg_path = dir.join("profiles.svg");
+    let svg = std::fs::read_to_string(&svg_path).unwrap();
+    let c = curves(&svg);
+    assert_eq!(c.len(), 2 * 8, "eight u(z) and eight N(z) curves");
+    assert!(
+        c.iter().all(|p| vertices(p).len() == 10),
+        "ten slabs under 10 mm"
+    );
+    let colours: std::collections::BTreeSet<&str> =
+        c.iter().map(|p| attr(p, "stroke").unwrap()).collect();
+    assert_eq!(colours.len(), 8, "one colour per phase");
+    let t = texts(&svg);
+    for j in 0..8 {
+        let want = format!(
+            "t/T = {:.3} (t = {:.3} s)",
+            j as f64 / 8.0,
+            1.0 + j as f64 / 8.0
+        );
+        assert!(t.contains(&want), "no legend {want:?} in {t:?}");
+    }
+    for want in [
+        "u (m/s)",
+        "z (mm)",
+        "N (solids fraction)",
+        "phase t/T (time)",
+    ] {
+        assert!(t.iter().any(|s| s == want), "no {want:?}");
+    }
+    assert!(!t.iter().any(|s| s == "value"), "the old axis label");
+    let title = t
+        .iter()
+        .find(|s| s.starts_with("Fluid velocity"))
+        .unwrap()
+        .clone();
+    assert!(
+        title.contains("8 phases of the last complete period"),
+        "{title}"
+    );
+    check_png(&svg_path, &title, 2);
+    // flux.svg: three panels with units.
+    let flux = std::fs::read_to_string(dir.join("flux.svg")).unwrap();
+    let t = texts(&flux);
+    for want in ["u∞ (m s⁻¹)", "a∞ (m s⁻²)", "q_x (kg m⁻¹ s⁻¹)", "t (s)"] {
+        assert!(t.iter().any(|s| s == want), "flux.svg: no {want:?}");
+    }
+    let title = t
+        .iter()
+        .find(|s| s.starts_with("Free stream"))
+        .unwrap()
+        .clone();
+    check_png(&dir.join("flux.svg"), &title, 2);
+}
+
+#[test]
+fn profiles_of_a_run_shorter_than_a_period_are_all_drawn() {
+    let dir = scratch("plot_profiles_short");
+    run_folder(&dir, 0.1, 0.3);
+    ok(&dir, &["plot", "."]);
+    let svg = std::fs::read_to_string(dir.join("profiles.svg")).unwrap();
+    assert_eq!(curves(&svg).len(), 2 * 4, "t = 0, 0.1, 0.2, 0.3");
+    let t = texts(&svg);
+    assert!(t.iter().any(|s| s == "t = 0.300 s"), "{t:?}");
+    // The automatic top: 1.5 x the highest slab with grains (3.5 mm) or 1.2 x the highest
+    // where u differs from the top slab's by 2 % of the largest |u| (3.5 mm: e^-3 > 0.02 >
+    // e^-4), so 5.25 mm: the slabs at 0.5 … 4.5 mm.
+    assert!(curves(&svg).iter().all(|p| vertices(p).len() == 5));
+}
+
+/// A VTK frame as `surfdem run --vtk` writes it: (x, y, z, r, body) per sphere element.
+fn vtk(path: &Path, elements: &[(f64, f64, f64, f64, usize)]) {
+    let n = elements.len();
+    let mut s = format!(
+        "# vtk DataFile Version 3.0\nsurfdem grains\nASCII\nDATASET POLYDATA\nPOINTS {n} double\n"
+    );
+    for e in elements {
+        s += &format!("{} {} {}\n", e.0, e.1, e.2);
+    }
+    s += &format!("VERTICES {n} {}\n", 2 * n);
+    for i in 0..n {
+        s += &format!("1 {i}\n");
+    }
+    s += &format!("POINT_DATA {n}\nSCALARS radius double 1\nLOOKUP_TABLE default\n");
+    for e in elements {
+        s += &format!("{}\n", e.3);
+    }
+    s += "SCALARS body int 1\nLOOKUP_TABLE default\n";
+    for e in elements {
+        s += &format!("{}\n", e.4);
+    }
+    s += "VECTORS velocity double\n";
+    for _ in elements {
+        s += "0 0 0\n";
+    }
+    std::fs::write(path, s).unwrap();
+}
+
+#[test]
+fn snapshot_draws_every_grain_to_scale_shades_the_wide_ones_and_one_arrow_per_slab() {
+    let dir = scratch("plot_snapshot");
+    run_folder(&dir, 0.0625, 0.25);
+    std::fs::create_dir_all(dir.join("vtk")).unwrap();
+    vtk(
+        &dir.join("vtk/grains_0.vtk"),
+        &[(0.005, 0.002, 0.001, 0.0005, 0)],
+    );
+    // Frame at t = 0.125: five spheres (three of 2 mm, two of 1 mm) and a composite of two
+    // 1.4 mm spheres 0.7 mm apart: each sphere is under 1.5 mm, the body (1.67 mm
+    // volume-equivalent) is not, so both its circles are shaded.
+    let grains = [
+        (0.001, 0.001, 0.001, 0.001, 0),
+        (0.003, 0.002, 0.001, 0.001, 1),
+        (0.005, 0.003, 0.001, 0.001, 2),
+        (0.007, 0.001, 0.0005, 0.0005, 3),
+        (0.009, 0.002, 0.0005, 0.0005, 4),
+        (0.0040, 0.002, 0.0025, 0.0007, 5),
+        (0.0047, 0.002, 0.0025, 0.0007, 5),
+    ];
+    vtk(&dir.join("vtk/grains_1.vtk"), &grains);
+    std::fs::write(
+        dir.join("grains.pvd"),
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\">\n<Collection>\n\
+         <DataSet timestep=\"0\" file=\"vtk/grains_0.vtk\"/>\n\
+         <DataSet timestep=\"0.125\" file=\"vtk/grains_1.vtk\"/>\n</Collection>\n</VTKFile>\n",
+    )
+    .unwrap();
+    // Drawn without --snapshot because grains.pvd is there; --time picks the nearest frame.
+    let v = ok(&dir, &["plot", ".", "--time", "0.13"]);
+    assert_eq!(v["written"].as_array().unwrap().len(), 6);
+    let svg_path = dir.join("snapshot.svg");
+    let svg = std::fs::read_to_string(&svg_path).unwrap();
+    let circles = elements(&svg, "circle");
+    assert_eq!(circles.len(), grains.len(), "one circle per sphere element");
+    let shaded = circles
+        .iter()
+        .filter(|c| attr(c, "fill") == Some("#7A5230"))
+        .count();
+    assert_eq!(shaded, 3 + 2, "three 2 mm spheres and the composite's two");
+    // To scale: radius in px / radius in mm is one number (±0.5 px rounding). Circles
+    // are drawn far to near, so pair the radii in sorted order.
+    let mut r_px: Vec<f64> = circles
+        .iter()
+        .map(|c| attr(c, "r").unwrap().parse().unwrap())
+        .collect();
+    let mut r_mm: Vec<f64> = grains.iter().map(|g| g.3 * 1e3).collect();
+    r_px.sort_by(f64::total_cmp);
+    r_mm.sort_by(f64::total_cmp);
+    let ratio: Vec<f64> = r_px.iter().zip(&r_mm).map(|(p, m)| p / m).collect();
+    let (lo, hi) = ratio
+        .iter()
+        .fold((f64::MAX, 0.0f64), |(a, b), &x| (a.min(x), b.max(x)));
+    assert!(hi - lo < 2.0, "{ratio:?}"); // ±0.5 px on the 0.5 mm radii
+                                         // Arrows: grains reach 3.2 mm, so slabs up to 3.2 + 1 mm (centres 0.5 … 3.5 mm) get
+                                         // one each where u ≠ 0 (u(t = 0.125) = sin(π/4)(1 − e^-s): not at s = 0), and the
+                                         // scale arrow: 3 + 1 heads.
+    let heads = elements(&svg, "polygon")
+        .into_iter()
+        .filter(|p| attr(p, "fill") == Some(BLUE))
+        .count();
+    assert_eq!(heads, 3 + 1);
+    let t = texts(&svg);
+    let title = t
+        .iter()
+        .find(|s| s.starts_with("Side view"))
+        .unwrap()
+        .clone();
+    assert!(
+        title.contains("t = 0.1250 s") && title.contains("grains_1.vtk"),
+        "{title}"
+    );
+    assert!(t.iter().any(|s| s == "0.5 m/s"), "scale arrow label: {t:?}");
+    assert!(t.iter().any(|s| s == "grain, d > 1.5 mm"));
+    check_png(&svg_path, &title, 2);
+}
+
+#[test]
+fn bad_input_gives_one_line_naming_the_file_and_the_field() {
+    let dir = scratch("plot_errors");
+    campaign(&dir);
+    let e = error(
+        &dir,
+        &["plot", ".", "--x", "domain.beta_deg", "--y", "flux"],
+    );
+    assert!(
+        e.contains("results.csv") && e.contains("no column \"flux\""),
+        "{e}"
+    );
+    let e = error(
+        &dir,
+        &[
+            "plot",
+            ".",
+            "--x",
+            "domain.beta_deg",
+            "--y",
+            "net_flux_kg_m_s",
+            "--group",
+            "phi",
+        ],
+    );
+    assert!(
+        e.contains("results.csv") && e.contains("no column \"phi\""),
+        "{e}"
+    );
+    let e = error(
+        &dir,
+        &[
+            "plot",
+            ".",
+            "--x",
+            "domain.beta_deg",
+            "--y",
+            "net_flux_kg_m_s",
+            "--reference-csv",
+            "seed.csv",
+        ],
+    );
+    assert!(e.contains("--reference-label"), "{e}");
+    let e = error(
+        &dir,
+        &[
+            "plot",
+            ".",
+            "--x",
+            "domain.beta_deg",
+            "--y",
+            "net_flux_kg_m_s",
+            "--reference",
+            "wilson --theta {x}",
+            "--reference-field",
+            "phi_x",
+        ],
+    );
+    assert!(e.contains("phi_x") && e.contains("mass_flux"), "{e}");
+    let e = error(
+        &dir,
+        &[
+            "plot",
+            ".",
+            "--x",
+            "domain.beta_deg",
+            "--y",
+            "net_flux_kg_m_s",
+            "--reference-csv",
+            "nowhere.csv",
+            "--reference-label",
+            "x",
+        ],
+    );
+    assert!(e.contains("nowhere.csv"), "{e}");
+    let e = error(&dir, &["plot", ".", "--group", "phi"]);
+    assert!(e.contains("--group") && e.contains("--x"), "{e}");
+    // A run folder.
+    let run = scratch("plot_errors_run");
+    let e = error(&run, &["plot", "."]);
+    assert!(e.contains("flux.csv"), "{e}");
+    run_folder(&run, 0.1, 0.2);
+    std::fs::write(
+        run.join("profiles.csv"),
+        "t_s,z_m,u_fluid_m_s\n0,0.0005,0\n",
+    )
+    .unwrap();
+    let e = error(&run, &["plot", "."]);
+    assert!(
+        e.contains("profiles.csv") && e.contains("no column concentration"),
+        "{e}"
+    );
+    std::fs::remove_file(run.join("profiles.csv")).unwrap();
+    let e = error(&run, &["plot", ".", "--snapshot"]);
+    assert!(e.contains("grains.pvd") && e.contains("--vtk"), "{e}");
+}
