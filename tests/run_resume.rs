@@ -133,7 +133,7 @@ fn fluid_only_scene_builds_no_grains() {
 }
 
 /// `--vtk` writes one legacy PolyData frame per trace interval and a `.pvd` index that
-/// lists them with their times; `surfdem plot` draws SVG figures from the folder.
+/// lists them with their times; `surfdem plot` draws the figures from the folder.
 #[test]
 fn vtk_frames_index_and_plots_are_written() {
     let dir = scratch("vtk_plot");
@@ -161,10 +161,16 @@ fn vtk_frames_index_and_plots_are_written() {
         assert!(vtk.contains(&format!("POINTS {bodies} double")), "{name}");
     }
     let plotted = ok(&dir, &["plot", "o"]);
-    assert_eq!(plotted["written"].as_array().unwrap().len(), 2);
-    for f in ["flux.svg", "profiles.svg"] {
+    // SVG and PNG of the flux, the profiles and, from the VTK frames, the snapshot
+    // (spec/plots.md).
+    assert_eq!(plotted["written"].as_array().unwrap().len(), 6);
+    for f in ["flux.svg", "profiles.svg", "snapshot.svg"] {
         assert!(read(&dir.join("o").join(f)).contains("<svg"), "{f}");
+        assert!(dir.join("o").join(f).with_extension("png").exists(), "{f}");
     }
+    // The snapshot reads the frames as written: one circle per sphere of the last frame.
+    let snapshot = read(&dir.join("o/snapshot.svg"));
+    assert_eq!(snapshot.matches("<circle").count() as u64, bodies);
 }
 
 /// The same with the Gear stepper (its predictor history is part of the checkpoint) and

@@ -36,7 +36,8 @@ enum Command {
     Check(simulate::CheckArgs),
     /// Settle a generated bed and save it as a bed file.
     Settle(simulate::SettleArgs),
-    /// Draw flux.svg and profiles.svg from a run folder.
+    /// Draw a folder's figures as SVG and PNG: a run's flux, profiles and snapshot, a repose
+    /// folder's angles, a campaign's summaries (--x, --y).
     Plot(plot::Args),
     /// Angle of repose of a bed tilted by rotating gravity (seed §5.5); writes CSV + JSON to --out.
     Repose(repose::Args),
