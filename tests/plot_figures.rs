@@ -508,3 +508,55 @@ fn bad_input_gives_one_line_naming_the_file_and_the_field() {
     let e = error(&run, &["plot", ".", "--snapshot"]);
     assert!(e.contains("grains.pvd") && e.contains("--vtk"), "{e}");
 }
+
+/// The numbers among a figure's texts (tick labels).
+fn numbers(svg: &str) -> Vec<f64> {
+    texts(svg).iter().filter_map(|t| t.parse().ok()).collect()
+}
+
+#[test]
+fn campaign_plots_pool_folders_and_take_one_period() {
+    let dir = scratch("plot_campaign_pool");
+    // Two campaigns of the same setting, one seed each at k = 1 and 2: period 0 moves
+    // 10 + k (+ 0.5 in the second), period 1 moves k.
+    for (sub, extra, seed) in [("a", 0.0, 1), ("b", 0.5, 2)] {
+        std::fs::create_dir_all(dir.join(sub)).unwrap();
+        let mut rows = String::from("name,k,seed,period,transient,q_kg_m\n");
+        for k in [1, 2] {
+            let name = format!("k{k}-seed{seed}");
+            rows += &format!("{name},{k},{seed},0,true,{}\n", 10.0 + k as f64 + extra);
+            rows += &format!("{name},{k},{seed},1,false,{}\n", k as f64 + extra);
+        }
+        std::fs::write(dir.join(sub).join("results.csv"), rows).unwrap();
+    }
+    let base = ["plot", "a", "--x", "k", "--y", "q_kg_m", "--pool", "b"];
+    ok(&dir, &base);
+    let svg = std::fs::read_to_string(dir.join("a/q_kg_m-vs-k.svg")).unwrap();
+    // Pooled: two runs at each k, so a bar at each; four hollow run circles and the legend's.
+    assert_eq!(polylines_with(&svg, BLUE, 6).len(), 2);
+    let hollow = |svg: &str| {
+        elements(svg, "circle")
+            .into_iter()
+            .filter(|c| attr(c, "fill") == Some("none"))
+            .count()
+    };
+    assert_eq!(hollow(&svg), 4 + 1);
+    assert!(numbers(&svg).iter().all(|&v| v < 10.0), "period 1 only");
+    ok(&dir, &[&base[..], &["--period", "0"]].concat());
+    let svg = std::fs::read_to_string(dir.join("a/q_kg_m-vs-k-period-0.svg")).unwrap();
+    assert_eq!(polylines_with(&svg, BLUE, 6).len(), 2);
+    assert!(
+        numbers(&svg).iter().any(|&v| v > 10.0),
+        "the transient period 0"
+    );
+    assert!(texts(&svg).iter().any(|t| t == "q against k, period 0"));
+    check_png(
+        &dir.join("a/q_kg_m-vs-k-period-0.svg"),
+        "q against k, period 0",
+        2,
+    );
+    // The same run name in both folders is refused, naming the file.
+    std::fs::copy(dir.join("a/results.csv"), dir.join("b/results.csv")).unwrap();
+    let e = error(&dir, &base);
+    assert!(e.contains("results.csv") && e.contains("is also in"), "{e}");
+}

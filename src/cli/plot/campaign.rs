@@ -23,11 +23,16 @@ fn safe(name: &str) -> String {
         .collect()
 }
 
-/// Draws `DIR/COLUMN-vs-KEY[-by-GROUP].svg` and its PNG.
+/// Draws `DIR/COLUMN-vs-KEY[-by-GROUP][-period-N].svg` and its PNG (from DIR's runs and
+/// those of the `--pool` folders).
 pub fn figure(args: &Args, x: &str, y: &str) -> Result<Vec<PathBuf>, CliError> {
     let dir = &args.dir;
     let results = dir.join("results.csv");
-    let groups = summarise::grouped(&[dir.as_path()], x, y, args.group.as_deref(), None)
+    let dirs: Vec<&std::path::Path> = std::iter::once(dir)
+        .chain(&args.pool)
+        .map(|d| d.as_path())
+        .collect();
+    let groups = summarise::grouped(&dirs, x, y, args.group.as_deref(), args.period)
         .map_err(|e| CliError(e.to_string()))?;
     let mut chart = Chart::new(
         args.x_label
@@ -92,9 +97,13 @@ pub fn figure(args: &Args, x: &str, y: &str) -> Result<Vec<PathBuf>, CliError> {
         .as_ref()
         .map(|g| format!(", by {}", style::key_parts(g).0))
         .unwrap_or_default();
+    let period = args
+        .period
+        .map(|p| format!(", period {p}"))
+        .unwrap_or_default();
     chart.title = Some(args.title.clone().unwrap_or_else(|| {
         format!(
-            "{} against {}{by}",
+            "{} against {}{by}{period}",
             style::key_parts(y).0,
             style::key_parts(x).0
         )
@@ -102,6 +111,9 @@ pub fn figure(args: &Args, x: &str, y: &str) -> Result<Vec<PathBuf>, CliError> {
     let mut name = format!("{y}-vs-{x}");
     if let Some(g) = &args.group {
         name += &format!("-by-{g}");
+    }
+    if let Some(p) = args.period {
+        name += &format!("-period-{p}");
     }
     let svg = dir.join(format!("{}.svg", safe(&name)));
     output::save(&svg, (900, 640), |root| xy::draw(root, &chart))

@@ -6,8 +6,8 @@
 //!   grains with the slab velocities, as seed Fig. 2.1).
 //! - A `surfdem repose` folder: repose.svg (seed Fig. 5.4).
 //! - A `surfdem campaign` folder with `--x KEY --y COLUMN [--group KEY2]`:
-//!   COLUMN-vs-KEY[-by-KEY2].svg, every run and the mean over seeds with its 95 % interval,
-//!   with an optional reference law or stated value.
+//!   COLUMN-vs-KEY[-by-KEY2][-period-N].svg, every run and the mean over seeds with its
+//!   95 % interval, with an optional reference law or stated value.
 
 mod campaign;
 mod data;
@@ -37,6 +37,14 @@ pub struct Args {
     /// Campaign folder: one series (colour, legend entry) per value of this swept key.
     #[arg(long)]
     pub group: Option<String>,
+    /// Campaign folder: more campaign folders whose runs are pooled with DIR's (repeats
+    /// of one setting run as separate campaigns), as `campaign --summarise DIR…` does.
+    #[arg(long, num_args = 1..)]
+    pub pool: Vec<PathBuf>,
+    /// Campaign folder: each run's period N alone (0 = the first, transient or not, e.g.
+    /// King's pulse from rest) instead of the mean of its non-transient periods.
+    #[arg(long)]
+    pub period: Option<usize>,
     /// Campaign folder: a law of `surfdem formula` drawn over the x range, written as its
     /// command line with {x} for the plotted x, e.g. "ribberink --theta {x}" (with
     /// --reference-field; the legend names the law's source).
@@ -91,6 +99,8 @@ fn folder_name(dir: &Path) -> String {
 fn campaign_only(args: &Args) -> Option<&'static str> {
     [
         ("--group", args.group.is_some()),
+        ("--pool", !args.pool.is_empty()),
+        ("--period", args.period.is_some()),
         ("--reference", args.reference.is_some()),
         ("--reference-field", args.reference_field.is_some()),
         ("--reference-csv", args.reference_csv.is_some()),
