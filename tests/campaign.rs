@@ -403,3 +403,30 @@ fn summarise_pools_folders_and_takes_one_period() {
         "{e}"
     );
 }
+
+/// `DIR/campaign.lock`: a second campaign on a folder whose lock names a live process is
+/// refused, naming it, and touches nothing; a lock left by a process that is gone (kill -9)
+/// is taken over, and the finished campaign leaves no lock.
+#[test]
+fn a_folder_runs_one_campaign_at_a_time() {
+    let dir = scratch("campaign_lock");
+    write_campaign(&dir, "\"run.duration_s\" = [0.002]\n", "");
+    std::fs::create_dir_all(dir.join("out")).unwrap();
+    let lock = dir.join("out/campaign.lock");
+    // This test's own process is alive.
+    std::fs::write(&lock, std::process::id().to_string()).unwrap();
+    let e = error(&dir, &["campaign", "c.toml", "--out", "out", "--quiet"]);
+    assert!(
+        e.contains("campaign.lock") && e.contains(&format!("process {}", std::process::id())),
+        "{e}"
+    );
+    assert!(!dir.join("out/manifest.csv").exists(), "nothing written");
+    // A process that has exited.
+    let mut gone = std::process::Command::new("true").spawn().unwrap();
+    let pid = gone.id();
+    gone.wait().unwrap();
+    std::fs::write(&lock, pid.to_string()).unwrap();
+    ok(&dir, &["campaign", "c.toml", "--out", "out", "--quiet"]);
+    assert!(!lock.exists(), "the lock is released");
+    assert_eq!(manifest_hashes(&dir.join("out")).len(), 1);
+}

@@ -15,6 +15,7 @@ rows=(
   "King, cheap: k1 3e3 + 15 steps|material.k1_n_m|0|onshore_transport_kg_m|accuracy-3/cheap"
   "King, column height (round 1, stress-free top)|fluid.slabs|0|onshore_transport_kg_m|accuracy/height"
   "Sawtooth eq 2.1, base|material.k1_n_m||net_flux_kg_m_s|accuracy-3/sawtooth-base"
+  "Sawtooth eq 2.1, 15 steps a collision|run.steps_per_collision||net_flux_kg_m_s|accuracy-3/sawtooth-steps-15"
   "Sawtooth eq 2.1, cheap: k1 3e3 + 15 steps|material.k1_n_m||net_flux_kg_m_s|accuracy-3/sawtooth-cheap"
 )
 tmp=$(mktemp -d)

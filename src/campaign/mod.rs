@@ -8,6 +8,7 @@
 //! last checkpoint and the per-run results are those of an uninterrupted campaign.
 
 pub mod expand;
+pub mod lock;
 pub mod summarise;
 
 use crate::run::{self, RunOptions};
@@ -222,10 +223,9 @@ fn finished(row: &mut Row, summary: &serde_json::Value) {
     row.final_state_hash = summary["final_state_hash"].as_str().map(String::from);
 }
 
-/// Expands the campaign into `out` (run folders, `campaign.json`, `manifest.csv`) and
-/// validates every run; returns it with the rows as found on disk.
-fn setup(path: &Path, out: &Path) -> Result<(Campaign, Vec<Row>), CampaignError> {
-    let campaign = expand::expand(path)?;
+/// Writes the expanded (and validated) campaign into `out` (run folders,
+/// `campaign.json`, `manifest.csv`); returns it with the rows as found on disk.
+fn setup(campaign: Campaign, out: &Path) -> Result<(Campaign, Vec<Row>), CampaignError> {
     let rows = prepare(out, &campaign)?;
     let json = serde_json::to_vec_pretty(&campaign).expect("a campaign serialises");
     write_atomic(&out.join(CAMPAIGN_FILE), &json)?;
@@ -270,7 +270,7 @@ pub fn collect(out: &Path) -> Result<serde_json::Value, CampaignError> {
 /// campaign, then writes `DIR/campaign.slurm`, a job array with one task per run, each
 /// running `surfdem run` (or `--resume` from its checkpoint; nothing if it is done).
 pub fn emit_slurm(path: &Path, out: &Path) -> Result<serde_json::Value, CampaignError> {
-    let (campaign, _) = setup(path, out)?;
+    let (campaign, _) = setup(expand::expand(path)?, out)?;
     let exe = std::env::current_exe().map_err(|e| io_error(out, e))?;
     let runs = std::fs::canonicalize(out.join("runs")).map_err(|e| io_error(out, e))?;
     let names: Vec<String> = campaign
@@ -331,7 +331,9 @@ pub fn run_campaign(
     jobs: usize,
     quiet: bool,
 ) -> Result<serde_json::Value, CampaignError> {
-    let (campaign, rows) = setup(path, out)?;
+    let campaign = expand::expand(path)?;
+    let _lock = lock::FolderLock::acquire(out)?;
+    let (campaign, rows) = setup(campaign, out)?;
     let axes = campaign.axes.clone();
     let total = rows.len();
     let pending: Vec<(usize, PathBuf)> = (0..total)
