@@ -35,7 +35,7 @@ for row in "${rows[@]}"; do
   done
   [ ${#copies[@]} -gt 0 ] || continue
   "$bin" campaign --summarise "${copies[@]}" --x "$key" --y "$column" ${period:+--period $period} > "$tmp/s.json"
-  jq -r '.points[] | "\(.x)|\(.n)|\(.mean * 1000 | round / 1000)\(if .ci95 then " ± \(.ci95 * 1000 | round / 1000)" else "" end)"' "$tmp/s.json" |
+  jq -r '.points[] | "\(.x)|\(.n)|\(.mean * 10000 | round / 10000)\(if .ci95 then " ± \(.ci95 * 10000 | round / 10000)" else "" end)"' "$tmp/s.json" |
   while IFS='|' read -r x n value; do
     # Wall time per simulated second and the largest overlap of the finished runs at x.
     stats=$(for c in "${copies[@]}"; do for s in "$c"/runs/*/summary.json; do
