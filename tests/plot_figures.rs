@@ -416,77 +416,44 @@ fn snapshot_draws_every_grain_to_scale_shades_the_wide_ones_and_one_arrow_per_sl
 fn bad_input_gives_one_line_naming_the_file_and_the_field() {
     let dir = scratch("plot_errors");
     campaign(&dir);
-    let e = error(
-        &dir,
-        &["plot", ".", "--x", "domain.beta_deg", "--y", "flux"],
-    );
-    assert!(
-        e.contains("results.csv") && e.contains("no column \"flux\""),
-        "{e}"
-    );
-    let e = error(
-        &dir,
-        &[
-            "plot",
-            ".",
-            "--x",
-            "domain.beta_deg",
-            "--y",
-            "net_flux_kg_m_s",
-            "--group",
-            "phi",
-        ],
-    );
-    assert!(
-        e.contains("results.csv") && e.contains("no column \"phi\""),
-        "{e}"
-    );
-    let e = error(
-        &dir,
-        &[
-            "plot",
-            ".",
-            "--x",
-            "domain.beta_deg",
-            "--y",
-            "net_flux_kg_m_s",
-            "--reference-csv",
-            "seed.csv",
-        ],
-    );
-    assert!(e.contains("--reference-label"), "{e}");
-    let e = error(
-        &dir,
-        &[
-            "plot",
-            ".",
-            "--x",
-            "domain.beta_deg",
-            "--y",
-            "net_flux_kg_m_s",
-            "--reference",
-            "wilson --theta {x}",
-            "--reference-field",
-            "phi_x",
-        ],
-    );
-    assert!(e.contains("phi_x") && e.contains("mass_flux"), "{e}");
-    let e = error(
-        &dir,
-        &[
-            "plot",
-            ".",
-            "--x",
-            "domain.beta_deg",
-            "--y",
-            "net_flux_kg_m_s",
-            "--reference-csv",
-            "nowhere.csv",
-            "--reference-label",
-            "x",
-        ],
-    );
-    assert!(e.contains("nowhere.csv"), "{e}");
+    // Each case: the options after `plot . --x domain.beta_deg --y`, and what the line names.
+    let cases: [(&[&str], &[&str]); 5] = [
+        (&["flux"], &["results.csv", "no column \"flux\""]),
+        (
+            &["net_flux_kg_m_s", "--group", "phi"],
+            &["results.csv", "no column \"phi\""],
+        ),
+        (
+            &["net_flux_kg_m_s", "--reference-csv", "seed.csv"],
+            &["--reference-label"],
+        ),
+        (
+            &[
+                "net_flux_kg_m_s",
+                "--reference",
+                "wilson --theta {x}",
+                "--reference-field",
+                "phi_x",
+            ],
+            &["phi_x", "mass_flux"],
+        ),
+        (
+            &[
+                "net_flux_kg_m_s",
+                "--reference-csv",
+                "nowhere.csv",
+                "--reference-label",
+                "x",
+            ],
+            &["nowhere.csv"],
+        ),
+    ];
+    for (options, named) in cases {
+        let mut args = vec!["plot", ".", "--x", "domain.beta_deg", "--y"];
+        args.extend_from_slice(options);
+        let e = error(&dir, &args);
+        assert!(named.iter().all(|n| e.contains(n)), "{options:?}: {e}");
+    }
     let e = error(&dir, &["plot", ".", "--group", "phi"]);
     assert!(e.contains("--group") && e.contains("--x"), "{e}");
     // A run folder.
