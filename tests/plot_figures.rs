@@ -133,23 +133,19 @@ fn campaign_reference_law_comes_from_the_formula_registry_and_csv_points_are_dra
         }
     }
     std::fs::write(dir.join("results.csv"), rows).unwrap();
-    ok(
-        &dir,
-        &[
-            "plot",
-            ".",
-            "--x",
-            "theta",
-            "--y",
-            "q_kg_m_s",
-            "--reference",
-            "wilson --theta {x}",
-            "--reference-field",
-            "mass_flux",
-            "--title",
-            "Wilson check",
-        ],
-    );
+    let plot = |reference: &[&str]| {
+        let mut args = vec!["plot", ".", "--x", "theta", "--y", "q_kg_m_s"];
+        args.extend_from_slice(reference);
+        ok(&dir, &args)
+    };
+    plot(&[
+        "--reference",
+        "wilson --theta {x}",
+        "--reference-field",
+        "mass_flux",
+        "--title",
+        "Wilson check",
+    ]);
     let svg_path = dir.join("q_kg_m_s-vs-theta.svg");
     let svg = std::fs::read_to_string(&svg_path).unwrap();
     // The law, sampled at 101 points over θ = 0.2 … 0.8, in black, named by its source.
@@ -170,21 +166,12 @@ fn campaign_reference_law_comes_from_the_formula_registry_and_csv_points_are_dra
     check_png(&svg_path, "Wilson check", 2);
 
     std::fs::write(dir.join("seed.csv"), "x,y\n0.3,0.5\n0.5,0.9\n0.7,1.2\n").unwrap();
-    ok(
-        &dir,
-        &[
-            "plot",
-            ".",
-            "--x",
-            "theta",
-            "--y",
-            "q_kg_m_s",
-            "--reference-csv",
-            "seed.csv",
-            "--reference-label",
-            "seed Fig. 3.3",
-        ],
-    );
+    plot(&[
+        "--reference-csv",
+        "seed.csv",
+        "--reference-label",
+        "seed Fig. 3.3",
+    ]);
     let svg = std::fs::read_to_string(&svg_path).unwrap();
     let triangles = elements(&svg, "polygon")
         .into_iter()
