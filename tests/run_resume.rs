@@ -159,6 +159,7 @@ fn vtk_frames_index_and_plots_are_written() {
         let vtk = read(&dir.join("o").join(name));
         assert!(vtk.starts_with("# vtk DataFile Version 3.0"));
         assert!(vtk.contains(&format!("POINTS {bodies} double")), "{name}");
+        assert!(vtk.contains("SCALARS fixed int 1"), "{name}");
     }
     let plotted = ok(&dir, &["plot", "o"]);
     // SVG and PNG of the flux, the profiles and, from the VTK frames, the snapshot
@@ -168,9 +169,20 @@ fn vtk_frames_index_and_plots_are_written() {
         assert!(read(&dir.join("o").join(f)).contains("<svg"), "{f}");
         assert!(dir.join("o").join(f).with_extension("png").exists(), "{f}");
     }
-    // The snapshot reads the frames as written: one circle per sphere of the last frame.
+    // The snapshot reads the frames as written: one circle per sphere of the last frame,
+    // the spheres fixed to the plane grey (the frames' `fixed` field).
     let snapshot = read(&dir.join("o/snapshot.svg"));
     assert_eq!(snapshot.matches("<circle").count() as u64, bodies);
+    let grey = snapshot
+        .split("<circle")
+        .skip(1)
+        .filter(|c| c.split("/>").next().unwrap().contains("fill=\"#A0A0A0\""))
+        .count() as u64;
+    assert_eq!(grey, s["fixed_spheres"].as_u64().unwrap());
+    assert!(
+        s["fixed_spheres"].as_u64().unwrap() > 0,
+        "the scene has fixed spheres"
+    );
 }
 
 /// The same with the Gear stepper (its predictor history is part of the checkpoint) and

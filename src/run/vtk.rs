@@ -1,8 +1,10 @@
 //! VTK output that ParaView opens: one legacy ASCII PolyData file per frame (grain
-//! centres as vertices with radius, velocity and body id as point data) and a `.pvd`
+//! centres as vertices with radius, body id, a fixed-sphere flag and velocity as point
+//! data) and a `.pvd`
 //! index giving each frame's simulated time.
 
 use crate::engine::World;
+use crate::particle::BodyKind;
 use std::io::Write;
 use std::path::Path;
 
@@ -31,6 +33,16 @@ pub fn write_grains(path: &Path, world: &World) -> std::io::Result<()> {
     s.push_str("SCALARS body int 1\nLOOKUP_TABLE default\n");
     for b in &e.body {
         s.push_str(&format!("{b}\n"));
+    }
+    // 1 for the spheres fixed to the plane (seed §3.3.1), 0 for the grains.
+    s.push_str("SCALARS fixed int 1\nLOOKUP_TABLE default\n");
+    let kind = &world.bodies().kind;
+    for b in &e.body {
+        s.push_str(if kind[*b as usize] == BodyKind::Fixed {
+            "1\n"
+        } else {
+            "0\n"
+        });
     }
     s.push_str("VECTORS velocity double\n");
     for b in &e.body {

@@ -107,6 +107,9 @@ pub struct Frame {
     pub centre: Vec<[f64; 3]>,
     pub radius: Vec<f64>,
     pub body: Vec<usize>,
+    /// Whether each element belongs to a sphere fixed to the plane (all false when the
+    /// frame has no `fixed` field).
+    pub fixed: Vec<bool>,
 }
 
 /// The frames of `grains.pvd`: (time, file), in the index's order.
@@ -140,11 +143,13 @@ pub fn frame_index(dir: &Path) -> Result<Vec<(f64, PathBuf)>, CliError> {
     Ok(frames)
 }
 
-/// Reads one legacy-ASCII VTK frame (POINTS, then the point data `radius` and `body`).
+/// Reads one legacy-ASCII VTK frame (POINTS, then the point data `radius`, `body` and
+/// `fixed`).
 pub fn frame(t: f64, path: &Path) -> Result<Frame, CliError> {
     let text = std::fs::read_to_string(path).map_err(|e| at(path, e))?;
     let mut words = text.split_whitespace();
     let (mut centre, mut radius, mut body) = (Vec::new(), Vec::new(), Vec::new());
+    let mut fixed = Vec::new();
     let number = |w: Option<&str>, field: &str| -> Result<f64, CliError> {
         w.and_then(|w| w.parse::<f64>().ok())
             .ok_or_else(|| at(path, format!("{field}: expected a number, found {w:?}")))
@@ -179,6 +184,7 @@ pub fn frame(t: f64, path: &Path) -> Result<Frame, CliError> {
                 match name.as_str() {
                     "radius" => radius = values,
                     "body" => body = values.iter().map(|&b| b as usize).collect(),
+                    "fixed" => fixed = values.iter().map(|&f| f != 0.0).collect(),
                     _ => {}
                 }
             }
@@ -194,11 +200,15 @@ pub fn frame(t: f64, path: &Path) -> Result<Frame, CliError> {
     if body.len() != centre.len() {
         body = (0..centre.len()).collect();
     }
+    if fixed.len() != centre.len() {
+        fixed = vec![false; centre.len()];
+    }
     Ok(Frame {
         t,
         file: path.to_path_buf(),
         centre,
         radius,
         body,
+        fixed,
     })
 }

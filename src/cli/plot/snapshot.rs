@@ -1,6 +1,7 @@
 //! snapshot.svg from a run folder, as seed Fig. 2.1: a side view (x–z) of the grains of
 //! one VTK frame, every sphere element a circle to scale, grains whose (volume-equivalent)
-//! diameter exceeds 1.5 mm shaded darker, and beside them the fluid velocity of each slab
+//! diameter exceeds 1.5 mm shaded darker, the spheres fixed to the plane grey (the frame's
+//! `fixed` field), and beside them the fluid velocity of each slab
 //! at that time as a horizontal arrow at the slab's height, with a scale arrow.
 
 use super::super::CliError;
@@ -14,6 +15,8 @@ pub const SHADED_DIAMETER: f64 = 1.5e-3;
 /// Fill of the grains up to 1.5 mm and of the wider ones.
 pub const LIGHT: RGBColor = RGBColor(0xE3, 0xC5, 0x8A);
 pub const DARK: RGBColor = RGBColor(0x7A, 0x52, 0x30);
+/// Fill of the spheres fixed to the plane.
+pub const FIXED: RGBColor = RGBColor(0xA0, 0xA0, 0xA0);
 const ARROW: RGBColor = RGBColor(0x00, 0x72, 0xB2);
 /// Width of the chart's plotting area (px).
 const PLOT_WIDTH: f64 = 1100.0;
@@ -218,7 +221,12 @@ pub fn figure(dir: &Path, name: &str, time: Option<f64>) -> Result<Vec<PathBuf>,
                     Circle::new(
                         (mm(c[0]), mm(c[2])),
                         px,
-                        if shaded[i] { DARK } else { LIGHT }.filled(),
+                        match (frame.fixed[i], shaded[i]) {
+                            (true, _) => FIXED,
+                            (false, true) => DARK,
+                            (false, false) => LIGHT,
+                        }
+                        .filled(),
                     )
                 }))
                 .map_err(e)?;
@@ -266,11 +274,14 @@ pub fn figure(dir: &Path, name: &str, time: Option<f64>) -> Result<Vec<PathBuf>,
                     .map_err(e)?;
             }
             // The key, under the chart.
-            let entries: [(RGBColor, String); 3] = [
+            let mut entries: Vec<(RGBColor, String)> = vec![
                 (LIGHT, "grain, d ≤ 1.5 mm".into()),
                 (DARK, "grain, d > 1.5 mm".into()),
-                (ARROW, fluid_label.clone()),
             ];
+            if frame.fixed.contains(&true) {
+                entries.push((FIXED, "fixed sphere".into()));
+            }
+            entries.push((ARROW, fluid_label.clone()));
             let mut x = style::Y_LABEL_AREA as i32;
             for (colour, label) in entries {
                 key_area
