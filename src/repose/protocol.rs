@@ -5,6 +5,7 @@ use super::{critical_angle, stop_angle, world, Hold, ReposeError, ReposeResult, 
 use crate::constants::GRAVITY;
 use crate::engine::World;
 use crate::particle::BodyKind;
+use crate::run::settle::{until_rest, RestRule};
 use crate::theory::bed_frame::Slope;
 use nalgebra::Vector3;
 
@@ -78,26 +79,18 @@ fn gravity_at(theta_deg: f64) -> Option<Vector3<f64>> {
 
 /// Runs until the KE per grain is below `settle.ke` (checked every 10 ms of simulated
 /// time) or `settle.max_s` has passed, with speeds capped after every step if the scene
-/// asks for a gentle deposition; returns (settled, KE per grain at the end).
+/// asks for a gentle deposition; returns (settled, KE per grain at the end). The loop is
+/// the run's settle loop ([`until_rest`]) with the tilt test's own rest measure.
 fn settle(w: &mut World, s: &ReposeSetup, ke_per_grain: &dyn Fn(&World) -> f64) -> (bool, f64) {
     let dt = w.config().dt;
     let chunk = ((0.01 / dt).round() as u64).max(1);
-    let max_chunks = (s.settle_max_s / (chunk as f64 * dt)).ceil() as u64;
-    let mut ke = ke_per_grain(w);
-    for _ in 0..max_chunks {
-        match s.settle_max_speed {
-            Some(v) => (0..chunk).for_each(|_| {
-                w.step();
-                w.cap_speeds(v);
-            }),
-            None => w.run(chunk),
-        }
-        ke = ke_per_grain(w);
-        if ke < s.settle_ke {
-            return (true, ke);
-        }
-    }
-    (false, ke)
+    let rule = RestRule {
+        check_every: chunk,
+        max_checks: (s.settle_max_s / (chunk as f64 * dt)).ceil() as u64,
+        cap: s.settle_max_speed,
+        threshold: s.settle_ke,
+    };
+    until_rest(w, &rule, ke_per_grain, |_, _| {})
 }
 
 /// Turns gravity from the normal to θ0 over `tilt.ramp_s`, updated every `sample` steps

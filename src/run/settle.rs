@@ -2,8 +2,11 @@
 //! (with the scene's fluid at rest, if any) until the rms grain speed falls below a
 //! threshold, checked at a fixed cadence, or a time limit passes. The settled spheres
 //! become the run's initial bed, at rest, and can be saved (`surfdem settle`).
+//! [`until_rest`] is the loop itself, shared with the tilt test (`repose`), which
+//! settles to its own rest measure (spec/repose.md, "Protocol").
 
 use crate::bed::bed_file::BedSphere;
+use crate::engine::World;
 use crate::forcing::Forcing;
 use crate::particle::BodyKind;
 use crate::scene::bodies::BodySpec;
@@ -19,6 +22,66 @@ pub struct SettleReport {
     pub time_s: f64,
     pub rms_speed_m_s: f64,
     pub converged: bool,
+}
+
+/// What a settle loop steps: a dry world or a model with its fluid.
+pub trait Settling {
+    /// One time step, then every speed capped at `cap` if given (a gentle deposition).
+    fn step_capped(&mut self, cap: Option<f64>);
+}
+
+impl Settling for World {
+    fn step_capped(&mut self, cap: Option<f64>) {
+        self.step();
+        if let Some(v) = cap {
+            self.cap_speeds(v);
+        }
+    }
+}
+
+impl Settling for Model {
+    fn step_capped(&mut self, cap: Option<f64>) {
+        self.step();
+        if let (Some(v), Some(w)) = (cap, self.world_mut()) {
+            w.cap_speeds(v);
+        }
+    }
+}
+
+/// When a settle loop checks for rest and when it gives up.
+#[derive(Debug, Clone, Copy)]
+pub struct RestRule {
+    /// Steps between checks.
+    pub check_every: u64,
+    /// Checks before giving up.
+    pub max_checks: u64,
+    /// Speed cap after every step (m/s), if any.
+    pub cap: Option<f64>,
+    /// At rest when the measure falls below this.
+    pub threshold: f64,
+}
+
+/// Steps `sim` `rule.check_every` steps at a time until `measure` falls below
+/// `rule.threshold` or `rule.max_checks` checks have run; `on_check` sees each check's
+/// measure. Returns (at rest, the last measure).
+pub fn until_rest<S: Settling>(
+    sim: &mut S,
+    rule: &RestRule,
+    measure: impl Fn(&S) -> f64,
+    mut on_check: impl FnMut(&S, f64),
+) -> (bool, f64) {
+    let mut m = measure(sim);
+    for _ in 0..rule.max_checks {
+        for _ in 0..rule.check_every {
+            sim.step_capped(rule.cap);
+        }
+        m = measure(sim);
+        on_check(sim, m);
+        if m < rule.threshold {
+            return (true, m);
+        }
+    }
+    (false, m)
 }
 
 /// rms speed of the mobile bodies (m/s).
@@ -73,27 +136,22 @@ pub fn settle(
     let mut model = Model::new(&still)?;
     let check_every = ((settle.check_interval_s / scene.dt).round() as u64).max(1);
     let max_steps = (settle.max_time_s / scene.dt).ceil() as u64;
-    let mut rms = rms_speed(&model);
+    let rule = RestRule {
+        check_every,
+        max_checks: max_steps.div_ceil(check_every),
+        cap: settle.max_speed_m_s,
+        threshold: settle.rms_speed_m_s,
+    };
     let bar = super::progress_bar(max_steps, quiet, "settling: rms speed {msg} m/s");
-    while model.steps() < max_steps {
-        for _ in 0..check_every {
-            model.step();
-            if let (Some(v), Some(w)) = (settle.max_speed_m_s, model.world_mut()) {
-                w.cap_speeds(v);
-            }
-        }
-        rms = rms_speed(&model);
-        bar.set_position(model.steps());
+    let (converged, rms) = until_rest(&mut model, &rule, rms_speed, |m, rms| {
+        bar.set_position(m.steps());
         bar.set_message(format!("{rms:.2e}"));
-        if rms < settle.rms_speed_m_s {
-            break;
-        }
-    }
+    });
     bar.finish_and_clear();
     let report = SettleReport {
         time_s: model.time(),
         rms_speed_m_s: rms,
-        converged: rms < settle.rms_speed_m_s,
+        converged,
     };
     let w = model.world().expect("a settle phase has grains");
     let (b, e) = (w.bodies(), w.elements());
