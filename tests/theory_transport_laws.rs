@@ -3,6 +3,7 @@
 
 use proptest::prelude::*;
 use std::f64::consts::PI;
+use surfdem::theory::input::SubmergedGrain;
 use surfdem::theory::transport_laws::{
     total_flux_magnitude, transverse_flux, BedloadLaw, FluxScale, TRANSVERSE_FLUX_K,
 };
@@ -57,7 +58,7 @@ fn ribberink_1998_coefficient_and_exponent() {
 
 #[test]
 fn flux_scale_for_1_1_mm_quartz_in_fresh_water() {
-    let scale = FluxScale::new(1.1e-3, 2650.0, 998.2, 9.81).unwrap();
+    let scale = FluxScale::new(&SubmergedGrain::new(1.1e-3, 2650.0, 998.2, 9.81).unwrap());
     // √((s − 1) g D³) by hand.
     let by_hand = ((2650.0 / 998.2 - 1.0) * 9.81 * 1.1e-3f64.powi(3)).sqrt();
     println!(
@@ -68,7 +69,9 @@ fn flux_scale_for_1_1_mm_quartz_in_fresh_water() {
     // Mass flux is ρs times volume flux.
     assert!((scale.mass_flux(1.0) - 2650.0 * scale.volume_flux(1.0)).abs() <= 1e-15);
     assert_eq!(
-        FluxScale::new(1e-3, 1000.0, 1000.0, 9.81).unwrap_err().name,
+        SubmergedGrain::new(1e-3, 1000.0, 1000.0, 9.81)
+            .unwrap_err()
+            .name,
         "grain_density"
     );
 }
@@ -106,7 +109,7 @@ proptest! {
     fn einstein_number_round_trips_through_mass_flux(
         phi in -100.0..100.0f64, d in 1e-4..1e-2f64, rho_s in 1100.0..8000.0f64,
     ) {
-        let scale = FluxScale::new(d, rho_s, 1000.0, 9.81).unwrap();
+        let scale = FluxScale::new(&SubmergedGrain::new(d, rho_s, 1000.0, 9.81).unwrap());
         let back = scale.einstein_from_mass_flux(scale.mass_flux(phi));
         // One multiplication and one division by the same product: ≤ 2 ulps.
         prop_assert!((back - phi).abs() <= 4.0 * f64::EPSILON * phi.abs());
@@ -149,9 +152,7 @@ mod quasi_steady_pulse {
         let f_w = swart_friction_factor(pulse.roughness, a).unwrap();
         let theta = 0.5 * f_w * pulse.u_max.powi(2)
             / (g.submerged_specific_gravity() * g.gravity * g.diameter);
-        let unit = FluxScale::new(D, 2650.0, 1024.76, 9.81)
-            .unwrap()
-            .mass_flux(1.0);
+        let unit = FluxScale::new(&g).mass_flux(1.0);
         (theta, unit)
     }
 

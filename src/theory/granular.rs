@@ -38,41 +38,21 @@ pub fn bagnold_number(
 }
 
 /// Eq 3.6 (Dingler & Inman 1976): Θ = ρ U² / ((ρs − ρ) g D), dimensionless mobility number.
-/// `velocity` U = maximum orbital velocity, m s⁻¹; ρs > ρ > 0 in kg m⁻³; g, D > 0.
-pub fn dingler_inman_number(
-    velocity: f64,
-    diameter: f64,
-    grain_density: f64,
-    fluid_density: f64,
-    gravity: f64,
-) -> Result<f64, OutOfRange> {
-    let scale = mobility_scale(diameter, grain_density, fluid_density, gravity)?;
+/// `velocity` U = maximum orbital velocity, m s⁻¹, for the validated `grain`.
+pub fn dingler_inman_number(velocity: f64, grain: &SubmergedGrain) -> Result<f64, OutOfRange> {
     let u = require_finite("velocity", velocity)?;
-    Ok(u * u / scale)
+    Ok(u * u / mobility_scale(grain))
 }
 
 /// Eq 3.6 inverted: the orbital velocity U = √(Θ (ρs − ρ) g D / ρ) that gives mobility `theta`
 /// (≥ 0), m s⁻¹. With Θ = 240 this is the sheet-flow velocity threshold for the grain.
-pub fn dingler_inman_velocity(
-    theta: f64,
-    diameter: f64,
-    grain_density: f64,
-    fluid_density: f64,
-    gravity: f64,
-) -> Result<f64, OutOfRange> {
-    let scale = mobility_scale(diameter, grain_density, fluid_density, gravity)?;
-    Ok((require_at_least("theta", theta, 0.0)? * scale).sqrt())
+pub fn dingler_inman_velocity(theta: f64, grain: &SubmergedGrain) -> Result<f64, OutOfRange> {
+    Ok((require_at_least("theta", theta, 0.0)? * mobility_scale(grain)).sqrt())
 }
 
-/// (ρs − ρ) g D / ρ, m² s⁻², with the ranges of eq 3.6 checked.
-fn mobility_scale(
-    diameter: f64,
-    grain_density: f64,
-    fluid_density: f64,
-    gravity: f64,
-) -> Result<f64, OutOfRange> {
-    let g = SubmergedGrain::new(diameter, grain_density, fluid_density, gravity)?;
-    Ok(g.submerged_specific_gravity() * g.gravity * g.diameter)
+/// (ρs − ρ) g D / ρ, m² s⁻².
+fn mobility_scale(g: &SubmergedGrain) -> f64 {
+    g.submerged_specific_gravity() * g.gravity * g.diameter
 }
 
 /// Which of the seed's two sheet-flow criteria (§3.2) hold.
@@ -148,21 +128,20 @@ mod tests {
 
     #[test]
     fn eq_3_6_dingler_inman_at_1_m_s_for_1_1_mm_quartz() {
-        let theta = dingler_inman_number(1.0, 1.1e-3, RHO_S, RHO, G).unwrap();
+        let grain = SubmergedGrain::new(1.1e-3, RHO_S, RHO, G).unwrap();
+        let theta = dingler_inman_number(1.0, &grain).unwrap();
         let by_hand = RHO / ((RHO_S - RHO) * G * 1.1e-3);
-        let u_240 =
-            dingler_inman_velocity(DINGLER_INMAN_SHEET_FLOW, 1.1e-3, RHO_S, RHO, G).unwrap();
+        let u_240 = dingler_inman_velocity(DINGLER_INMAN_SHEET_FLOW, &grain).unwrap();
         println!("eq 3.6: Theta(U = 1 m/s, D = 1.1 mm) = {theta:.3}; Theta = 240 needs U = {u_240:.3} m/s");
         assert!((theta - by_hand).abs() <= 1e-12 * by_hand);
         // Inverse: Θ(U_240) = 240 to rounding.
-        let back = dingler_inman_number(u_240, 1.1e-3, RHO_S, RHO, G).unwrap();
+        let back = dingler_inman_number(u_240, &grain).unwrap();
         assert!((back - 240.0).abs() <= 1e-11);
         // The seed's "order of 1 m/s" for coarse sand: Θ ≥ 240 needs about 2 m/s at 1.1 mm.
         assert!(theta < DINGLER_INMAN_SHEET_FLOW && (1.0..3.0).contains(&u_240));
+        // A grain lighter than the fluid is refused where the grain is made.
         assert_eq!(
-            dingler_inman_number(1.0, 1e-3, 900.0, RHO, G)
-                .unwrap_err()
-                .name,
+            SubmergedGrain::new(1e-3, 900.0, RHO, G).unwrap_err().name,
             "grain_density"
         );
     }

@@ -69,12 +69,7 @@ impl HalfSinePulse {
     ) -> Result<PulseTransport, OutOfRange> {
         let excursion = self.u_max * self.period / (2.0 * PI);
         let f_w = swart_friction_factor(self.roughness, excursion)?;
-        let scale = FluxScale::new(
-            grain.diameter,
-            grain.grain_density,
-            grain.fluid_density,
-            grain.gravity,
-        )?;
+        let scale = FluxScale::new(&grain);
         let shields_per_u2 =
             0.5 * f_w / (grain.submerged_specific_gravity() * grain.gravity * grain.diameter);
         let flux = |t: f64| -> Result<f64, OutOfRange> {

@@ -38,19 +38,13 @@ pub struct FluxScale {
 }
 
 impl FluxScale {
-    /// D > 0 m, ρs > ρ > 0 kg m⁻³, g > 0 m s⁻².
-    pub fn new(
-        diameter: f64,
-        grain_density: f64,
-        fluid_density: f64,
-        gravity: f64,
-    ) -> Result<Self, OutOfRange> {
-        let g = SubmergedGrain::new(diameter, grain_density, fluid_density, gravity)?;
+    /// The scale of a validated grain (D > 0 m, ρs > ρ > 0 kg m⁻³, g > 0 m s⁻²).
+    pub fn new(g: &SubmergedGrain) -> Self {
         let d = g.diameter;
-        Ok(Self {
+        Self {
             grain_density: g.grain_density,
             unit_volume_flux: (g.submerged_specific_gravity() * g.gravity * d * d * d).sqrt(),
-        })
+        }
     }
 
     /// Φ from a mass flux q (kg m⁻¹ s⁻¹): Φ = q / (ρs √((s − 1) g D³)).

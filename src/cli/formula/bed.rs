@@ -216,17 +216,10 @@ fn bagnold_number(v: &Values) -> Result<Value, CliError> {
 
 fn sheet_flow_criterion(v: &Values) -> Result<Value, CliError> {
     let (_, b) = bagnold(v)?;
-    let (d, rho_s, rho, g) = (
-        v.num("diameter"),
-        v.num("density"),
-        v.num("fluid-density"),
-        v.num("gravity"),
-    );
-    let mobility =
-        granular::dingler_inman_number(v.num("velocity"), d, rho_s, rho, g).map_err(cli_err)?;
-    let u_sheet =
-        granular::dingler_inman_velocity(granular::DINGLER_INMAN_SHEET_FLOW, d, rho_s, rho, g)
-            .map_err(cli_err)?;
+    let grain = submerged_grain(v)?;
+    let mobility = granular::dingler_inman_number(v.num("velocity"), &grain).map_err(cli_err)?;
+    let u_sheet = granular::dingler_inman_velocity(granular::DINGLER_INMAN_SHEET_FLOW, &grain)
+        .map_err(cli_err)?;
     let c = SheetFlowCriteria::evaluate(b, mobility);
     Ok(json!({
         "bagnold": b, "mobility": mobility, "collisional": c.collisional, "sheet_flow": c.sheet_flow,
@@ -247,16 +240,21 @@ fn transverse_flux(v: &Values) -> Result<Value, CliError> {
     Ok(json!({"transverse_flux": q_t}))
 }
 
-/// Φ of a reference law and the matching mass and volume fluxes.
-fn law_output(law: BedloadLaw, v: &Values) -> Result<Value, CliError> {
-    let phi = law.phi(v.num("theta")).map_err(cli_err)?;
-    let scale = FluxScale::new(
+/// The grain of `--diameter`, `--density`, `--fluid-density` and `--gravity`.
+fn submerged_grain(v: &Values) -> Result<SubmergedGrain, CliError> {
+    SubmergedGrain::new(
         v.num("diameter"),
         v.num("density"),
         v.num("fluid-density"),
         v.num("gravity"),
     )
-    .map_err(cli_err)?;
+    .map_err(cli_err)
+}
+
+/// Φ of a reference law and the matching mass and volume fluxes.
+fn law_output(law: BedloadLaw, v: &Values) -> Result<Value, CliError> {
+    let phi = law.phi(v.num("theta")).map_err(cli_err)?;
+    let scale = FluxScale::new(&submerged_grain(v)?);
     Ok(
         json!({"phi": phi, "mass_flux": scale.mass_flux(phi), "volume_flux": scale.volume_flux(phi)}),
     )
@@ -289,18 +287,11 @@ fn half_sine_transport(v: &Values) -> Result<Value, CliError> {
             theta_c: v.num("theta-c"),
         },
     };
-    let d = v.num("diameter");
-    let grain = SubmergedGrain::new(
-        d,
-        v.num("density"),
-        v.num("fluid-density"),
-        v.num("gravity"),
-    )
-    .map_err(cli_err)?;
+    let grain = submerged_grain(v)?;
     let pulse = HalfSinePulse::new(
         v.num("u-max"),
         v.num("period"),
-        v.num("roughness-ratio") * d,
+        v.num("roughness-ratio") * grain.diameter,
     )
     .map_err(cli_err)?;
     let r = pulse.transport(law, grain).map_err(cli_err)?;
