@@ -1,6 +1,8 @@
 //! `surfdem campaign` (spec/campaign.md): expansion, bad input, resume after kill -9.
 
+mod cli_support;
 mod scene_support;
+use cli_support::words;
 use scene_support::*;
 use std::path::Path;
 use surfdem::campaign::expand::expand;
@@ -11,6 +13,22 @@ fn write_campaign(dir: &Path, sweep: &str, seeds: &str) -> std::path::PathBuf {
     let path = dir.join("c.toml");
     std::fs::write(&path, text).unwrap();
     path
+}
+
+/// `surfdem <line>` started in `dir`, returned once the run folder `run` holds a checkpoint;
+/// `never` is the failure should none appear within 120 s.
+fn start_until_checkpoint(dir: &Path, line: &str, run: &Path, never: &str) -> std::process::Child {
+    let child = std::process::Command::new(env!("CARGO_BIN_EXE_surfdem"))
+        .current_dir(dir)
+        .args(words(line))
+        .spawn()
+        .unwrap();
+    let t0 = std::time::Instant::now();
+    while !run.join("checkpoint.bin").exists() {
+        assert!(t0.elapsed().as_secs() < 120, "{never}");
+        std::thread::sleep(std::time::Duration::from_millis(5));
+    }
+    child
 }
 
 /// The final-state hash column of a campaign folder's manifest; every run must be
@@ -167,26 +185,11 @@ const SWEEP: &str = "\"domain.beta_deg\" = [0.0, 5.0]\n\"run.duration_s\" = [0.0
 fn resume_after_kill_9_equals_an_uninterrupted_campaign() {
     let dir = scratch("campaign_resume");
     write_campaign(&dir, SWEEP, "");
-    ok(
-        &dir,
-        &[
-            "campaign", "c.toml", "--out", "whole", "--quiet", "--jobs", "1",
-        ],
-    );
+    ok(&dir, &words("campaign c.toml --out whole --quiet --jobs 1"));
     // Start again into another folder and kill -9 once the first run has checkpointed.
-    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_surfdem"))
-        .current_dir(&dir)
-        .args([
-            "campaign", "c.toml", "--out", "part", "--quiet", "--jobs", "1",
-        ])
-        .spawn()
-        .unwrap();
+    let part = "campaign c.toml --out part --quiet --jobs 1";
     let first = dir.join("part/runs/beta_deg=0,checkpoint_interval_s=0.001,duration_s=0.006");
-    let t0 = std::time::Instant::now();
-    while !first.join("checkpoint.bin").exists() {
-        assert!(t0.elapsed().as_secs() < 120, "no checkpoint appeared");
-        std::thread::sleep(std::time::Duration::from_millis(5));
-    }
+    let mut child = start_until_checkpoint(&dir, part, &first, "no checkpoint appeared");
     child.kill().unwrap(); // SIGKILL
     child.wait().unwrap();
     let manifest = read(&dir.join("part/manifest.csv"));
@@ -195,12 +198,7 @@ fn resume_after_kill_9_equals_an_uninterrupted_campaign() {
         !first.join("summary.json").exists(),
         "the kill came too late to test resume"
     );
-    ok(
-        &dir,
-        &[
-            "campaign", "c.toml", "--out", "part", "--quiet", "--jobs", "1",
-        ],
-    );
+    ok(&dir, &words(part));
     assert_eq!(read(&dir.join("whole/manifest.csv")).lines().count(), 3);
     assert_eq!(
         manifest_hashes(&dir.join("whole")),
@@ -231,23 +229,14 @@ fn results_are_pooled_as_each_run_finishes() {
         &format!("{SWEEP}\"forcing.eq_2_1.period_s\" = [0.003]\n"),
         "",
     );
-    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_surfdem"))
-        .current_dir(&dir)
-        .args([
-            "campaign", "c.toml", "--out", "out", "--quiet", "--jobs", "1",
-        ])
-        .spawn()
-        .unwrap();
     let second =
         dir.join("out/runs/beta_deg=5,period_s=0.003,checkpoint_interval_s=0.001,duration_s=0.006");
-    let t0 = std::time::Instant::now();
-    while !second.join("checkpoint.bin").exists() {
-        assert!(
-            t0.elapsed().as_secs() < 120,
-            "the second run never checkpointed"
-        );
-        std::thread::sleep(std::time::Duration::from_millis(5));
-    }
+    let mut child = start_until_checkpoint(
+        &dir,
+        "campaign c.toml --out out --quiet --jobs 1",
+        &second,
+        "the second run never checkpointed",
+    );
     let results = read(&dir.join("out/results.csv"));
     child.kill().unwrap();
     child.wait().unwrap();
@@ -323,15 +312,7 @@ fn summarise_gives_the_mean_and_student_t_interval_over_seeds() {
     std::fs::write(dir.join("results.csv"), rows).unwrap();
     let v = ok(
         &dir,
-        &[
-            "campaign",
-            "--summarise",
-            ".",
-            "--x",
-            "domain.beta_deg",
-            "--y",
-            "net_flux_kg_m_s",
-        ],
+        &words("campaign --summarise . --x domain.beta_deg --y net_flux_kg_m_s"),
     );
     let p = v["points"].as_array().unwrap();
     assert_eq!(p[0]["x"], "-5");
@@ -344,15 +325,7 @@ fn summarise_gives_the_mean_and_student_t_interval_over_seeds() {
     assert!((ci - 4.303 / 3f64.sqrt()).abs() < 1e-12, "{ci}");
     let e = error(
         &dir,
-        &[
-            "campaign",
-            "--summarise",
-            ".",
-            "--x",
-            "beta",
-            "--y",
-            "net_flux_kg_m_s",
-        ],
+        &words("campaign --summarise . --x beta --y net_flux_kg_m_s"),
     );
     assert!(
         e.contains("no column \"beta\"") && e.contains("domain.beta_deg"),
@@ -414,19 +387,10 @@ fn summarise_writes_a_grouped_table_with_the_slope_tangent() {
         "name,forcing.waveform.phi_deg,domain.beta_deg,seed,period,transient,net_flux_kg_m_s\n\
                 a,0,5,1,1,false,1\nb,0,5,2,1,false,3\nc,90,-5,1,1,false,0.5\n";
     std::fs::write(dir.join("results.csv"), rows).unwrap();
-    let mut args = vec![
-        "campaign",
-        "--summarise",
-        ".",
-        "--x",
-        "domain.beta_deg",
-        "--group",
-        "forcing.waveform.phi_deg",
-        "--y",
-        "net_flux_kg_m_s",
-        "--table",
-        "summary.csv",
-    ];
+    let mut args = words(
+        "campaign --summarise . --x domain.beta_deg --group forcing.waveform.phi_deg \
+         --y net_flux_kg_m_s --table summary.csv",
+    );
     let v = ok(&dir, &args);
     assert_eq!(v["points"][1]["group"], "90", "{v}");
     let table = std::fs::read_to_string(dir.join("summary.csv")).unwrap();
@@ -489,21 +453,11 @@ fn a_group_key_a_folder_did_not_sweep_comes_from_its_scenes() {
         "name,{key},{x},seed,period,transient,onshore_transport_kg_m\nk1,1,1.1,1,0,true,0.9\n"
     );
     std::fs::write(dir.join("kappa/results.csv"), swept).unwrap();
-    let args = [
-        "campaign",
-        "--summarise",
-        "base",
-        "kappa",
-        "--x",
-        x,
-        "--y",
-        "onshore_transport_kg_m",
-        "--group",
-        key,
-        "--period",
-        "0",
-    ];
-    let v = ok(&dir, &args);
+    let line = format!(
+        "campaign --summarise base kappa --x {x} --y onshore_transport_kg_m --group {key} \
+         --period 0"
+    );
+    let v = ok(&dir, &words(&line));
     let p = v["points"].as_array().unwrap();
     assert_eq!(
         (p[0]["group"].as_str(), p[0]["n"].as_u64()),
@@ -517,9 +471,8 @@ fn a_group_key_a_folder_did_not_sweep_comes_from_its_scenes() {
         "{v}"
     );
     // A key neither the results nor the scene has is refused, naming the scene.
-    let mut bad = args;
-    bad[9] = "fluid.no_such_key";
-    let e = error(&dir, &bad);
+    let bad = line.replace(key, "fluid.no_such_key");
+    let e = error(&dir, &words(&bad));
     assert!(e.contains("no_such_key") && e.contains("scene.toml"), "{e}");
 }
 
@@ -542,20 +495,10 @@ fn summarise_fits_the_equilibrium_slope_and_eq_3_18() {
         }
     }
     std::fs::write(dir.join("results.csv"), &rows).unwrap();
-    let args = |fit: &'static str| {
-        vec![
-            "campaign",
-            "--summarise",
-            ".",
-            "--x",
-            "domain.beta_deg",
-            "--y",
-            "net_flux_kg_m_s",
-            "--fit",
-            fit,
-        ]
+    let args = |fit: &str| {
+        format!("campaign --summarise . --x domain.beta_deg --y net_flux_kg_m_s --fit {fit}")
     };
-    let v = ok(&dir, &args("zero-crossing"));
+    let v = ok(&dir, &words(&args("zero-crossing")));
     let line = &v["fit"]["lines"][0];
     assert!((line["x0_deg"].as_f64().unwrap() - 7.0).abs() < 1e-9, "{v}");
     assert!(
@@ -581,7 +524,7 @@ fn summarise_fits_the_equilibrium_slope_and_eq_3_18() {
         })
         .collect();
     std::fs::write(dir.join("results.csv"), rows318).unwrap();
-    let v = ok(&dir, &args("eq-3.18"));
+    let v = ok(&dir, &words(&args("eq-3.18")));
     let fit = &v["fit"];
     // a_spike spans [0.2, 2.0]: the profiling grid's step is 9e-4, so a_crit lands within
     // half a step (4.5e-4) of 1; that offset moves the hinge term by ≤ K_a·4.5e-4 = 3e-5 a

@@ -49,31 +49,29 @@ fn follow(wb: &WaltonBraun, path: &[(f64, f64, f64)]) {
 
 #[test]
 fn eq_3_8_reload_below_a_max_follows_k2_line_then_k1_beyond() {
-    follow(
-        &law(0.0),
-        &[
-            // eq 3.7, virgin loading to a_max = 1 µm: F = k1 a, a_max follows a.
-            (0.5e-6, 0.05, 0.5e-6),
-            (1.0e-6, 0.1, 1.0e-6),
-            // eq 3.8, partial unload to 0.9 µm: a0 = 0.75 µm, F = 4e5 × 0.15e-6 = 0.06 N
-            // (the loading line would give 0.09 N); a_max is kept.
-            (0.9e-6, 0.06, 1.0e-6),
-            // Reload below a_max: back up the same k2 line, not the k1 line (0.095 N).
-            (0.95e-6, 0.08, 1.0e-6),
-            // The k2 line meets the k1 line at a_max: k2 (a_max − a0) = k1 a_max = 0.1 N.
-            (1.0e-6, 0.1, 1.0e-6),
-            // Beyond a_max: virgin loading on k1 again, a_max updated to 1.2 µm.
-            (1.2e-6, 0.12, 1.2e-6),
-            // New unloading line: a0 = 0.9 µm; at 1.0 µm F = 4e5 × 0.1e-6 = 0.04 N.
-            (1.0e-6, 0.04, 1.2e-6),
-            // Below a0 the force is clipped at 0 (no attraction), a_max is kept (only
-            // geometric separation resets it, in the engine).
-            (0.8e-6, 0.0, 1.2e-6),
-            (1e-12, 0.0, 1.2e-6),
-            // Reload from inside the force-free gap: the same k2 line (elastic).
-            (1.0e-6, 0.04, 1.2e-6),
-        ],
-    );
+    let path = [
+        // eq 3.7, virgin loading to a_max = 1 µm: F = k1 a, a_max follows a.
+        (0.5e-6, 0.05, 0.5e-6),
+        (1.0e-6, 0.1, 1.0e-6),
+        // eq 3.8, partial unload to 0.9 µm: a0 = 0.75 µm, F = 4e5 × 0.15e-6 = 0.06 N
+        // (the loading line would give 0.09 N); a_max is kept.
+        (0.9e-6, 0.06, 1.0e-6),
+        // Reload below a_max: back up the same k2 line, not the k1 line (0.095 N).
+        (0.95e-6, 0.08, 1.0e-6),
+        // The k2 line meets the k1 line at a_max: k2 (a_max − a0) = k1 a_max = 0.1 N.
+        (1.0e-6, 0.1, 1.0e-6),
+        // Beyond a_max: virgin loading on k1 again, a_max updated to 1.2 µm.
+        (1.2e-6, 0.12, 1.2e-6),
+        // New unloading line: a0 = 0.9 µm; at 1.0 µm F = 4e5 × 0.1e-6 = 0.04 N.
+        (1.0e-6, 0.04, 1.2e-6),
+        // Below a0 the force is clipped at 0 (no attraction), a_max is kept (only
+        // geometric separation resets it, in the engine).
+        (0.8e-6, 0.0, 1.2e-6),
+        (1e-12, 0.0, 1.2e-6),
+        // Reload from inside the force-free gap: the same k2 line (elastic).
+        (1.0e-6, 0.04, 1.2e-6),
+    ];
+    follow(&law(0.0), &path);
 }
 
 #[test]
@@ -81,25 +79,23 @@ fn eq_3_8_k3_branch_max_of_k2_line_and_k3_line() {
     // k3 = 5e4 = k1/2. After loading to a_max = 1 µm, a0 = 0.75 µm; the lines
     // k2 (a − a0) and k3 a cross at a* = k2 a0 / (k2 − k3) = 4e5 × 0.75e-6 / 3.5e5 ≈ 0.857 µm.
     let a_star = 4e5 * 0.75e-6 / 3.5e5;
-    follow(
-        &law(5e4),
-        &[
-            (1.0e-6, 0.1, 1.0e-6),
-            // Above a*: the k2 line wins, 4e5 × 0.15e-6 = 0.06 N > 5e4 × 0.9e-6 = 0.045 N.
-            (0.9e-6, 0.06, 1.0e-6),
-            // Below a*: the k3 line wins, 5e4 × 0.8e-6 = 0.04 N > 4e5 × 0.05e-6 = 0.02 N.
-            (0.8e-6, 0.04, 1.0e-6),
-            // Below a0 the k2 line is negative; the k3 line keeps F = 5e4 × 0.3e-6 = 0.015 N:
-            // with k3 > 0 the contact only lets go at geometric separation.
-            (0.3e-6, 0.015, 1.0e-6),
-            // At the crossing both lines give k3 a*.
-            (a_star, 5e4 * a_star, 1.0e-6),
-            // Reloading past a_max returns to the k1 line and updates a_max.
-            (1.1e-6, 0.11, 1.1e-6),
-            // F stays ≥ 0 everywhere; at a = 0 (touching) both branches vanish.
-            (0.0, 0.0, 1.1e-6),
-        ],
-    );
+    let path = [
+        (1.0e-6, 0.1, 1.0e-6),
+        // Above a*: the k2 line wins, 4e5 × 0.15e-6 = 0.06 N > 5e4 × 0.9e-6 = 0.045 N.
+        (0.9e-6, 0.06, 1.0e-6),
+        // Below a*: the k3 line wins, 5e4 × 0.8e-6 = 0.04 N > 4e5 × 0.05e-6 = 0.02 N.
+        (0.8e-6, 0.04, 1.0e-6),
+        // Below a0 the k2 line is negative; the k3 line keeps F = 5e4 × 0.3e-6 = 0.015 N:
+        // with k3 > 0 the contact only lets go at geometric separation.
+        (0.3e-6, 0.015, 1.0e-6),
+        // At the crossing both lines give k3 a*.
+        (a_star, 5e4 * a_star, 1.0e-6),
+        // Reloading past a_max returns to the k1 line and updates a_max.
+        (1.1e-6, 0.11, 1.1e-6),
+        // F stays ≥ 0 everywhere; at a = 0 (touching) both branches vanish.
+        (0.0, 0.0, 1.1e-6),
+    ];
+    follow(&law(5e4), &path);
 }
 
 /// The test's own statement of eqs 3.7–3.8 (history form, spec/contact-normal.md).
@@ -115,13 +111,19 @@ fn wb_expected(k: (f64, f64, f64), a: f64, a_max: &mut f64) -> f64 {
 
 /// A quartz sphere (r = 0.5 mm) put on the plane z = 0 at a = 0, at rest, under gravity
 /// `g` (m/s², downwards), no contacts, rotation on. dt = 1/1000 of the k2 period.
-fn sphere_on_plane(mut cfg: Config, g: f64) -> World {
-    cfg.effects.gravity = Some(Vector3::new(0.0, 0.0, -g));
+fn sphere_on_plane(cfg: Config, g: f64) -> World {
+    sphere_at(cfg, Vector3::new(0.0, 0.0, -g), R)
+}
+
+/// A quartz sphere (r = 0.5 mm) at rest with its centre at height `z` over the plane
+/// z = 0, under `gravity`, no contacts.
+fn sphere_at(mut cfg: Config, gravity: Vector3<f64>, z: f64) -> World {
+    cfg.effects.gravity = Some(gravity);
     cfg.effects.contacts = false;
     cfg.effects.plane = true;
     let mut p = ParticleSet::new();
     p.add_sphere(
-        Vector3::new(0.01, 0.01, R),
+        Vector3::new(0.01, 0.01, z),
         Vector3::zeros(),
         Vector3::zeros(),
         R,
@@ -539,21 +541,9 @@ fn on_slope(theta: f64, mu: f64, rotation: bool) -> World {
     let m = sphere_mass(R, QUARTZ_DENSITY);
     let dt = std::f64::consts::PI * (m / K1).sqrt() / 50.0;
     let mut cfg = config(dt, K1, 0.6, mu);
-    cfg.effects.gravity = Some(GRAVITY * Vector3::new(theta.sin(), 0.0, -theta.cos()));
-    cfg.effects.contacts = false;
-    cfg.effects.plane = true;
     cfg.effects.rotation = rotation;
-    let mut p = ParticleSet::new();
-    let z = R - m * GRAVITY * theta.cos() / K1;
-    p.add_sphere(
-        Vector3::new(0.01, 0.01, z),
-        Vector3::zeros(),
-        Vector3::zeros(),
-        R,
-        QUARTZ_DENSITY,
-    )
-    .unwrap();
-    World::new(cfg, p).unwrap()
+    let gravity = GRAVITY * Vector3::new(theta.sin(), 0.0, -theta.cos());
+    sphere_at(cfg, gravity, R - m * GRAVITY * theta.cos() / K1)
 }
 
 /// Below atan μ a body that cannot roll stays put. A free sphere would roll on any slope

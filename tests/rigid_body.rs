@@ -67,35 +67,67 @@ fn omega_body(q: &UnitQuaternion<f64>, l: &Vector3<f64>, inertia: &Vector3<f64>)
     space_to_body(q, l).component_div(inertia)
 }
 
-/// Precession rate of the body-frame (ω1, ω2) phase over `n` steps: net phase =
-/// final − initial atan2 plus 2π per counted wrap. (Summing the per-step increments
-/// instead would add a systematic rounding of up to ulp(phase)/2 per step, ~1e-11
-/// relative here, because every increment is the same number.)
-fn precession_rate(
+/// A torque-free run: `n` steps of `step` of length `dt` from orientation tilted() with
+/// body-frame ω `w0`, which fixes the space-frame L.
+struct Spin {
     step: Stepper,
-    inertia: &Vector3<f64>,
-    w0: &Vector3<f64>,
+    inertia: Vector3<f64>,
+    w0: Vector3<f64>,
     dt: f64,
     n: usize,
-) -> f64 {
-    let mut q = tilted();
-    let l = l_from_body(&q, w0, inertia);
-    let first = w0.y.atan2(w0.x);
-    let mut last = first;
-    let mut wraps = 0_i64;
-    for _ in 0..n {
-        step(&mut q, &l, inertia, dt);
-        let w = omega_body(&q, &l, inertia);
-        let now = w.y.atan2(w.x);
-        // One step turns the phase by Ω dt ≪ π, so a jump > π is a wrap.
-        if now - last > PI {
-            wraps -= 1;
-        } else if last - now > PI {
-            wraps += 1;
+}
+
+impl Spin {
+    fn new(step: Stepper, inertia: Vector3<f64>, w0: Vector3<f64>, dt: f64, n: usize) -> Self {
+        Self {
+            step,
+            inertia,
+            w0,
+            dt,
+            n,
         }
-        last = now;
     }
-    (last - first + 2.0 * PI * wraps as f64) / (n as f64 * dt)
+
+    /// The initial (q, L).
+    fn start(&self) -> (UnitQuaternion<f64>, Vector3<f64>) {
+        let q = tilted();
+        (q, l_from_body(&q, &self.w0, &self.inertia))
+    }
+
+    /// Runs the steps, calling `each(i, q, L)` after step i; returns the final (q, L).
+    fn each(
+        &self,
+        mut each: impl FnMut(usize, &UnitQuaternion<f64>, &Vector3<f64>),
+    ) -> (UnitQuaternion<f64>, Vector3<f64>) {
+        let (mut q, l) = self.start();
+        for i in 0..self.n {
+            (self.step)(&mut q, &l, &self.inertia, self.dt);
+            each(i, &q, &l);
+        }
+        (q, l)
+    }
+
+    /// Precession rate of the body-frame (ω1, ω2) phase over the run: net phase =
+    /// final − initial atan2 plus 2π per counted wrap. (Summing the per-step increments
+    /// instead would add a systematic rounding of up to ulp(phase)/2 per step, ~1e-11
+    /// relative here, because every increment is the same number.)
+    fn precession_rate(&self) -> f64 {
+        let first = self.w0.y.atan2(self.w0.x);
+        let mut last = first;
+        let mut wraps = 0_i64;
+        self.each(|_, q, l| {
+            let w = omega_body(q, l, &self.inertia);
+            let now = w.y.atan2(w.x);
+            // One step turns the phase by Ω dt ≪ π, so a jump > π is a wrap.
+            if now - last > PI {
+                wraps -= 1;
+            } else if last - now > PI {
+                wraps += 1;
+            }
+            last = now;
+        });
+        (last - first + 2.0 * PI * wraps as f64) / (self.n as f64 * self.dt)
+    }
 }
 
 /// Body-frame ω (ω1, 0, ω3) with ω3 = 100 rad/s and ω⊥ = 40 rad/s.
@@ -124,7 +156,7 @@ fn goldstein_5_6_symmetric_top_precession_rate_exact_step() {
         let expected = (inertia.z - inertia.x) / inertia.x * w0.z;
         let periods = 20.0;
         let n = (periods * 2.0 * PI / expected.abs() / dt) as usize;
-        let got = precession_rate(free_rotation_step, &inertia, &w0, dt, n);
+        let got = Spin::new(free_rotation_step, inertia, w0, dt, n).precession_rate();
         let rel = (got - expected).abs() / expected.abs();
         println!("precession exact {name}: Ω = {got:.15e}, expected {expected:.15e}, rel err {rel:.2e}, {n} steps");
         // The step is the exact flow: only round-off, ~1e-16 rad per step over
@@ -143,7 +175,7 @@ fn goldstein_5_6_symmetric_top_precession_rate_splitting_is_second_order() {
         for h in [4e-3, 2e-3, 1e-3] {
             let dt = h / w0.norm();
             let n = (t / dt) as usize;
-            let got = precession_rate(splitting_step, &inertia, &w0, dt, n);
+            let got = Spin::new(splitting_step, inertia, w0, dt, n).precession_rate();
             let rel = (got - expected).abs() / expected.abs();
             println!(
                 "precession splitting {name}: |ω|dt = {h:e}, Ω = {got:.12e}, rel err {rel:.3e}"
@@ -164,35 +196,31 @@ fn goldstein_5_6_symmetric_top_precession_rate_splitting_is_second_order() {
     }
 }
 
-/// Runs `n` steps and returns the maximum relative deviations of energy, of |π| =
-/// |Rᵀ L| and of L rebuilt from body components, and the drift of the energy
-/// (mean over the last 1 % of steps minus mean over the first 1 %).
-fn conservation(
-    step: Stepper,
-    inertia: &Vector3<f64>,
-    w0: &Vector3<f64>,
-    dt: f64,
-    n: usize,
-) -> [f64; 4] {
-    let mut q = tilted();
-    let l = l_from_body(&q, w0, inertia);
-    let e0 = rotational_energy(&q, &l, inertia);
-    let window = n / 100;
-    let (mut de, mut dpi, mut dl, mut head, mut tail) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0, 0.0);
-    for i in 0..n {
-        step(&mut q, &l, inertia, dt);
-        let e = rotational_energy(&q, &l, inertia);
-        de = de.max((e - e0).abs() / e0);
-        dpi = dpi.max((space_to_body(&q, &l).norm() - l.norm()).abs() / l.norm());
-        let rebuilt = angular_momentum_space(&q, &angular_velocity_space(&q, &l, inertia), inertia);
-        dl = dl.max((rebuilt - l).amax() / l.norm());
-        if i < window {
-            head += e / window as f64;
-        } else if i >= n - window {
-            tail += e / window as f64;
-        }
+impl Spin {
+    /// Runs the steps and returns the maximum relative deviations of energy, of |π| =
+    /// |Rᵀ L| and of L rebuilt from body components, and the drift of the energy
+    /// (mean over the last 1 % of steps minus mean over the first 1 %).
+    fn conservation(&self) -> [f64; 4] {
+        let (n, inertia) = (self.n, &self.inertia);
+        let (q0, l0) = self.start();
+        let e0 = rotational_energy(&q0, &l0, inertia);
+        let window = n / 100;
+        let (mut de, mut dpi, mut dl, mut head, mut tail) = (0.0_f64, 0.0_f64, 0.0_f64, 0.0, 0.0);
+        self.each(|i, q, l| {
+            let e = rotational_energy(q, l, inertia);
+            de = de.max((e - e0).abs() / e0);
+            dpi = dpi.max((space_to_body(q, l).norm() - l.norm()).abs() / l.norm());
+            let rebuilt =
+                angular_momentum_space(q, &angular_velocity_space(q, l, inertia), inertia);
+            dl = dl.max((rebuilt - l).amax() / l.norm());
+            if i < window {
+                head += e / window as f64;
+            } else if i >= n - window {
+                tail += e / window as f64;
+            }
+        });
+        [de, dpi, dl, (tail - head).abs() / e0]
     }
-    [de, dpi, dl, (tail - head).abs() / e0]
 }
 
 #[test]
@@ -204,7 +232,8 @@ fn energy_and_l_conserved_over_1e6_steps() {
         ("asymmetric (1, 2, 2.5)", Vector3::new(1.0, 2.0, 2.5)),
     ];
     for (name, inertia) in cases {
-        let [de, dpi, dl, drift] = conservation(free_rotation_step, &inertia, &w0, dt, 1_000_000);
+        let [de, dpi, dl, drift] =
+            Spin::new(free_rotation_step, inertia, w0, dt, 1_000_000).conservation();
         println!("conservation {name}: max|ΔE|/E {de:.2e}, drift {drift:.2e}, max|Δ|π||/|L| {dpi:.2e}, max|ΔL_i|/|L| {dl:.2e}");
         // Energy: exact flow (symmetric) or a splitting whose modified Hamiltonian
         // is within O((|ω|dt)²) = O(1e-6)·c of H (asymmetric; bounded, no drift).
@@ -246,20 +275,12 @@ fn rk4(
     (UnitQuaternion::new_normalize(q), w)
 }
 
-/// Runs `step` for time `t` in `n` steps from (tilted(), w0); returns (q, ω_body).
-fn run(
-    step: Stepper,
-    inertia: &Vector3<f64>,
-    w0: &Vector3<f64>,
-    t: f64,
-    n: usize,
-) -> (UnitQuaternion<f64>, Vector3<f64>) {
-    let mut q = tilted();
-    let l = l_from_body(&q, w0, inertia);
-    for _ in 0..n {
-        step(&mut q, &l, inertia, t / n as f64);
+impl Spin {
+    /// Runs the steps; returns the final (q, ω_body).
+    fn end(&self) -> (UnitQuaternion<f64>, Vector3<f64>) {
+        let (q, l) = self.each(|_, _, _| {});
+        (q, omega_body(&q, &l, &self.inertia))
     }
-    (q, omega_body(&q, &l, inertia))
 }
 
 #[test]
@@ -273,7 +294,7 @@ fn dlm_1997_splitting_orientation_error_is_second_order() {
     let errors: Vec<f64> = [75, 150, 300, 600]
         .iter()
         .map(|&n| {
-            let (q, w) = run(free_rotation_step, &inertia, &w0, t, n);
+            let (q, w) = Spin::new(free_rotation_step, inertia, w0, t / n as f64, n).end();
             let e = q.angle_to(&q_ref);
             println!(
                 "order: dt = {:.4e}, orientation error {e:.4e} rad, ω error {:.4e}",
@@ -301,7 +322,7 @@ fn euler_rhs_rk4_matches_exact_symmetric_step_and_splitting() {
     ] {
         let (q_ref, w_ref) = rk4(tilted(), w0, &inertia, t / 200_000.0, 200_000);
         let n = 20_000; // |ω| dt ≈ 8.6e-4
-        let (q, w) = run(free_rotation_step, &inertia, &w0, t, n);
+        let (q, w) = Spin::new(free_rotation_step, inertia, w0, t / n as f64, n).end();
         let dw = (w - w_ref).norm() / w0.norm();
         let dq = q.angle_to(&q_ref);
         println!("rk4 vs step {name}: |Δω|/|ω| {dw:.3e}, orientation {dq:.3e} rad");
@@ -355,14 +376,11 @@ fn goldstein_5_6_intermediate_axis_unstable_extremes_stable() {
     for axis in 0..3 {
         let mut w0 = Vector3::repeat(eps);
         w0[axis] = 1.0;
-        let mut q = tilted();
-        let l = l_from_body(&q, &w0, &inertia);
         let mut max_off = 0.0_f64;
-        for _ in 0..n {
-            free_rotation_step(&mut q, &l, &inertia, dt);
-            let w = omega_body(&q, &l, &inertia);
+        Spin::new(free_rotation_step, inertia, w0, dt, n).each(|_, q, l| {
+            let w = omega_body(q, l, &inertia);
             max_off = max_off.max(((w.norm_squared() - w[axis] * w[axis]).max(0.0)).sqrt());
-        }
+        });
         println!(
             "stability axis {}: max transverse |ω| {max_off:.3e} from {eps:e}",
             axis + 1

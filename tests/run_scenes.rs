@@ -115,15 +115,10 @@ fn settling_sphere_scene_reaches_the_eq_3_13_terminal_velocity() {
     let out = run_bundled("settling-sphere.toml", true);
     let last = rows(&out.join("trace.csv")).pop().unwrap();
     let w = -last[7];
-    let s = Settler::new(
-        1.1e-3,
-        QUARTZ_DENSITY,
-        SEAWATER_DENSITY,
-        SEAWATER_KINEMATIC_VISCOSITY,
-        GRAVITY,
-    )
-    .unwrap()
-    .terminal_velocity();
+    let nu = SEAWATER_KINEMATIC_VISCOSITY;
+    let s = Settler::new(1.1e-3, QUARTZ_DENSITY, SEAWATER_DENSITY, nu, GRAVITY)
+        .unwrap()
+        .terminal_velocity();
     println!(
         "settling: {w:.6} m/s vs {:.6} m/s (Re {:.1})",
         s.velocity, s.reynolds

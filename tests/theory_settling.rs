@@ -16,6 +16,12 @@ fn fresh(d: f64) -> Settler {
     Settler::new(d, QUARTZ_DENSITY, FRESH_DENSITY, FRESH_NU, GRAVITY).unwrap()
 }
 
+/// Seawater, the engine's default fluid.
+fn seawater(d: f64) -> Settler {
+    let nu = SEAWATER_KINEMATIC_VISCOSITY;
+    Settler::new(d, QUARTZ_DENSITY, SEAWATER_DENSITY, nu, GRAVITY).unwrap()
+}
+
 /// Drag minus submerged weight over the weight, from the test's own transcription of eq 3.13:
 /// (½ ρ C_d A w² − (ρs − ρ) g V) / ((ρs − ρ) g V).
 fn force_balance_error(s: &Settler, w: f64) -> f64 {
@@ -39,15 +45,7 @@ fn eq_3_13_drag_coefficient_values() {
 fn eq_3_13_settling_of_1_1_mm_quartz_in_fresh_water_is_0_170() {
     let s = fresh(1.1e-3);
     let t = s.terminal_velocity();
-    let sea = Settler::new(
-        1.1e-3,
-        QUARTZ_DENSITY,
-        SEAWATER_DENSITY,
-        SEAWATER_KINEMATIC_VISCOSITY,
-        GRAVITY,
-    )
-    .unwrap()
-    .terminal_velocity();
+    let sea = seawater(1.1e-3).terminal_velocity();
     println!(
         "fresh: w = {:.5} m/s, Re = {:.2}, C_d = {:.4}, {} iterations; seawater: w = {:.5}, Re = {:.2}",
         t.velocity, t.reynolds, t.drag_coefficient, t.iterations, sea.velocity, sea.reynolds

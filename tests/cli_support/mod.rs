@@ -13,6 +13,11 @@ pub fn run(sub: &str, args: &[&str]) -> Output {
         .expect("the binary runs")
 }
 
+/// The words of a command line, split on white space (so no word may hold a space).
+pub fn words(line: &str) -> Vec<&str> {
+    line.split_whitespace().collect()
+}
+
 /// JSON on stdout of a run that must succeed.
 pub fn json(sub: &str, args: &[&str]) -> Value {
     let out = run(sub, args);
