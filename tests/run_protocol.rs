@@ -130,7 +130,8 @@ fn seeded_shift_keeps_the_packing_and_changes_the_run() {
     let with_seed = |s: u64| base.replace("seed = 7", &format!("seed = {s}"));
     let centres = |text: &str| -> Vec<nalgebra::Vector3<f64>> {
         let position = |b: &BodySpec| match b {
-            BodySpec::Sphere { position, .. } | BodySpec::Composite { position, .. } => *position,
+            BodySpec::Sphere { position, .. } => *position,
+            BodySpec::Composite(c) => c.position,
         };
         scene(text).bodies.iter().map(position).collect()
     };

@@ -14,9 +14,16 @@ rows=(
   "King, 15 steps a collision (round 1)|run.steps_per_collision|0|onshore_transport_kg_m|accuracy/steps-15"
   "King, cheap: k1 3e3 + 15 steps|material.k1_n_m|0|onshore_transport_kg_m|accuracy-3/cheap"
   "King, column height (round 1, stress-free top)|fluid.slabs|0|onshore_transport_kg_m|accuracy/height"
+  "King, 60 steps a collision|run.steps_per_collision|0|onshore_transport_kg_m|accuracy-4/steps-60"
+  "King, shallow bed (quick-start, 5 mm; 15 steps)|run.steps_per_collision|0|onshore_transport_kg_m|accuracy-4/depth"
+  "King, slabs 2 mm × 100 (15 steps)|fluid.slab_thickness_m|0|onshore_transport_kg_m|accuracy-4/slab-2mm"
+  "King, slabs 0.5 mm × 400 (15 steps)|fluid.slab_thickness_m|0|onshore_transport_kg_m|accuracy-4/slab-0.5mm"
+  "King, length ×2 (2 cm, 1000 grains; 15 steps)|domain.lx_m|0|onshore_transport_kg_m|accuracy-4/length"
+  "King, width ×2 (11 mm, 900 grains; 15 steps)|domain.ly_m|0|onshore_transport_kg_m|accuracy-4/width"
   "Sawtooth eq 2.1, base|material.k1_n_m||net_flux_kg_m_s|accuracy-3/sawtooth-base"
   "Sawtooth eq 2.1, 15 steps a collision|run.steps_per_collision||net_flux_kg_m_s|accuracy-3/sawtooth-steps-15"
   "Sawtooth eq 2.1, cheap: k1 3e3 + 15 steps|material.k1_n_m||net_flux_kg_m_s|accuracy-3/sawtooth-cheap"
+  "Eq 2.1 at φ = 0, 15 steps a collision|run.steps_per_collision||net_flux_kg_m_s|transport/kappa/phi0-kappa-0.41 accuracy-4/phi0-steps-15"
 )
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

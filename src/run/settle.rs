@@ -124,7 +124,7 @@ pub fn settle(
     if scene
         .bodies
         .iter()
-        .any(|b| matches!(b, BodySpec::Composite { .. }))
+        .any(|b| matches!(b, BodySpec::Composite(_)))
     {
         return Err(s.error("bed.settle", "bed.settle handles sphere beds only (explicit composite grains cannot be saved to a bed file)"));
     }

@@ -26,13 +26,17 @@ pub enum BodySpec {
         velocity: Vector3<f64>,
         omega: Vector3<f64>,
     },
-    Composite {
-        shape: Composite,
-        position: Vector3<f64>,
-        velocity: Vector3<f64>,
-        omega: Vector3<f64>,
-        orientation: UnitQuaternion<f64>,
-    },
+    Composite(CompositeSpec),
+}
+
+/// A composite grain of the initial state: its shape and its state at t = 0.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CompositeSpec {
+    pub shape: Composite,
+    pub position: Vector3<f64>,
+    pub velocity: Vector3<f64>,
+    pub omega: Vector3<f64>,
+    pub orientation: UnitQuaternion<f64>,
 }
 
 /// Explicit grains plus the bed; the settle phase if the bed is generated.
@@ -124,13 +128,13 @@ pub(super) fn bodies(
                     .unwrap_or_else(|| {
                         UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
                     });
-                BodySpec::Composite {
+                BodySpec::Composite(CompositeSpec {
                     shape,
                     position,
                     velocity,
                     omega,
                     orientation,
-                }
+                })
             }
             _ => {
                 return Err(s.error(
@@ -387,15 +391,14 @@ pub(super) fn particle_set(
                 velocity,
                 omega,
             } => set.add_sphere(*position, *velocity, *omega, 0.5 * diameter, density),
-            BodySpec::Composite {
-                shape,
-                position,
-                velocity,
-                omega,
-                orientation,
-            } => {
-                set.add_composite_shape(shape, density, *position, *velocity, *omega, *orientation)
-            }
+            BodySpec::Composite(c) => set.add_composite_shape(
+                &c.shape,
+                density,
+                c.position,
+                c.velocity,
+                c.omega,
+                c.orientation,
+            ),
         };
         added.map_err(|e| s.error("grains", format!("grains: {e}")))?;
     }
