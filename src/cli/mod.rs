@@ -1,6 +1,6 @@
 //! Command-line interface. `main` parses arguments with clap and dispatches to one
-//! module per sub-command; every failure becomes a one-line message and a
-//! non-zero exit code, never a panic.
+//! module per sub-command; a result is printed as JSON (Markdown for `repose-table`),
+//! every failure becomes a one-line message and a non-zero exit code, never a panic.
 
 mod bench;
 mod campaign;
@@ -8,9 +8,11 @@ mod composite;
 mod formula;
 mod plot;
 mod repose;
+mod repose_table;
 mod simulate;
 
 use clap::{Parser, Subcommand};
+use serde_json::Value;
 use std::process::ExitCode;
 
 #[derive(Parser)]
@@ -41,6 +43,8 @@ enum Command {
     Plot(plot::Args),
     /// Angle of repose of a bed tilted by rotating gravity (seed §5.5); writes CSV + JSON to --out.
     Repose(repose::Args),
+    /// The angle-of-repose tables of VALIDATION.md from repose folders, as Markdown.
+    ReposeTable(repose_table::Args),
     /// Particle-steps per second and heap bytes per grain of a benchmark bed or a scene, as JSON.
     Bench(bench::Args),
     /// Run a sweep of scenes N at a time, resumably: runs/, manifest.csv, results.csv in --out.
@@ -61,27 +65,42 @@ impl CliError {
     }
 }
 
+/// What a sub-command prints when it succeeds.
+enum Output {
+    /// Pretty-printed, then a line break.
+    Json(Value),
+    /// Printed as it is.
+    Text(String),
+}
+
 /// Entry point used by `src/main.rs`.
 pub fn main() -> ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Composite(args) => composite::run(&args),
-        Command::Formula(args) => formula::run(&args),
-        Command::Run(args) => simulate::run(&args),
-        Command::Check(args) => simulate::check(&args),
-        Command::Settle(args) => simulate::settle(&args),
-        Command::Plot(args) => plot::run(&args),
-        Command::Repose(args) => repose::run(&args),
-        Command::Bench(args) => bench::run(&args),
-        Command::Campaign(args) => campaign::run(&args),
+        Command::Composite(args) => composite::run(&args).map(Output::Json),
+        Command::Formula(args) => formula::run(&args).map(Output::Json),
+        Command::Run(args) => simulate::run(&args).map(Output::Json),
+        Command::Check(args) => simulate::check(&args).map(Output::Json),
+        Command::Settle(args) => simulate::settle(&args).map(Output::Json),
+        Command::Plot(args) => plot::run(&args).map(Output::Json),
+        Command::Repose(args) => repose::run(&args).map(Output::Json),
+        Command::ReposeTable(args) => repose_table::run(&args).map(Output::Text),
+        Command::Bench(args) => bench::run(&args).map(Output::Json),
+        Command::Campaign(args) => campaign::run(&args).map(Output::Json),
     };
     match result {
-        Ok(json) => {
-            let text = serde_json::to_string_pretty(&json).expect("JSON values always serialise");
+        Ok(output) => {
+            let text = match output {
+                Output::Json(json) => {
+                    serde_json::to_string_pretty(&json).expect("JSON values always serialise")
+                        + "\n"
+                }
+                Output::Text(text) => text,
+            };
             // A closed pipe (`surfdem check s.toml | head`) is the reader's choice, not
             // an error of ours: the work is done, so exit quietly.
             use std::io::Write;
-            match writeln!(std::io::stdout(), "{text}") {
+            match std::io::stdout().write_all(text.as_bytes()) {
                 Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
                     eprintln!("surfdem: cannot write the result: {e}");
                     ExitCode::from(2)

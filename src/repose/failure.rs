@@ -1,5 +1,6 @@
 //! The failure rule of the tilt test (spec/repose.md, "Failure = sustained motion"): the
-//! hold record and the critical and stop angles computed from it.
+//! hold record and the critical and stop angles computed from it, and the displacement rule
+//! it replaced (kept to compare against, `surfdem repose-table`).
 
 /// Failure test (module docs, spec/repose.md).
 #[derive(Debug, Clone, PartialEq, serde::Serialize)]
@@ -13,10 +14,18 @@ pub struct Failure {
 }
 
 impl Failure {
-    /// Holds after the failing one that must also end moving: ⌈sustain_s / hold_s⌉.
+    /// Holds after the failing one that must also end moving: [`following_holds`] of
+    /// `sustain_s`.
     pub fn following_holds(&self, hold_s: f64) -> usize {
-        (self.sustain_s / hold_s - 1e-9).ceil().max(0.0) as usize
+        following_holds(self.sustain_s, hold_s)
     }
+}
+
+/// Holds of `hold_s` after the failing one that must also end moving for the motion to
+/// last `sustain_s`: ⌈sustain_s / hold_s⌉ (less 1e-9, so that 1 s of 0.5 s holds is 2 holds
+/// whatever the rounding of the quotient).
+pub fn following_holds(sustain_s: f64, hold_s: f64) -> usize {
+    (sustain_s / hold_s - 1e-9).ceil().max(0.0) as usize
 }
 
 /// One hold of the tilt schedule.
@@ -39,11 +48,16 @@ pub struct Hold {
 /// bed moving faster than v*, as do the `following` tilt-up holds after it (sustained
 /// motion, [`Failure::following_holds`]).
 pub fn critical_angle(holds: &[Hold], v: f64, following: usize) -> Option<f64> {
-    let up = holds.iter().take_while(|h| !h.rotating_back).count();
-    holds[..up]
+    tilt_up(holds)
         .windows(following + 1)
         .find(|run| run.iter().all(|h| h.end_speed > v))
         .map(|run| run[0].angle_deg)
+}
+
+/// The tilt-up holds: those before the first rotate-back hold.
+pub(crate) fn tilt_up(holds: &[Hold]) -> &[Hold] {
+    let up = holds.iter().take_while(|h| !h.rotating_back).count();
+    &holds[..up]
 }
 
 /// Stop angle for v*: θ of the first rotate-back hold that ends with the bed slower than v*,
@@ -54,5 +68,17 @@ pub fn stop_angle(holds: &[Hold], v: f64, following: usize) -> Option<f64> {
         .iter()
         .filter(|h| h.rotating_back)
         .find(|h| h.end_speed < v)
+        .map(|h| h.angle_deg)
+}
+
+/// Angle by the displacement rule of session 2, which sustained motion replaced
+/// (spec/repose.md, "Why sustained motion, not a displacement threshold"): θ of the first
+/// tilt-up hold after the θ0 hold whose mean down-slope displacement exceeds `d` grain
+/// diameters. An arrested slip larger than `d` fires it.
+pub fn displacement_angle(holds: &[Hold], d: f64) -> Option<f64> {
+    tilt_up(holds)
+        .iter()
+        .skip(1)
+        .find(|h| h.mean_downslope_d > d)
         .map(|h| h.angle_deg)
 }

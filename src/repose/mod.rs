@@ -24,10 +24,11 @@ mod bed;
 mod failure;
 mod protocol;
 pub mod report;
+pub mod table;
 mod validate;
 
 pub use bed::{build, world};
-pub use failure::{critical_angle, stop_angle, Failure, Hold};
+pub use failure::{critical_angle, displacement_angle, following_holds, stop_angle, Failure, Hold};
 pub use protocol::{run, settled_bed};
 pub use validate::validate;
 

@@ -18,7 +18,7 @@ pub fn fmt_angle(a: Option<f64>) -> String {
 }
 
 /// Mean and sample standard deviation (None for no values; sd None for one).
-fn mean_sd(v: &[f64]) -> (Option<f64>, Option<f64>) {
+pub(crate) fn mean_sd(v: &[f64]) -> (Option<f64>, Option<f64>) {
     let n = v.len() as f64;
     if v.is_empty() {
         return (None, None);
