@@ -23,6 +23,7 @@
 mod bed;
 mod failure;
 mod protocol;
+pub mod repeats;
 pub mod report;
 pub mod table;
 mod validate;
@@ -50,6 +51,9 @@ pub enum ReposeError {
     Contact(#[from] ContactError),
     #[error(transparent)]
     Particle(#[from] ParticleError),
+    /// The worker threads could not start.
+    #[error("{0}")]
+    Threads(String),
 }
 
 /// Grain shape.

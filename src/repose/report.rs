@@ -3,6 +3,7 @@
 
 use super::{GrainShape, ReposeResult, ReposeSetup};
 use serde_json::{json, Value};
+use std::path::Path;
 
 /// (kind, R2:R1, γ2) of a shape, as the report writes them.
 pub fn shape_cols(s: &GrainShape) -> (&'static str, f64, f64) {
@@ -149,4 +150,51 @@ pub fn shape_summaries(
             })
         })
         .collect()
+}
+
+/// One run's line for a log or a progress bar: shape, seed, angle, stop angle, wall time.
+pub fn run_line(job: &ReposeSetup, r: &ReposeResult) -> String {
+    let (kind, ratio, g2) = shape_cols(&job.shape);
+    format!(
+        "{kind} ratio {ratio} gamma2 {g2:.4} seed {}: angle {} deg, stop {} deg, {:.1} s wall",
+        job.seed,
+        fmt_angle(r.critical_angle_deg),
+        fmt_angle(r.stop_by_threshold[0]),
+        r.wall_s
+    )
+}
+
+/// Writes `out/repose.csv`, `out/holds.csv` and `out/summary.json` (each whole or not at
+/// all) for the runs `jobs` of `setups` from `scene`, `repeats` a shape; returns the
+/// summary. Errors name the file.
+pub fn write(
+    out: &Path,
+    scene: &Path,
+    setups: &[ReposeSetup],
+    jobs: &[ReposeSetup],
+    results: &[ReposeResult],
+    repeats: usize,
+) -> Result<Value, String> {
+    let thresholds = &setups[0].failure.speeds;
+    let summary = json!({
+        "scene": scene.display().to_string(),
+        "repeats": repeats,
+        "first_seed": setups[0].seed,
+        "setup": setups[0],
+        "shapes": shape_summaries(setups, results, repeats, thresholds),
+    });
+    let files = [
+        ("repose.csv", runs_csv(jobs, results, thresholds)),
+        ("holds.csv", holds_csv(jobs, results)),
+        (
+            "summary.json",
+            serde_json::to_string_pretty(&summary).expect("JSON values always serialise"),
+        ),
+    ];
+    for (name, text) in files {
+        let path = out.join(name);
+        crate::io::write_atomic(&path, &text)
+            .map_err(|e| format!("{}: cannot write: {e}", path.display()))?;
+    }
+    Ok(summary)
 }
