@@ -1,4 +1,4 @@
-//! The angle-of-repose tables of VALIDATION.md ("Angle of repose (issue 6)"), recomputed
+//! The angle-of-repose tables of VALIDATION.md (its "Angle of repose" section), recomputed
 //! from a campaign's run folders (`holds.csv`, `repose.csv`, `scene.toml`) as Markdown, one
 //! row per variant and shape (spec/repose.md, "Tables"). Every angle comes from `holds.csv`
 //! through the rules of `repose::failure`, so the columns vary the rule on the same runs:
