@@ -2,7 +2,6 @@
 //! or a saved bed file, checked for range and overlap, and their particle set
 //! (spec/scene.md, spec/bed.md).
 
-use super::build::range_error;
 use super::file::*;
 use super::limits::within;
 use super::load::{LoadedScene, SceneError};
@@ -304,7 +303,7 @@ fn generated_bed(
         ),
     };
     dist.validate(&format!("bed.distribution.{kind}"))
-        .map_err(|e| range_error(s, e))?;
+        .map_err(|e| s.range_error(e))?;
     let mut rng = Pcg64::seed_from_u64(seed);
     let mut out = Vec::new();
     let mut z_base = 0.0;
@@ -331,7 +330,7 @@ fn generated_bed(
             diameter: fx.diameter_m,
             spacing: [fx.spacing_x_m, fx.spacing_y_m],
         };
-        for c in fixed_centres(&layer, lx, ly).map_err(|e| range_error(s, e))? {
+        for c in fixed_centres(&layer, lx, ly).map_err(|e| s.range_error(e))? {
             out.push(BodySpec::Sphere {
                 fixed: true,
                 diameter: fx.diameter_m,
@@ -355,7 +354,7 @@ fn generated_bed(
         jitter: bed.lattice_jitter,
     };
     let centres =
-        lattice_centres(&lattice, n, [lx, ly], z_base, &mut rng).map_err(|e| range_error(s, e))?;
+        lattice_centres(&lattice, n, [lx, ly], z_base, &mut rng).map_err(|e| s.range_error(e))?;
     for c in centres {
         let diameter = dist.sample(&mut rng);
         out.push(BodySpec::Sphere {

@@ -77,12 +77,7 @@ fn check(
     ok: bool,
     allowed: &str,
 ) -> Result<f64, SceneError> {
-    require(field.to_string(), value, ok, allowed.to_string()).map_err(|e| range_error(scene, e))
-}
-
-/// A range error at its scene key.
-pub(super) fn range_error(scene: &LoadedScene, e: OutOfRange) -> SceneError {
-    scene.error(&e.name, e.to_string())
+    require(field.to_string(), value, ok, allowed.to_string()).map_err(|e| scene.range_error(e))
 }
 
 impl Scene {
@@ -313,7 +308,7 @@ fn time_step(
             let allowed = format!(
                 "<= {:e} s = collision time {:e} s / steps_per_collision {} (or set run.dt_policy = \"warn\")",
                 r.limit, r.collision_time, dt_check.steps_per_collision);
-            range_error(s, OutOfRange::new("run.dt_s", format!("{:e}", r.dt), allowed))
+            s.range_error(OutOfRange::new("run.dt_s", format!("{:e}", r.dt), allowed))
         }
         timestep::DtRefusal::Required => s.error(
             "run.dt_s",

@@ -49,6 +49,11 @@ impl LoadedScene {
         }
     }
 
+    /// A range error at its scene key.
+    pub fn range_error(&self, e: crate::validate::OutOfRange) -> SceneError {
+        self.error(&e.name, e.to_string())
+    }
+
     /// A path named in the scene, relative to the scene file's folder.
     pub fn resolve(&self, relative: &str) -> PathBuf {
         self.path.parent().unwrap_or(Path::new(".")).join(relative)
