@@ -514,3 +514,81 @@ fn campaign_plots_pool_folders_and_take_one_period() {
     let e = error(&dir, &base);
     assert!(e.contains("results.csv") && e.contains("is also in"), "{e}");
 }
+
+/// `--normalise-by D` divides every run, mean and interval (seed Fig. 2.3 divides by the
+/// φ = 0 flat-bed flux) while references stay as given: a horizontal line at a mean's
+/// divided value passes through that mean's marker, and the y label becomes a ratio.
+#[test]
+fn campaign_plots_normalise_the_simulated_values_only() {
+    let dir = scratch("plot_campaign_normalise");
+    // One seed pair per k: period 1 moves k and k + 0.5, so the means are 1.25 and 2.25.
+    let mut rows = String::from("name,k,seed,period,transient,q_kg_m\n");
+    for k in [1, 2] {
+        for (seed, extra) in [(1, 0.0), (2, 0.5)] {
+            rows += &format!("k{k}-s{seed},{k},{seed},1,false,{}\n", k as f64 + extra);
+        }
+    }
+    std::fs::write(dir.join("results.csv"), rows).unwrap();
+    let args = [
+        "plot",
+        ".",
+        "--x",
+        "k",
+        "--y",
+        "q_kg_m",
+        "--reference-hline",
+        "0.9",
+        "--reference-label",
+        "a stated ratio",
+    ];
+    let mean_y_and_line = |svg: &str| {
+        let means: Vec<f64> = elements(svg, "circle")
+            .into_iter()
+            .filter(|c| attr(c, "fill") == Some(BLUE))
+            .map(|c| attr(c, "cy").unwrap().parse().unwrap())
+            .collect();
+        // The dashed line: many black two-vertex horizontal dashes at one height (the
+        // legend's sample is one dash elsewhere).
+        let dashes: Vec<f64> = elements(svg, "polyline")
+            .into_iter()
+            .filter(|e| {
+                attr(e, "stroke") == Some("#000000") && attr(e, "stroke-width") == Some("2")
+            })
+            .map(vertices)
+            .filter(|v| v.len() == 2 && v[0].1 == v[1].1)
+            .map(|v| v[0].1)
+            .collect();
+        let line = dashes
+            .iter()
+            .copied()
+            .max_by_key(|y| dashes.iter().filter(|&&d| d == *y).count())
+            .expect("the reference line");
+        (means, line)
+    };
+    // 2.25 / 2.5 = 0.9: the line meets the k = 2 mean (to the pixel rounding).
+    ok(&dir, &[&args[..], &["--normalise-by", "2.5"]].concat());
+    let svg = std::fs::read_to_string(dir.join("q_kg_m-vs-k.svg")).unwrap();
+    let (means, line) = mean_y_and_line(&svg);
+    assert!(
+        means.iter().any(|m| (m - line).abs() <= 1.0),
+        "{means:?} {line}"
+    );
+    assert!(
+        texts(&svg).iter().any(|t| t == "q / 2.5"),
+        "{:?}",
+        texts(&svg)
+    );
+    // Undivided, 0.9 lies below both means (1.25 and 2.25): the line meets neither.
+    ok(&dir, &args);
+    let svg = std::fs::read_to_string(dir.join("q_kg_m-vs-k.svg")).unwrap();
+    let (means, line) = mean_y_and_line(&svg);
+    assert!(
+        means.iter().all(|m| (m - line).abs() > 20.0),
+        "{means:?} {line}"
+    );
+    let e = error(&dir, &[&args[..], &["--normalise-by", "0"]].concat());
+    assert!(
+        e.contains("--normalise-by 0") && e.contains("non-zero"),
+        "{e}"
+    );
+}

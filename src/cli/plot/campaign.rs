@@ -1,7 +1,8 @@
 //! A campaign's COLUMN against a swept KEY (spec/plots.md, spec/campaign.md): every
 //! run's value (hollow circles) and the mean over seeds with its 95 % Student-t interval
 //! (filled circles and error bars), one colour and legend entry per value of `--group`,
-//! and an optional reference (spec/plots.md, "References").
+//! and an optional reference (spec/plots.md, "References"); `--normalise-by` divides the
+//! simulated values (seed Fig. 2.3 divides by the φ = 0 flat-bed flux).
 
 use super::super::CliError;
 use super::xy::{self, Chart, Mark, Series};
@@ -26,6 +27,16 @@ fn safe(name: &str) -> String {
 /// Draws `DIR/COLUMN-vs-KEY[-by-GROUP][-period-N].svg` and its PNG (from DIR's runs and
 /// those of the `--pool` folders).
 pub fn figure(args: &Args, x: &str, y: &str) -> Result<Vec<PathBuf>, CliError> {
+    let divisor = match args.normalise_by {
+        Some(d) if !d.is_finite() || d == 0.0 => {
+            return Err(CliError::flag_out_of_range(
+                "normalise-by",
+                d,
+                "a finite, non-zero number",
+            ))
+        }
+        d => d,
+    };
     let dir = &args.dir;
     let results = dir.join("results.csv");
     let dirs: Vec<&std::path::Path> = std::iter::once(dir)
@@ -44,10 +55,13 @@ pub fn figure(args: &Args, x: &str, y: &str) -> Result<Vec<PathBuf>, CliError> {
         args.x_label
             .clone()
             .unwrap_or_else(|| style::label_from_key(x)),
-        args.y_label
-            .clone()
-            .unwrap_or_else(|| style::label_from_key(y)),
+        args.y_label.clone().unwrap_or_else(|| match divisor {
+            // A ratio: the column's name over the divisor, no unit.
+            Some(d) => format!("{} / {d}", style::key_parts(y).0),
+            None => style::label_from_key(y),
+        }),
     );
+    let scaled = |v: f64| divisor.map_or(v, |d| v / d);
     let mut all_x = Vec::new();
     for (k, (g, points)) in groups.iter().enumerate() {
         let colour = style::colour(k);
@@ -61,9 +75,9 @@ pub fn figure(args: &Args, x: &str, y: &str) -> Result<Vec<PathBuf>, CliError> {
                 ))
             })?;
             all_x.push(xv);
-            runs.extend(p.values.iter().map(|&v| (xv, v)));
-            means.push((xv, p.mean));
-            ci.push(p.ci95);
+            runs.extend(p.values.iter().map(|&v| (xv, scaled(v))));
+            means.push((xv, scaled(p.mean)));
+            ci.push(p.ci95.map(|c| scaled(c).abs()));
         }
         let label = match &args.group {
             Some(key) => format!("{}: mean ± 95 % CI", style::value_label(key, g)),

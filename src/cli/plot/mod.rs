@@ -45,6 +45,11 @@ pub struct Args {
     /// King's pulse from rest) instead of the mean of its non-transient periods.
     #[arg(long)]
     pub period: Option<usize>,
+    /// Campaign folder: divide every run, mean and interval by this value (e.g. the φ = 0
+    /// flat-bed flux, as seed Fig. 2.3 does); references are drawn as given, in the
+    /// divided units.
+    #[arg(long, allow_negative_numbers = true)]
+    pub normalise_by: Option<f64>,
     /// Campaign folder: a law of `surfdem formula` drawn over the x range, written as its
     /// command line with {x} for the plotted x, e.g. "ribberink --theta {x}" (with
     /// --reference-field; the legend names the law's source).
@@ -101,6 +106,7 @@ fn campaign_only(args: &Args) -> Option<&'static str> {
         ("--group", args.group.is_some()),
         ("--pool", !args.pool.is_empty()),
         ("--period", args.period.is_some()),
+        ("--normalise-by", args.normalise_by.is_some()),
         ("--reference", args.reference.is_some()),
         ("--reference-field", args.reference_field.is_some()),
         ("--reference-csv", args.reference_csv.is_some()),
