@@ -20,6 +20,7 @@ rows=(
   "King, slabs 0.5 mm × 400 (15 steps)|fluid.slab_thickness_m|0|onshore_transport_kg_m|accuracy-4/slab-0.5mm"
   "King, length ×2 (2 cm, 1000 grains; 15 steps)|domain.lx_m|0|onshore_transport_kg_m|accuracy-4/length"
   "King, width ×2 (11 mm, 900 grains; 15 steps)|domain.ly_m|0|onshore_transport_kg_m|accuracy-4/width"
+  "Sawtooth eq 2.1, the seed's settings (k1 1e5, 30 steps)|material.k1_n_m||net_flux_kg_m_s|accuracy-4/sawtooth-ref"
   "Sawtooth eq 2.1, base|material.k1_n_m||net_flux_kg_m_s|accuracy-3/sawtooth-base"
   "Sawtooth eq 2.1, 15 steps a collision|run.steps_per_collision||net_flux_kg_m_s|accuracy-3/sawtooth-steps-15"
   "Sawtooth eq 2.1, cheap: k1 3e3 + 15 steps|material.k1_n_m||net_flux_kg_m_s|accuracy-3/sawtooth-cheap"
