@@ -36,6 +36,8 @@ fn sinusoidal_flux_gives_the_analytic_period_statistics() {
             s.onshore_transport_kg_m
         );
         assert!((s.offshore_transport_kg_m + half).abs() < 1e-4 * half);
+        // ∫|q| over a period is both halves' magnitudes: 2QT/π.
+        assert!((s.total_transport_kg_m - 2.0 * half).abs() < 1e-4 * half);
         assert!((s.first_half_transport_kg_m - half).abs() < 1e-4 * half);
         assert!((s.second_half_transport_kg_m + half).abs() < 1e-4 * half);
         assert!((s.peak_flux_kg_m_s.abs() - q_amp).abs() < 1e-9);

@@ -1,7 +1,8 @@
 //! Per-wave-period statistics of a flux time series (summary.json; seed §§2.4, 3.4).
 //!
 //! Samples are the flux.csv rows (uniform cadence Δt). For each complete period
-//! [kT, (k+1)T): net flux ⟨q_x⟩, onshore and offshore transport ∫ q_x± dt (kg m⁻¹),
+//! [kT, (k+1)T): net flux ⟨q_x⟩, onshore and offshore transport ∫ q_x± dt (kg m⁻¹) and
+//! their magnitudes' sum ∫ |q_x| dt (the total transport of seed Fig. 3.7),
 //! peak flux (the signed q_x of largest magnitude), transport in each half cycle (King's
 //! half-sine pulses put all forcing in the first), and the forcing statistics ⟨u³⟩,
 //! a_spike (eq 3.17) and impulse (eq 3.15) from the sampled u∞ and a∞
@@ -45,6 +46,8 @@ pub struct PeriodStats {
     pub net_flux_kg_m_s: f64,
     pub onshore_transport_kg_m: f64,
     pub offshore_transport_kg_m: f64,
+    /// Onshore plus offshore magnitude, ∫|q_x| dt (seed Fig. 3.7's total transport).
+    pub total_transport_kg_m: f64,
     pub peak_flux_kg_m_s: f64,
     pub first_half_transport_kg_m: f64,
     pub second_half_transport_kg_m: f64,
@@ -84,6 +87,7 @@ pub fn period_stats(samples: &[Sample], dt: f64, period: f64) -> Vec<PeriodStats
                 net_flux_kg_m_s: integral(&q) / (per as f64 * dt),
                 onshore_transport_kg_m: q.iter().filter(|&&x| x > 0.0).sum::<f64>() * dt,
                 offshore_transport_kg_m: q.iter().filter(|&&x| x < 0.0).sum::<f64>() * dt,
+                total_transport_kg_m: q.iter().map(|x| x.abs()).sum::<f64>() * dt,
                 peak_flux_kg_m_s: peak,
                 first_half_transport_kg_m: integral(&q[..half]),
                 second_half_transport_kg_m: integral(&q[half..]),
