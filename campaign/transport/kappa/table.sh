@@ -3,7 +3,7 @@
 # seed statement against both readings of eq 3.11, κ_l = 0.41 and κ_l = 1, as Markdown.
 #   bash campaign/transport/kappa/table.sh BINARY ROOT
 # ROOT holds the campaign folders: accuracy-3/sawtooth-steps-15 (κ_l = 0.41),
-# transport/kappa/sawtooth-kappa-1, transport/kappa/phi0 (and phi0-kappa-0.41), transport/fig-3.3,
+# transport/kappa/sawtooth-kappa-1, transport/kappa/phi0 (and phi0-kappa-0.41, accuracy-4/phi0-steps-15), transport/fig-3.3,
 # transport/fig-3.3-kappa-1. Missing folders give empty cells.
 set -uo pipefail
 bin=$1 root=$2
@@ -27,6 +27,6 @@ echo "| seed statement | seed's value | κ_l = 0.41 | κ_l = 1 |"
 echo "|---|---|---|---|"
 echo "| King pulse, U_max = 1.1 m/s (onshore transport, kg/m; Ribberink stand-in) | $king (Ribberink 1998 + Swart) | $(cell transport/fig-3.3 forcing.king_half_sine.u_max_m_s onshore_transport_kg_m 0.41 1.1 0) | $(cell transport/fig-3.3-kappa-1 forcing.king_half_sine.u_max_m_s onshore_transport_kg_m 1 1.1 0) |"
 echo "| eq 3.18, sawtooth φ = 90° (net flux, kg m⁻¹ s⁻¹) | $saw | $(cell accuracy-3/sawtooth-steps-15 $x net_flux_kg_m_s 0.41 15) | $(cell transport/kappa/sawtooth-kappa-1 $x net_flux_kg_m_s 1 15) |"
-echo "| eq 3.18, φ = 0 (net flux, kg m⁻¹ s⁻¹) | $skew | $(cell "transport/kappa/phi0 transport/kappa/phi0-kappa-0.41" $x net_flux_kg_m_s 0.41 15) | $(cell "transport/kappa/phi0 transport/kappa/phi0-kappa-0.41" $x net_flux_kg_m_s 1 15) |"
+echo "| eq 3.18, φ = 0 (net flux, kg m⁻¹ s⁻¹) | $skew | $(cell "transport/kappa/phi0 transport/kappa/phi0-kappa-0.41 accuracy-4/phi0-steps-15" $x net_flux_kg_m_s 0.41 15) | $(cell "transport/kappa/phi0 transport/kappa/phi0-kappa-0.41 accuracy-4/phi0-steps-15" $x net_flux_kg_m_s 1 15) |"
 echo "| offshore onset, sawtooth (u∞ at \|q\| > 0.1, m/s) | −0.8 | $(cell accuracy-3/sawtooth-steps-15 $x onset_offshore_u_m_s 0.41 15) | $(cell transport/kappa/sawtooth-kappa-1 $x onset_offshore_u_m_s 1 15) |"
-echo "| offshore onset, φ = 0 (m/s) | −0.8 | $(cell "transport/kappa/phi0 transport/kappa/phi0-kappa-0.41" $x onset_offshore_u_m_s 0.41 15) | $(cell "transport/kappa/phi0 transport/kappa/phi0-kappa-0.41" $x onset_offshore_u_m_s 1 15) |"
+echo "| offshore onset, φ = 0 (m/s) | −0.8 | $(cell "transport/kappa/phi0 transport/kappa/phi0-kappa-0.41 accuracy-4/phi0-steps-15" $x onset_offshore_u_m_s 0.41 15) | $(cell "transport/kappa/phi0 transport/kappa/phi0-kappa-0.41 accuracy-4/phi0-steps-15" $x onset_offshore_u_m_s 1 15) |"
