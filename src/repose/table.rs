@@ -174,13 +174,13 @@ fn require_folder(root: &Path) -> Result<(), TableError> {
 /// The `key = value` lines of a scene.toml, read as text: a line that starts with a word
 /// (letters, digits, `_`) and ` = ` gives that key the rest of the line up to a `#`,
 /// trimmed. Sections are ignored and a later line wins, so `[tilt] hold_s` is `hold_s`.
-struct Scene {
+struct SceneText {
     path: PathBuf,
     values: HashMap<String, String>,
 }
 
-impl Scene {
-    fn read(path: &Path) -> Result<Scene, TableError> {
+impl SceneText {
+    fn read(path: &Path) -> Result<SceneText, TableError> {
         let text = std::fs::read_to_string(path).map_err(|e| error_at(path, e))?;
         let values = text
             .lines()
@@ -191,7 +191,7 @@ impl Scene {
                 (key_end > 0).then(|| (line[..key_end].to_string(), value.to_string()))
             })
             .collect();
-        Ok(Scene {
+        Ok(SceneText {
             path: path.to_path_buf(),
             values,
         })
@@ -295,7 +295,7 @@ fn read_csv<T: DeserializeOwned>(path: &Path) -> Result<Vec<T>, TableError> {
 /// The runs of one NAME: the scene of its first folder, the repose.csv rows of every
 /// folder in order, and each run's holds (runs in order of first appearance in holds.csv).
 struct Variant {
-    scene: Scene,
+    scene: SceneText,
     runs: Vec<RunRow>,
     holds: Vec<Vec<Hold>>,
     /// Index into `holds` of each run.
@@ -320,7 +320,7 @@ impl Variant {
         if !dirs.iter().all(|d| d.join("repose.csv").exists()) {
             return Ok(None);
         }
-        let scene = Scene::read(&dirs[0].join("scene.toml"))?;
+        let scene = SceneText::read(&dirs[0].join("scene.toml"))?;
         let mut runs = Vec::new();
         let mut holds: Vec<Vec<Hold>> = Vec::new();
         let mut run_holds = HashMap::new();
@@ -400,7 +400,7 @@ struct Rules {
 }
 
 impl Rules {
-    fn of(scene: &Scene) -> Result<Rules, TableError> {
+    fn of(scene: &SceneText) -> Result<Rules, TableError> {
         let hold_s = scene.number("hold_s", None)?;
         let sustain_s = scene.number("sustain_s", Some(DEFAULT_SUSTAIN))?;
         Ok(Rules {
@@ -474,7 +474,7 @@ fn stops_row(name: &str, rules: &Rules, shape: &Shape) -> Vec<String> {
 /// The cells of a [`Table::Cost`] row.
 fn cost_row(
     name: &str,
-    scene: &Scene,
+    scene: &SceneText,
     rules: &Rules,
     shape: &Shape,
 ) -> Result<Vec<String>, TableError> {
