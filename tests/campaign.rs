@@ -544,6 +544,43 @@ fn summarise_fits_the_equilibrium_slope_and_eq_3_18() {
     assert_eq!(fit["runs"].as_u64(), Some(10));
 }
 
+/// `--summarise … --fit eq-4.2`: the line through the origin y = k α (α in radians) per
+/// group and over all runs. Two waveforms with k = 0.4 and 0.6 over α = 0, 5, 10°, each
+/// point's two seeds at k α ± 0.01: the ± cancel in Σ α y, so each k is exact and its
+/// interval is not zero; pooled over the same α, k is their mean, 0.5 (the seed's).
+#[test]
+fn summarise_fits_eq_4_2_through_the_origin() {
+    let dir = scratch("campaign_fit_eq_4_2");
+    let mut rows = String::from(
+        "name,forcing.eq_2_1.phi_deg,domain.alpha_deg,seed,period,transient,transverse_fraction\n",
+    );
+    for (phi, k) in [(90, 0.4), (0, 0.6)] {
+        for alpha in [0.0f64, 5.0, 10.0] {
+            for (seed, e) in [(1, 0.01), (2, -0.01)] {
+                let y = k * alpha.to_radians() + e;
+                rows += &format!("r{phi}-{alpha}-{seed},{phi},{alpha},{seed},1,false,{y}\n");
+            }
+        }
+    }
+    std::fs::write(dir.join("results.csv"), &rows).unwrap();
+    let line = "campaign --summarise . --x domain.alpha_deg --group forcing.eq_2_1.phi_deg \
+                --y transverse_fraction --fit eq-4.2";
+    let v = ok(&dir, &words(line));
+    let fit = &v["fit"];
+    let k = |f: &serde_json::Value| f["k"]["value"].as_f64().unwrap();
+    // Groups in sorted order of their value: "0" then "90".
+    let lines = fit["lines"].as_array().unwrap();
+    assert_eq!(lines[0]["group"], "0", "{v}");
+    assert!((k(&lines[0]) - 0.6).abs() < 1e-12, "{v}");
+    assert!((k(&lines[1]) - 0.4).abs() < 1e-12, "{v}");
+    assert!(lines[0]["k"]["ci95"].as_f64().unwrap() > 0.0, "{v}");
+    assert!((k(&fit["all"]) - 0.5).abs() < 1e-12, "{v}");
+    assert_eq!(fit["all"]["n"].as_u64(), Some(12));
+    // α must be an angle: a key without _deg is refused, naming the fit.
+    let e = error(&dir, &words(&line.replace("domain.alpha_deg", "seed")));
+    assert!(e.contains("eq-4.2 needs an angle key"), "{e}");
+}
+
 /// `DIR/campaign.lock`: a second campaign on a folder whose lock names a live process is
 /// refused, naming it, and touches nothing; a lock left by a process that is gone (kill -9)
 /// is taken over, and the finished campaign leaves no lock.

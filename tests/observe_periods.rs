@@ -3,12 +3,14 @@
 use std::f64::consts::PI;
 use surfdem::observe::periods::{period_stats, Sample};
 
-/// q = Q sin(2πt/T) + q̄ sampled n times a period over two periods: net flux q̄,
-/// onshore and offshore transport ±QT/π + q̄-shares, half-cycle transports, peak Q + q̄;
-/// u = cos gives ⟨u³⟩ = 0; the first period is flagged transient.
+/// q = Q sin(2πt/T) sampled n times a period over two periods: net flux 0, onshore and
+/// offshore transport ±QT/π, half-cycle transports, peak Q; across the flow
+/// q_y = q̄_y + Q sin gives eq 4.2's q_t = −q̄_y T (along z′ = −y) and its fraction
+/// q_t/q_c = −q̄_y π/(2Q) of the total transport q_c = 2QT/π; u = cos gives
+/// ⟨u³⟩ = 0; the first period is flagged transient.
 #[test]
 fn sinusoidal_flux_gives_the_analytic_period_statistics() {
-    let (t_wave, n, q_amp) = (6.0, 600, 0.8);
+    let (t_wave, n, q_amp, q_y_mean) = (6.0, 600, 0.8, -0.03);
     let dt = t_wave / n as f64;
     let samples: Vec<Sample> = (0..2 * n)
         .map(|i| {
@@ -19,6 +21,7 @@ fn sinusoidal_flux_gives_the_analytic_period_statistics() {
                 u: w.cos(),
                 a: -w.sin() * 2.0 * PI / t_wave,
                 q: q_amp * w.sin(),
+                q_y: q_y_mean + q_amp * w.sin(),
             }
         })
         .collect();
@@ -38,6 +41,15 @@ fn sinusoidal_flux_gives_the_analytic_period_statistics() {
         assert!((s.offshore_transport_kg_m + half).abs() < 1e-4 * half);
         // ∫|q| over a period is both halves' magnitudes: 2QT/π.
         assert!((s.total_transport_kg_m - 2.0 * half).abs() < 1e-4 * half);
+        // The mean's integral is exact; the sine's is round-off over a whole period.
+        let q_t = -q_y_mean * t_wave;
+        assert!(
+            (s.transverse_transport_kg_m - q_t).abs() < 1e-12,
+            "{}",
+            s.transverse_transport_kg_m
+        );
+        let fraction = s.transverse_fraction.unwrap();
+        assert!((fraction - q_t / (2.0 * half)).abs() < 1e-4 * fraction.abs());
         assert!((s.first_half_transport_kg_m - half).abs() < 1e-4 * half);
         assert!((s.second_half_transport_kg_m + half).abs() < 1e-4 * half);
         assert!((s.peak_flux_kg_m_s.abs() - q_amp).abs() < 1e-9);
@@ -66,7 +78,13 @@ fn onset_is_u_inf_where_the_flux_first_exceeds_0_1_in_each_half_cycle() {
             } else {
                 0.0
             };
-            Sample { t, u, a: 0.0, q }
+            Sample {
+                t,
+                u,
+                a: 0.0,
+                q,
+                q_y: 0.0,
+            }
         })
         .collect();
     let p = period_stats(&samples, dt, t_wave);

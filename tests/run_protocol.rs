@@ -235,3 +235,46 @@ fn the_mixing_length_constant_defaults_to_0_41() {
     let literal = text.replace("[fluid]\n", "[fluid]\nmixing_length_constant = 1.0\n");
     assert_eq!(kappa(literal), 1.0);
 }
+
+/// Eq 4.2's q_t per period (`transverse_transport_kg_m`) is −∫ q_y dt of flux.csv's
+/// q_y column over the period's samples (the seed's z′ = −y), and a transverse slope
+/// drives it down the slope: positive for α > 0 (spec/bed-frame.md). The golden sphere bed under the plug start's burst
+/// (a 10 ms period of eq 2.1 at φ = 0), at α = −10°, 0 and +10°: the same bed and flow, so
+/// the differences from α = 0 are the slope's; measured ±2e-4 kg/m around −3.3e-4.
+#[test]
+fn transverse_transport_is_the_q_y_integral_and_runs_down_a_transverse_slope() {
+    let dir = scratch("protocol_transverse");
+    let base = settled_scene(0.0, 0.0, Bed::Spheres, MATERIAL)
+        .replace("period_s = 6.0", "period_s = 0.01")
+        .replace("output_interval_s = 0.002", "output_interval_s = 0.0005");
+    let q_t = |alpha: f64| {
+        let name = format!("alpha{alpha}");
+        let text = base.replace(
+            "beta_deg = 0\n",
+            &format!("beta_deg = 0\nalpha_deg = {alpha}\n"),
+        );
+        assert_ne!(text, base);
+        std::fs::write(dir.join(format!("{name}.toml")), text).unwrap();
+        let s = ok(
+            &dir,
+            &["run", &format!("{name}.toml"), "--out", &name, "--quiet"],
+        );
+        let period = &s["periods"][0];
+        let q_t = period["transverse_transport_kg_m"].as_f64().unwrap();
+        let flux = read(&dir.join(&name).join("flux.csv"));
+        let col = flux
+            .lines()
+            .next()
+            .unwrap()
+            .split(',')
+            .position(|c| c == "q_y_kg_m_s")
+            .unwrap();
+        // The period's 20 samples, t = 0 … 9.5 ms, each standing for one output interval.
+        let sum: f64 = -rows(&flux)[..20].iter().map(|r| r[col]).sum::<f64>() * 0.0005;
+        assert!((q_t - sum).abs() <= 1e-12 * sum.abs(), "{q_t} vs {sum}");
+        q_t
+    };
+    let (down_z, flat, down_y) = (q_t(10.0), q_t(0.0), q_t(-10.0));
+    // A reversed slope or q_y sign reverses both inequalities.
+    assert!(down_z > flat && flat > down_y, "{down_z} {flat} {down_y}");
+}

@@ -106,13 +106,15 @@ pub fn write_manifest(out: &Path, axes: &[String], rows: &[Row]) -> Result<(), C
 }
 
 /// The per-period statistics of `summary.json` that results.csv carries.
-const PERIOD_COLUMNS: [&str; 12] = [
+const PERIOD_COLUMNS: [&str; 14] = [
     "period",
     "transient",
     "net_flux_kg_m_s",
     "onshore_transport_kg_m",
     "offshore_transport_kg_m",
     "total_transport_kg_m",
+    "transverse_transport_kg_m",
+    "transverse_fraction",
     "peak_flux_kg_m_s",
     "mean_u_cubed_m3_s3",
     "a_spike_m_s2",

@@ -289,6 +289,11 @@ pub enum FitKind {
     /// (seed Fig. 3.8).
     #[value(name = "eq-3.18")]
     Eq318,
+    /// Eq 4.2 through every run's (α, y) with α an angle key in degrees: the line through
+    /// the origin y = k α, α in radians, per group and over all runs (k from the
+    /// transverse fraction q_t/q_c, seed Fig. 4.4 bottom).
+    #[value(name = "eq-4.2")]
+    Eq42,
 }
 
 /// The `--fit` of a summary's points (the runs' values, all groups for eq 3.18).
@@ -306,6 +311,10 @@ pub fn fit(
         serde_json::json!({"value": value, "standard_error": se,
                            "ci95": t975(dof).map(|t| t * se)})
     };
+    let bad_x = |m: String| CampaignError {
+        file: dirs[0].join("results.csv").display().to_string(),
+        message: format!("--fit: {m}"),
+    };
     match kind {
         FitKind::ZeroCrossing => {
             let angle = angle_stem(x).is_some();
@@ -313,10 +322,7 @@ pub fn fit(
             for (g, points) in groups {
                 let (mut xs, mut ys) = (Vec::new(), Vec::new());
                 for p in points {
-                    let xv = abscissa(p, x, angle).map_err(|m| CampaignError {
-                        file: dirs[0].join("results.csv").display().to_string(),
-                        message: format!("--fit: {m}"),
-                    })?;
+                    let xv = abscissa(p, x, angle).map_err(bad_x)?;
                     xs.extend(std::iter::repeat_n(xv, p.values.len()));
                     ys.extend(&p.values);
                 }
@@ -370,6 +376,41 @@ pub fn fit(
                 "k": with_ci(f.k, f.standard_errors[0], f.dof),
                 "k_a": with_ci(f.k_a, f.standard_errors[1], f.dof),
                 "a_crit": with_ci(f.a_crit, f.standard_errors[2], f.dof),
+            }))
+        }
+        FitKind::Eq42 => {
+            if angle_stem(x).is_none() {
+                return Err(bad_x(format!(
+                    "eq-4.2 needs an angle key in degrees (…_deg), not {x}"
+                )));
+            }
+            let through_origin = |points: &[&Point]| -> Result<serde_json::Value, CampaignError> {
+                let (mut alpha, mut ys) = (Vec::new(), Vec::new());
+                for p in points {
+                    let a: f64 =
+                        p.x.parse()
+                            .map_err(|_| bad_x(format!("{x} = {:?} is not a number", p.x)))?;
+                    alpha.extend(std::iter::repeat_n(a.to_radians(), p.values.len()));
+                    ys.extend(&p.values);
+                }
+                let e = crate::observe::fit::estimate(&[&alpha], &ys).map_err(failed)?;
+                Ok(serde_json::json!({
+                    "k": with_ci(e.coefficients[0], e.standard_error(0), e.dof),
+                    "n": ys.len(),
+                }))
+            };
+            let mut lines = Vec::new();
+            for (g, points) in groups {
+                let mut v = through_origin(&points.iter().collect::<Vec<_>>())?;
+                v["group"] = serde_json::json!(g);
+                lines.push(v);
+            }
+            let all: Vec<&Point> = groups.iter().flat_map(|(_, ps)| ps).collect();
+            Ok(serde_json::json!({
+                "kind": "eq-4.2",
+                "y": y,
+                "lines": lines,
+                "all": through_origin(&all)?,
             }))
         }
     }

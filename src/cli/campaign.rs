@@ -36,7 +36,8 @@ pub struct Args {
     #[arg(long, requires = "summarise")]
     pub table: Option<PathBuf>,
     /// --summarise also fits: `zero-crossing` (per group, where the runs' line crosses
-    /// y = 0; against tan x for an angle key) or `eq-3.18` (k, K_a, a_crit of eq 3.18).
+    /// y = 0; against tan x for an angle key), `eq-3.18` (k, K_a, a_crit of eq 3.18) or
+    /// `eq-4.2` (k of y = k α through the origin, α an angle key in radians).
     #[arg(long, requires = "summarise", value_enum)]
     pub fit: Option<summarise::FitKind>,
     /// The --table's column names, comma-separated, replacing the default ones.

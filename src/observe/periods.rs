@@ -2,7 +2,10 @@
 //!
 //! Samples are the flux.csv rows (uniform cadence Δt). For each complete period
 //! [kT, (k+1)T): net flux ⟨q_x⟩, onshore and offshore transport ∫ q_x± dt (kg m⁻¹) and
-//! their magnitudes' sum ∫ |q_x| dt (the total transport of seed Fig. 3.7),
+//! their magnitudes' sum ∫ |q_x| dt (the total transport of seed Fig. 3.7 and the q_c
+//! of eq 4.2), the transverse transport q_t = −∫ q_y dt (eq 4.2's, along the seed's
+//! transverse axis z′ = −y: positive down a slope α > 0, spec/bed-frame.md) and its
+//! fraction q_t/q_c of the total (the ordinate of seed Fig. 4.4 bottom, k α by eq 4.2),
 //! peak flux (the signed q_x of largest magnitude), transport in each half cycle (King's
 //! half-sine pulses put all forcing in the first), and the forcing statistics ⟨u³⟩,
 //! a_spike (eq 3.17) and impulse (eq 3.15) from the sampled u∞ and a∞
@@ -28,13 +31,15 @@ fn onset(samples: &[Sample], sign: f64) -> Option<f64> {
         .map(|s| s.u)
 }
 
-/// One flux.csv sample used by the statistics.
+/// One flux.csv sample used by the statistics: time, u∞ and a∞ along the flow, and the
+/// flux along the flow (q, i.e. q_x) and across it (q_y).
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct Sample {
     pub t: f64,
     pub u: f64,
     pub a: f64,
     pub q: f64,
+    pub q_y: f64,
 }
 
 /// Statistics of one wave period.
@@ -48,6 +53,11 @@ pub struct PeriodStats {
     pub offshore_transport_kg_m: f64,
     /// Onshore plus offshore magnitude, ∫|q_x| dt (seed Fig. 3.7's total transport).
     pub total_transport_kg_m: f64,
+    /// Eq 4.2's q_t for one period, −∫ q_y dt: transport along the seed's transverse
+    /// axis z′ = −y, so positive down a transverse slope α > 0 (spec/bed-frame.md).
+    pub transverse_transport_kg_m: f64,
+    /// q_t / q_c with q_c the total transport (None when nothing moved): eq 4.2 gives k α.
+    pub transverse_fraction: Option<f64>,
     pub peak_flux_kg_m_s: f64,
     pub first_half_transport_kg_m: f64,
     pub second_half_transport_kg_m: f64,
@@ -80,6 +90,8 @@ pub fn period_stats(samples: &[Sample], dt: f64, period: f64) -> Vec<PeriodStats
             let u: Vec<f64> = s.iter().map(|x| x.u).collect();
             let a: Vec<f64> = s.iter().map(|x| x.a).collect();
             let wave = WaveStats::from_samples(&u, &a, dt).ok();
+            let q_c = q.iter().map(|x| x.abs()).sum::<f64>() * dt;
+            let q_t = -s.iter().map(|x| x.q_y).sum::<f64>() * dt;
             PeriodStats {
                 period: k,
                 t_start_s: s[0].t,
@@ -87,7 +99,9 @@ pub fn period_stats(samples: &[Sample], dt: f64, period: f64) -> Vec<PeriodStats
                 net_flux_kg_m_s: integral(&q) / (per as f64 * dt),
                 onshore_transport_kg_m: q.iter().filter(|&&x| x > 0.0).sum::<f64>() * dt,
                 offshore_transport_kg_m: q.iter().filter(|&&x| x < 0.0).sum::<f64>() * dt,
-                total_transport_kg_m: q.iter().map(|x| x.abs()).sum::<f64>() * dt,
+                total_transport_kg_m: q_c,
+                transverse_transport_kg_m: q_t,
+                transverse_fraction: (q_c > 0.0).then(|| q_t / q_c),
                 peak_flux_kg_m_s: peak,
                 first_half_transport_kg_m: integral(&q[..half]),
                 second_half_transport_kg_m: integral(&q[half..]),

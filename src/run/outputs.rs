@@ -213,7 +213,7 @@ impl Outputs {
         Ok(())
     }
 
-    /// One flux.csv row; its (t, u, a, q) sample for the per-period statistics.
+    /// One flux.csv row; its sample for the per-period statistics.
     fn flux_row(&mut self, model: &Model, forcing: Option<&Forcing>) -> Result<Sample, RunError> {
         let t = model.time();
         let (u, a) = forcing.map_or(([0.0; 2], [0.0; 2]), |f| (f.velocity(t), f.acceleration(t)));
@@ -241,6 +241,7 @@ impl Outputs {
             u: u[0],
             a: a[0],
             q: q[0],
+            q_y: q[1],
         })
     }
 
