@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Seed Figs 3.7 and 3.8 from the waveform suite (campaign.toml): fit.json (eq 3.18's k,
+# K_a and a_crit by least squares over every run, with 95 % intervals), and the figures
+# fig-3.8-u3.{svg,png} (net flux against ⟨u³⟩, with the seed's k⟨u³⟩, k = 0.8),
+# fig-3.8-a-spike.{svg,png} (net flux against a_spike, with the seed's acceleration term
+# K_a (a_spike − a_crit)⁺, K_a = 0.07, a_crit = 1) and fig-3.7.{svg,png} (total transport
+# ∫|q_x| dt against the impulse, eq 3.15), one colour a waveform φ, every run a point.
+#   bash campaign/transport/fig-3.8/figure.sh BINARY OUT
+# OUT: the --out folder of campaign.toml (running or finished: ≥ 4 runs for the fit).
+set -euo pipefail
+bin=$1 out=$2
+here=$(cd "$(dirname "$0")" && pwd)
+group=forcing.eq_2_1.phi_deg q=net_flux_kg_m_s
+"$bin" campaign --summarise "$out" --x forcing.eq_2_1.u_max_m_s --group $group --y $q \
+  --fit eq-3.18 | jq '.fit' > "$here/fit.json"
+draw() { # x y name reference… (the rest: plot options)
+  local x=$1 y=$2 name=$3
+  shift 3
+  "$bin" plot "$out" --x "$x" --y "$y" --group $group "$@" >/dev/null
+  for ext in svg png; do
+    cp "$out/$y-vs-$x-by-$group.$ext" "$here/$name.$ext"
+  done
+}
+draw mean_u_cubed_m3_s3 $q fig-3.8-u3 \
+  --reference "modified-bailard --u3 {x} --a-spike 0" --reference-field velocity_term_kg_m_s \
+  --reference-label "seed eq 3.18 without the acceleration term: 0.8 ⟨u³⟩" \
+  --title "Net flux against ⟨u³⟩, eq 2.1, T = 6 s (seed Fig. 3.8)" \
+  --x-label "⟨u³⟩ (m³ s⁻³)" --y-label "net flux of the second period (kg m⁻¹ s⁻¹)"
+draw a_spike_m_s2 $q fig-3.8-a-spike \
+  --reference "modified-bailard --u3 0 --a-spike {x}" --reference-field acceleration_term_kg_m_s \
+  --reference-label "seed eq 3.18 at ⟨u³⟩ = 0: 0.07 (a_spike − 1)⁺" \
+  --title "Net flux against a_spike, eq 2.1, T = 6 s (seed Fig. 3.8)" \
+  --x-label "a_spike, eq 3.17 (m s⁻²)" --y-label "net flux of the second period (kg m⁻¹ s⁻¹)"
+draw impulse_m_s total_transport_kg_m fig-3.7 \
+  --title "Total transport against impulse, eq 2.1, T = 6 s (seed Fig. 3.7)" \
+  --x-label "impulse, eq 3.15 (m s⁻¹)" --y-label "total transport ∫|q_x| dt of the second period (kg m⁻¹)"
