@@ -11,17 +11,15 @@
 set -euo pipefail
 bin=$1 out=$2
 here=$(cd "$(dirname "$0")" && pwd)
+source "$here/../draw.sh"
 x=domain.beta_deg group=forcing.eq_2_1.phi_deg y=net_flux_kg_m_s
 "$bin" campaign --summarise "$out" --x $x --group $group --y $y --table "$here/summary.csv" \
   --columns phi_deg,beta_deg,tan_beta,net_flux_mean,net_flux_ci95,n --fit zero-crossing |
   jq '.fit' > "$here/fit.json"
 q0=$(awk -F, 'NR > 1 && $1 == 0 && $2 == 0 { print $4 }' "$here/summary.csv")
 [ -n "$q0" ] || { echo "figure.sh: no finished phi = 0, beta = 0 run in $out" >&2; exit 2; }
-"$bin" plot "$out" --x $x --y $y --group $group --normalise-by "$q0" \
+draw "$bin" "$out" "$here" fig-2.3 --x $x --y $y --group $group --normalise-by "$q0" \
   --reference-vline 7 --reference-label "seed: sawtooth equilibrium slope ≈ 7°" \
   --title "Net flux against bed slope (eq 2.1, T = 6 s, U_max = 1 m/s; seed Fig. 2.3)" \
   --x-label "bed slope β (°; positive: onshore flow runs uphill)" \
-  --y-label "net flux / flat-bed net flux of φ = 0" >/dev/null
-for ext in svg png; do
-  cp "$out/$y-vs-$x-by-$group.$ext" "$here/fig-2.3.$ext"
-done
+  --y-label "net flux / flat-bed net flux of φ = 0"

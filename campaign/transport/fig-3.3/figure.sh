@@ -8,6 +8,7 @@
 set -euo pipefail
 bin=$1 out=$2 k1=$3
 here=$(cd "$(dirname "$0")" && pwd)
+source "$here/../draw.sh"
 x=forcing.king_half_sine.u_max_m_s y=onshore_transport_kg_m
 columns=u_max_m_s,transport_mean_kg_m,transport_ci95_kg_m,n
 "$bin" campaign --summarise "$out" --x $x --y $y --period 0 --table "$here/summary.csv" --columns $columns >/dev/null
@@ -24,11 +25,8 @@ mean_at() { awk -F, -v u="$2" 'NR > 1 && $1 == u { print $2 }' "$1"; }
     printf '%s,%.4f,%.4f,%s,%s\n' "$u" "$r" "$w" "$(ratio "$a")" "$(ratio "$b")"
   done
 } > "$here/reference.csv"
-"$bin" plot "$out" --pool "$k1" --x $x --y $y --period 0 --group fluid.mixing_length_constant \
+draw "$bin" "$out" "$here" fig-3.3 --pool "$k1" --x $x --y $y --period 0 --group fluid.mixing_length_constant \
   --reference "half-sine-transport --u-max {x}" --reference-field transport_kg_m \
   --reference-label "Ribberink (1998) with Swart f_w, k_s = 2.5 D" \
   --title "King half-sine pulse from rest (T = 5 s, seed Fig. 3.3)" \
-  --x-label "U_max (m/s)" --y-label "onshore transport of the pulse (kg/m)" >/dev/null
-for ext in svg png; do
-  cp "$out/$y-vs-$x-by-fluid.mixing_length_constant-period-0.$ext" "$here/fig-3.3.$ext"
-done
+  --x-label "U_max (m/s)" --y-label "onshore transport of the pulse (kg/m)"

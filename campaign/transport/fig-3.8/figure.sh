@@ -10,27 +10,20 @@
 set -euo pipefail
 bin=$1 out=$2
 here=$(cd "$(dirname "$0")" && pwd)
+source "$here/../draw.sh"
 group=forcing.eq_2_1.phi_deg q=net_flux_kg_m_s
 "$bin" campaign --summarise "$out" --x forcing.eq_2_1.u_max_m_s --group $group --y $q \
   --fit eq-3.18 | jq '.fit' > "$here/fit.json"
-draw() { # x y name reference… (the rest: plot options)
-  local x=$1 y=$2 name=$3
-  shift 3
-  "$bin" plot "$out" --x "$x" --y "$y" --group $group "$@" >/dev/null
-  for ext in svg png; do
-    cp "$out/$y-vs-$x-by-$group.$ext" "$here/$name.$ext"
-  done
-}
-draw mean_u_cubed_m3_s3 $q fig-3.8-u3 \
+draw "$bin" "$out" "$here" fig-3.8-u3 --x mean_u_cubed_m3_s3 --y $q --group $group \
   --reference "modified-bailard --u3 {x} --a-spike 0" --reference-field velocity_term_kg_m_s \
   --reference-label "seed eq 3.18 without the acceleration term: 0.8 ⟨u³⟩" \
   --title "Net flux against ⟨u³⟩, eq 2.1, T = 6 s (seed Fig. 3.8)" \
   --x-label "⟨u³⟩ (m³ s⁻³)" --y-label "net flux of the second period (kg m⁻¹ s⁻¹)"
-draw a_spike_m_s2 $q fig-3.8-a-spike \
+draw "$bin" "$out" "$here" fig-3.8-a-spike --x a_spike_m_s2 --y $q --group $group \
   --reference "modified-bailard --u3 0 --a-spike {x}" --reference-field acceleration_term_kg_m_s \
   --reference-label "seed eq 3.18 at ⟨u³⟩ = 0: 0.07 (a_spike − 1)⁺" \
   --title "Net flux against a_spike, eq 2.1, T = 6 s (seed Fig. 3.8)" \
   --x-label "a_spike, eq 3.17 (m s⁻²)" --y-label "net flux of the second period (kg m⁻¹ s⁻¹)"
-draw impulse_m_s total_transport_kg_m fig-3.7 \
+draw "$bin" "$out" "$here" fig-3.7 --x impulse_m_s --y total_transport_kg_m --group $group \
   --title "Total transport against impulse, eq 2.1, T = 6 s (seed Fig. 3.7)" \
   --x-label "impulse, eq 3.15 (m s⁻¹)" --y-label "total transport ∫|q_x| dt of the second period (kg m⁻¹)"

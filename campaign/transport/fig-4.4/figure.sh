@@ -8,16 +8,14 @@
 set -euo pipefail
 bin=$1 out=$2
 here=$(cd "$(dirname "$0")" && pwd)
+source "$here/../draw.sh"
 x=domain.alpha_deg group=forcing.eq_2_1.phi_deg y=transverse_fraction
 "$bin" campaign --summarise "$out" --x $x --group $group --y $y --table "$here/summary.csv" \
   --columns phi_deg,alpha_deg,tan_alpha,transverse_fraction_mean,transverse_fraction_ci95,n \
   --fit eq-4.2 | jq '.fit' > "$here/fit.json"
-"$bin" plot "$out" --x $x --y $y --group $group \
+draw "$bin" "$out" "$here" fig-4.4 --x $x --y $y --group $group \
   --reference "transverse-flux --alpha-deg {x} --total-flux 1" --reference-field transverse_flux \
   --reference-label "seed eq 4.2, q_t = 0.5 α q_c" \
   --title "Transport down a transverse slope (eq 2.1, T = 6 s, U_max = 1 m/s; seed Fig. 4.4)" \
   --x-label "transverse bed slope α (°)" \
-  --y-label "q_t / q_c (transverse over total transport)" >/dev/null
-for ext in svg png; do
-  cp "$out/$y-vs-$x-by-$group.$ext" "$here/fig-4.4.$ext"
-done
+  --y-label "q_t / q_c (transverse over total transport)"
