@@ -10,6 +10,7 @@ use std::path::Path;
 
 const BLUE: &str = "#0072B2"; // first series colour
 const VERMILLION: &str = "#D55E00"; // second series colour
+const GREEN: &str = "#009E73"; // third series colour
 
 /// A hand-made campaign folder: net flux at β = −10 … 10° for φ = 0 and 90°, three seeds
 /// at every point but β = 10° (one seed: no interval), each run with a transient period.
@@ -591,4 +592,111 @@ fn campaign_plots_normalise_the_simulated_values_only() {
         e.contains("--normalise-by 0") && e.contains("non-zero"),
         "{e}"
     );
+}
+
+/// `plot DIR --series KEY --select KEY2=VALUE [--seed S] [--period N]` (seed Fig. 4.6): a
+/// hand-made campaign of β = 10, −10, 0 × φ = 0, 90 × seeds 1, 2, each run one
+/// `run_folder` (T = 1 s, output every 0.01 s, 2.5 s), the φ = 90, β = 0, seed 1 run still
+/// going (no summary). Seed 1, period 1 draws the two finished φ = 90 runs, in order of β
+/// (−10 in the first colour, 10 in the third), each as a 100-point line in both panels (u∞ and q_x) over
+/// t − T = 0 … 0.99 s; bad keys, a bad --select, --x/--y-only options and a period no run
+/// reaches are refused in one line.
+#[test]
+fn series_draws_one_period_of_each_value_of_the_key_in_order() {
+    let dir = scratch("plot_series");
+    let mut runs = Vec::new();
+    for seed in [1, 2] {
+        for beta in [10, -10, 0] {
+            for phi in [0, 90] {
+                let name = format!("beta_deg={beta},phi_deg={phi},seed={seed}");
+                let run = dir.join("runs").join(&name);
+                std::fs::create_dir_all(&run).unwrap();
+                run_folder(&run, 0.01, 2.5);
+                if !(beta == 0 && phi == 90 && seed == 1) {
+                    std::fs::write(run.join("summary.json"), "{}").unwrap();
+                }
+                runs.push(serde_json::json!({"name": name, "values": [beta.to_string(), phi.to_string()], "seed": seed}));
+            }
+        }
+    }
+    let listing =
+        serde_json::json!({"axes": ["domain.beta_deg", "forcing.eq_2_1.phi_deg"], "runs": runs});
+    std::fs::write(dir.join("campaign.json"), listing.to_string()).unwrap();
+    let base = [
+        "plot",
+        ".",
+        "--series",
+        "domain.beta_deg",
+        "--select",
+        "forcing.eq_2_1.phi_deg=90",
+    ];
+    let v = ok(&dir, &base);
+    let svg_path = dir.join(v["written"][0].as_str().unwrap());
+    assert!(
+        svg_path
+            .to_string_lossy()
+            .ends_with("series-by-domain.beta_deg-forcing.eq_2_1.phi_deg_90-seed-1-period-1.svg"),
+        "{svg_path:?}"
+    );
+    let svg = std::fs::read_to_string(&svg_path).unwrap();
+    // Colours follow β's rank among the selected runs, finished or not: β = 0 (unfinished)
+    // keeps the second, so β = 10 has the third in both seeds.
+    for (colour, lines) in [(BLUE, 2), (VERMILLION, 0), (GREEN, 2)] {
+        assert_eq!(polylines_with(&svg, colour, 100).len(), lines, "{colour}");
+    }
+    assert!(
+        texts(&svg).iter().any(|t| t.contains("-10")),
+        "β = −10 in the legend"
+    );
+    // The u∞ panel's first line starts at sin(0) and spans the period: its x grows.
+    let u = &polylines_with(&svg, BLUE, 100)[0];
+    assert!(u[0].0 < u[99].0);
+    check_png(&svg_path, "u∞ and q_x over period 1, by beta (seed 1)", 2);
+    // Seed 2 has all three β.
+    let mut seed2 = base.to_vec();
+    seed2.extend(["--seed", "2", "--period", "0"]);
+    let v = ok(&dir, &seed2);
+    let svg = std::fs::read_to_string(dir.join(v["written"][0].as_str().unwrap())).unwrap();
+    assert_eq!(
+        polylines_with(&svg, VERMILLION, 100).len(),
+        2,
+        "β = 0 drawn"
+    );
+    let cases: [(&[&str], &[&str]); 5] = [
+        (
+            &["--series", "beta"],
+            &[
+                "campaign.json",
+                "beta",
+                "domain.beta_deg, forcing.eq_2_1.phi_deg",
+            ],
+        ),
+        (
+            &["--series", "domain.beta_deg", "--select", "phi=90"],
+            &["--select phi", "not a swept key"],
+        ),
+        (
+            &["--series", "domain.beta_deg", "--select", "90"],
+            &["--select 90", "KEY=VALUE"],
+        ),
+        (
+            &["--series", "domain.beta_deg", "--reference-hline", "1"],
+            &["--reference-hline", "--series"],
+        ),
+        (
+            &["--series", "domain.beta_deg", "--period", "5"],
+            &["period 5"],
+        ),
+    ];
+    for (options, named) in cases {
+        let mut args = vec!["plot", "."];
+        args.extend_from_slice(options);
+        let e = error(&dir, &args);
+        assert!(named.iter().all(|n| e.contains(n)), "{options:?}: {e}");
+    }
+    let e = error(
+        &scratch("plot_series_none"),
+        &["plot", ".", "--series", "domain.beta_deg"],
+    );
+    assert!(e.contains("campaign.json"), "{e}");
 }

@@ -12,7 +12,7 @@ use plotters::prelude::*;
 use std::path::PathBuf;
 
 /// File-name-safe text.
-fn safe(name: &str) -> String {
+pub(super) fn safe(name: &str) -> String {
     name.chars()
         .map(|c| {
             if c.is_ascii_alphanumeric() || "._-".contains(c) {

@@ -8,6 +8,8 @@
 //! - A `surfdem campaign` folder with `--x KEY --y COLUMN [--group KEY2]`:
 //!   COLUMN-vs-KEY[-by-KEY2][-period-N].svg, every run and the mean over seeds with its
 //!   95 % interval, with an optional reference law or stated value.
+//! - A `surfdem campaign` folder with `--series KEY`: one wave period of u∞ and q_x per
+//!   value of KEY (seed Fig. 4.6).
 
 mod campaign;
 mod data;
@@ -16,6 +18,7 @@ mod output;
 mod profiles;
 mod reference;
 mod repose;
+mod series;
 mod snapshot;
 mod style;
 mod xy;
@@ -37,12 +40,23 @@ pub struct Args {
     /// Campaign folder: one series (colour, legend entry) per value of this swept key.
     #[arg(long)]
     pub group: Option<String>,
+    /// Campaign folder: u∞ and q_x against time over one wave period, one line per value
+    /// of this swept key (seed Fig. 4.6), instead of --x/--y.
+    #[arg(long, conflicts_with_all = ["x", "y", "group"])]
+    pub series: Option<String>,
+    /// With --series: only the runs whose swept KEY has VALUE (KEY=VALUE, repeatable).
+    #[arg(long, num_args = 1.., requires = "series")]
+    pub select: Vec<String>,
+    /// With --series: the runs of this seed (default: the campaign's first).
+    #[arg(long, requires = "series")]
+    pub seed: Option<u64>,
     /// Campaign folder: more campaign folders whose runs are pooled with DIR's (repeats
     /// of one setting run as separate campaigns), as `campaign --summarise DIR…` does.
     #[arg(long, num_args = 1..)]
     pub pool: Vec<PathBuf>,
     /// Campaign folder: each run's period N alone (0 = the first, transient or not, e.g.
-    /// King's pulse from rest) instead of the mean of its non-transient periods.
+    /// King's pulse from rest) instead of the mean of its non-transient periods; with
+    /// --series, the period drawn (default 1).
     #[arg(long)]
     pub period: Option<usize>,
     /// Campaign folder: divide every run, mean and interval by this value (e.g. the φ = 0
@@ -100,32 +114,58 @@ fn folder_name(dir: &Path) -> String {
         .unwrap_or_else(|| dir.display().to_string())
 }
 
-/// Options of a campaign plot given without --x and --y.
-fn campaign_only(args: &Args) -> Option<&'static str> {
+/// The campaign-figure options: (flag, given, also used by --series).
+fn campaign_flags(args: &Args) -> [(&'static str, bool, bool); 13] {
     [
-        ("--group", args.group.is_some()),
-        ("--pool", !args.pool.is_empty()),
-        ("--period", args.period.is_some()),
-        ("--normalise-by", args.normalise_by.is_some()),
-        ("--reference", args.reference.is_some()),
-        ("--reference-field", args.reference_field.is_some()),
-        ("--reference-csv", args.reference_csv.is_some()),
-        ("--reference-hline", args.reference_hline.is_some()),
-        ("--reference-vline", args.reference_vline.is_some()),
-        ("--reference-label", args.reference_label.is_some()),
-        ("--title", args.title.is_some()),
-        ("--x-label", args.x_label.is_some()),
-        ("--y-label", args.y_label.is_some()),
+        ("--group", args.group.is_some(), false),
+        ("--pool", !args.pool.is_empty(), false),
+        ("--period", args.period.is_some(), true),
+        ("--normalise-by", args.normalise_by.is_some(), false),
+        ("--reference", args.reference.is_some(), false),
+        ("--reference-field", args.reference_field.is_some(), false),
+        ("--reference-csv", args.reference_csv.is_some(), false),
+        ("--reference-hline", args.reference_hline.is_some(), false),
+        ("--reference-vline", args.reference_vline.is_some(), false),
+        ("--reference-label", args.reference_label.is_some(), false),
+        ("--title", args.title.is_some(), true),
+        ("--x-label", args.x_label.is_some(), false),
+        ("--y-label", args.y_label.is_some(), false),
     ]
-    .into_iter()
-    .find_map(|(name, set)| set.then_some(name))
+}
+
+/// Options of a campaign plot given without --x and --y (or --series).
+fn campaign_only(args: &Args) -> Option<&'static str> {
+    campaign_flags(args)
+        .into_iter()
+        .find_map(|(name, set, _)| set.then_some(name))
+}
+
+/// Options of an --x/--y figure that a --series figure has no use for.
+fn not_for_series(args: &Args) -> Option<&'static str> {
+    campaign_flags(args)
+        .into_iter()
+        .find_map(|(name, set, series)| (set && !series).then_some(name))
 }
 
 pub fn run(args: &Args) -> Result<Value, CliError> {
     let mut written: Vec<PathBuf> = Vec::new();
     let listed = |w: Vec<PathBuf>| json!({ "written": w.iter().map(|p| p.display().to_string()).collect::<Vec<_>>() });
+    let run_only = args.snapshot || args.time.is_some() || args.z_max_mm.is_some();
+    if let Some(key) = &args.series {
+        if run_only {
+            return Err(CliError(
+                "--snapshot, --time and --z-max-mm are for a run folder, not with --series".into(),
+            ));
+        }
+        if let Some(flag) = not_for_series(args) {
+            return Err(CliError(format!(
+                "{flag} is for --x/--y figures, not with --series"
+            )));
+        }
+        return Ok(listed(series::figure(args, key)?));
+    }
     if let (Some(x), Some(y)) = (&args.x, &args.y) {
-        if args.snapshot || args.time.is_some() || args.z_max_mm.is_some() {
+        if run_only {
             return Err(CliError(
                 "--snapshot, --time and --z-max-mm are for a run folder, not with --x/--y".into(),
             ));
@@ -135,7 +175,7 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
     }
     if let Some(flag) = campaign_only(args) {
         return Err(CliError(format!(
-            "{flag} is for a campaign folder: give --x KEY --y COLUMN too"
+            "{flag} is for a campaign folder: give --x KEY --y COLUMN (or --series KEY) too"
         )));
     }
     let name = folder_name(&args.dir);

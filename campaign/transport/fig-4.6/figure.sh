@@ -5,12 +5,15 @@
 # over seeds; beside them eq 4.13's onset, the flat bed's measured onset times
 # u_c/u_c0 = √(θc/θc0) (`surfdem formula critical-shields`, Φ = 26° as the seed), the
 # seed's onsets (0.80 m/s flat, 0.64 at β = +10°, 0.96 at −10°; sawtooth), the peak over
-# the flat bed's, and the seed's (+50 % at −10°, −25 % at +10°). Writes summary.csv.
-#   bash campaign/transport/fig-4.6/table.sh BINARY OUT
+# the flat bed's, and the seed's (+50 % at −10°, −25 % at +10°). Writes summary.csv, and
+# the figures fig-4.6-sawtooth.{svg,png} (top) and fig-4.6-skewed.{svg,png} (bottom, φ = 0):
+# u∞ and q_x over the second period, one line a slope (seed 1).
+#   bash campaign/transport/fig-4.6/figure.sh BINARY OUT
 # OUT: the --out folder of fig-2.3/campaign.toml (running or finished).
 set -euo pipefail
 bin=$1 out=$2
 here=$(cd "$(dirname "$0")" && pwd)
+source "$here/../draw.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for y in onset_offshore_u_m_s peak_flux_kg_m_s; do
@@ -37,3 +40,9 @@ done
     echo "$phi,$beta,$onset,$predicted,$seed_onset,$peak,$peak_ci,$peak_n,$over_flat,$seed_peak"
   done
 } > "$here/summary.csv"
+for case in "90 sawtooth" "0 skewed"; do
+  set -- $case
+  draw "$bin" "$out" "$here" "fig-4.6-$2" --series domain.beta_deg \
+    --select forcing.eq_2_1.phi_deg="$1" --period 1 \
+    --title "Eq 2.1 at φ = $1° over slopes β, second period (seed 1; seed Fig. 4.6)"
+done
