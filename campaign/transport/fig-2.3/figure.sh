@@ -11,11 +11,10 @@
 set -euo pipefail
 bin=$1 out=$2
 here=$(cd "$(dirname "$0")" && pwd)
-source "$here/../draw.sh"
+source "$here/../figure-helpers.sh"
 x=domain.beta_deg group=forcing.eq_2_1.phi_deg y=net_flux_kg_m_s
-"$bin" campaign --summarise "$out" --x $x --group $group --y $y --table "$here/summary.csv" \
-  --columns phi_deg,beta_deg,tan_beta,net_flux_mean,net_flux_ci95,n --fit zero-crossing |
-  jq '.fit' > "$here/fit.json"
+table_and_fit "$bin" "$out" "$here" $x $group $y \
+  phi_deg,beta_deg,tan_beta,net_flux_mean,net_flux_ci95,n zero-crossing
 q0=$(awk -F, 'NR > 1 && $1 == 0 && $2 == 0 { print $4 }' "$here/summary.csv")
 [ -n "$q0" ] || { echo "figure.sh: no finished phi = 0, beta = 0 run in $out" >&2; exit 2; }
 draw "$bin" "$out" "$here" fig-2.3 --x $x --y $y --group $group --normalise-by "$q0" \

@@ -9,7 +9,7 @@
 set -euo pipefail
 bin=$1 out=$2 k1=$3
 here=$(cd "$(dirname "$0")" && pwd)
-source "$here/../draw.sh"
+source "$here/../figure-helpers.sh"
 x=forcing.king_half_sine.u_max_m_s y=onshore_transport_kg_m
 columns=u_max_m_s,transport_mean_kg_m,transport_ci95_kg_m,n
 "$bin" campaign --summarise "$out" --x $x --y $y --period 0 --table "$here/summary.csv" --columns $columns >/dev/null

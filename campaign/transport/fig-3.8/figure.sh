@@ -10,7 +10,7 @@
 set -euo pipefail
 bin=$1 out=$2
 here=$(cd "$(dirname "$0")" && pwd)
-source "$here/../draw.sh"
+source "$here/../figure-helpers.sh"
 group=forcing.eq_2_1.phi_deg q=net_flux_kg_m_s
 "$bin" campaign --summarise "$out" --x forcing.eq_2_1.u_max_m_s --group $group --y $q \
   --fit eq-3.18 | jq '.fit' > "$here/fit.json"

@@ -8,11 +8,10 @@
 set -euo pipefail
 bin=$1 out=$2
 here=$(cd "$(dirname "$0")" && pwd)
-source "$here/../draw.sh"
+source "$here/../figure-helpers.sh"
 x=domain.alpha_deg group=forcing.eq_2_1.phi_deg y=transverse_fraction
-"$bin" campaign --summarise "$out" --x $x --group $group --y $y --table "$here/summary.csv" \
-  --columns phi_deg,alpha_deg,tan_alpha,transverse_fraction_mean,transverse_fraction_ci95,n \
-  --fit eq-4.2 | jq '.fit' > "$here/fit.json"
+table_and_fit "$bin" "$out" "$here" $x $group $y \
+  phi_deg,alpha_deg,tan_alpha,transverse_fraction_mean,transverse_fraction_ci95,n eq-4.2
 draw "$bin" "$out" "$here" fig-4.4 --x $x --y $y --group $group \
   --reference "transverse-flux --alpha-deg {x} --total-flux 1" --reference-field transverse_flux \
   --reference-label "seed eq 4.2, q_t = 0.5 α q_c" \

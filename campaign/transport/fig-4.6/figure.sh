@@ -13,7 +13,7 @@
 set -euo pipefail
 bin=$1 out=$2
 here=$(cd "$(dirname "$0")" && pwd)
-source "$here/../draw.sh"
+source "$here/../figure-helpers.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 for y in onset_offshore_u_m_s peak_flux_kg_m_s; do
