@@ -239,13 +239,18 @@ fn setup(campaign: Campaign, out: &Path) -> Result<(Campaign, Vec<Row>), Campaig
 /// The expansion saved in a campaign folder, for `--collect`.
 const CAMPAIGN_FILE: &str = "campaign.json";
 
+/// The expansion a campaign folder holds (`DIR/campaign.json`).
+pub fn saved(out: &Path) -> Result<Campaign, CampaignError> {
+    let path = out.join(CAMPAIGN_FILE);
+    let text = std::fs::read_to_string(&path).map_err(|e| io_error(&path, e))?;
+    serde_json::from_str(&text).map_err(|e| io_error(&path, e))
+}
+
 /// `surfdem campaign --collect DIR`: manifest.csv and results.csv rebuilt from the run
 /// folders (a run is done when its summary.json exists; others are pending), e.g. after
 /// the runs were made by a Slurm job array.
 pub fn collect(out: &Path) -> Result<serde_json::Value, CampaignError> {
-    let path = out.join(CAMPAIGN_FILE);
-    let text = std::fs::read_to_string(&path).map_err(|e| io_error(&path, e))?;
-    let campaign: Campaign = serde_json::from_str(&text).map_err(|e| io_error(&path, e))?;
+    let campaign = saved(out)?;
     let mut rows = Vec::new();
     for spec in campaign.runs {
         let mut row = Row {

@@ -387,10 +387,8 @@ pub fn fit(
             let through_origin = |points: &[&Point]| -> Result<serde_json::Value, CampaignError> {
                 let (mut alpha, mut ys) = (Vec::new(), Vec::new());
                 for p in points {
-                    let a: f64 =
-                        p.x.parse()
-                            .map_err(|_| bad_x(format!("{x} = {:?} is not a number", p.x)))?;
-                    alpha.extend(std::iter::repeat_n(a.to_radians(), p.values.len()));
+                    let a = abscissa(p, x, false).map_err(bad_x)?.to_radians();
+                    alpha.extend(std::iter::repeat_n(a, p.values.len()));
                     ys.extend(&p.values);
                 }
                 let e = crate::observe::fit::estimate(&[&alpha], &ys).map_err(failed)?;

@@ -8,21 +8,8 @@
 use super::super::CliError;
 use super::xy::{self, Chart, Legend, Series};
 use super::{data, output, style, Args};
+use crate::campaign::expand::{Campaign, RunSpec};
 use std::path::{Path, PathBuf};
-
-/// One run of the campaign as `campaign.json` lists it.
-#[derive(serde::Deserialize)]
-struct Run {
-    name: String,
-    values: Vec<String>,
-    seed: u64,
-}
-
-#[derive(serde::Deserialize)]
-struct Listing {
-    axes: Vec<String>,
-    runs: Vec<Run>,
-}
 
 /// Equal as numbers when both are, else as text ("90" = "90.0").
 fn same_value(a: &str, b: &str) -> bool {
@@ -33,7 +20,7 @@ fn same_value(a: &str, b: &str) -> bool {
 }
 
 /// The axis index of `key` in the listing, or an error naming the swept keys.
-fn axis(listing: &Listing, path: &Path, key: &str, flag: &str) -> Result<usize, CliError> {
+fn axis(listing: &Campaign, path: &Path, key: &str, flag: &str) -> Result<usize, CliError> {
     listing.axes.iter().position(|a| a == key).ok_or_else(|| {
         CliError(format!(
             "{}: --{flag} {key} is not a swept key; the campaign sweeps {}",
@@ -47,14 +34,8 @@ fn axis(listing: &Listing, path: &Path, key: &str, flag: &str) -> Result<usize, 
 pub fn figure(args: &Args, key: &str) -> Result<Vec<PathBuf>, CliError> {
     let dir = &args.dir;
     let path = dir.join("campaign.json");
-    let text = std::fs::read_to_string(&path).map_err(|e| {
-        CliError(format!(
-            "{}: {e} (--series needs a campaign folder)",
-            path.display()
-        ))
-    })?;
-    let listing: Listing =
-        serde_json::from_str(&text).map_err(|e| CliError(format!("{}: {e}", path.display())))?;
+    let listing = crate::campaign::saved(dir)
+        .map_err(|e| CliError(format!("{e} (--series needs a campaign folder)")))?;
     let line_axis = axis(&listing, &path, key, "series")?;
     let mut selects = Vec::new();
     for s in &args.select {
@@ -78,12 +59,12 @@ pub fn figure(args: &Args, key: &str) -> Result<Vec<PathBuf>, CliError> {
     // The runs selected, in the order of their value of KEY (numeric where it is a
     // number); a value's colour is its rank here, finished or not, so it keeps its colour
     // from seed to seed.
-    let mut chosen: Vec<&Run> = listing
+    let mut chosen: Vec<&RunSpec> = listing
         .runs
         .iter()
         .filter(|r| r.seed == seed && selects.iter().all(|&(a, v)| same_value(&r.values[a], v)))
         .collect();
-    let numeric = |r: &Run| r.values[line_axis].parse::<f64>().unwrap_or(f64::NAN);
+    let numeric = |r: &RunSpec| r.values[line_axis].parse::<f64>().unwrap_or(f64::NAN);
     chosen.sort_by(|a, b| numeric(a).total_cmp(&numeric(b)));
     // More lines than the palette has colours: hues round the wheel, one a line.
     let lines = chosen.len();
