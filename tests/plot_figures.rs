@@ -217,9 +217,23 @@ fn curves(svg: &str) -> Vec<&str> {
 
 #[test]
 fn profiles_are_drawn_at_eight_phases_of_the_last_complete_period() {
-    let dir = scratch("plot_profiles_phases");
     // Profiles every 1/16 s over two periods and a bit: the last complete period is [1, 2).
-    run_folder(&dir, 0.0625, 2.25);
+    check_second_period_profiles("plot_profiles_phases", 2.25);
+}
+
+#[test]
+fn a_period_whose_last_profile_is_one_cadence_before_its_end_is_complete() {
+    // As `surfdem run` writes them when its cadence does not divide its steps: two
+    // periods whose last profile is at 2 − 1/16 s (spec/run.md). Drawing the first
+    // period instead (the fluid at rest at t = 0) was seen on a Fig. 2.3 run.
+    check_second_period_profiles("plot_profiles_short_end", 2.0 - 0.0625);
+}
+
+/// A run folder profiled every 1/16 s up to `end` draws the eight phases of [1, 2),
+/// with the axes, legend, title and flux panels of a run's figures.
+fn check_second_period_profiles(name: &str, end: f64) {
+    let dir = scratch(name);
+    run_folder(&dir, 0.0625, end);
     let v = ok(&dir, &["plot", ".", "--z-max-mm", "10"]);
     assert_eq!(
         v["written"].as_array().unwrap().len(),

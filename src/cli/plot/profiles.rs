@@ -13,14 +13,23 @@ use std::path::{Path, PathBuf};
 pub const PHASES: usize = 8;
 
 /// The profiles drawn (indices into `times`) and the start of the period they span
-/// (`None`: no complete period; then the whole run is spread over).
+/// (`None`: no complete period; then the whole run is spread over). A period is complete
+/// when the profiles reach its end or its last cadence before the end: a run writes no
+/// profile at its very end unless its cadence divides its steps (spec/run.md), so a
+/// 12 s run of two 6 s periods profiled every 0.5 s ends at 11.5 s and its second
+/// period counts.
 pub fn pick(times: &[f64], period: Option<f64>) -> (Vec<usize>, Option<f64>) {
     let Some(&last) = times.last() else {
         return (Vec::new(), None);
     };
+    let cadence = match times {
+        [.., a, b] => b - a,
+        _ => 0.0,
+    };
+    let reach = last + cadence;
     let window = match period {
-        Some(p) if p > 0.0 && last >= p * (1.0 - 1e-4) => {
-            let k = (last / p + 1e-4).floor();
+        Some(p) if p > 0.0 && reach >= p * (1.0 - 1e-4) => {
+            let k = (reach / p + 1e-4).floor();
             Some(((k - 1.0) * p, k * p, 1e-4 * p))
         }
         _ => None,
