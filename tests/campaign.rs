@@ -506,6 +506,36 @@ fn summarise_fits_the_equilibrium_slope_and_eq_3_18() {
         "{v}"
     );
     assert_eq!(line["n"].as_u64(), Some(10));
+    // A second group with two runs (a campaign still running): listed without a line,
+    // and the other group is fitted as before.
+    let mut grouped = String::from(
+        "name,domain.beta_deg,forcing.eq_2_1.phi_deg,seed,period,transient,net_flux_kg_m_s\n",
+    );
+    for l in rows.lines().skip(1) {
+        let f: Vec<&str> = l.split(',').collect();
+        grouped += &format!("{},{},90,{},{},{},{}\n", f[0], f[1], f[2], f[3], f[4], f[5]);
+    }
+    grouped += "s1,0,0,1,1,false,0.1\ns2,5,0,1,1,false,0.05\n";
+    std::fs::write(dir.join("results.csv"), &grouped).unwrap();
+    let v = ok(
+        &dir,
+        &words(&(args("zero-crossing") + " --group forcing.eq_2_1.phi_deg")),
+    );
+    let lines = v["fit"]["lines"].as_array().unwrap();
+    assert_eq!(lines.len(), 2, "{v}");
+    let (short, full) = (&lines[0], &lines[1]);
+    assert_eq!(
+        (short["group"].as_str(), short["n"].as_u64()),
+        (Some("0"), Some(2)),
+        "{v}"
+    );
+    assert!(
+        short["skipped"].as_str().unwrap().contains("at least 3"),
+        "{v}"
+    );
+    assert!(short.get("x0").is_none(), "{v}");
+    assert_eq!(full["group"].as_str(), Some("90"), "{v}");
+    assert!((full["x0_deg"].as_f64().unwrap() - 7.0).abs() < 1e-9, "{v}");
     // Eq 3.18 on the same runs with q replaced by the eq 3.18 values.
     let rows318: String = rows
         .lines()

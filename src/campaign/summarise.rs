@@ -11,6 +11,7 @@
 //! them is refused.
 
 use super::expand::CampaignError;
+use crate::observe::fit::FitError;
 use crate::observe::stats::{mean_ci, t975};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -303,7 +304,7 @@ pub fn fit(
     groups: &[(String, Vec<Point>)],
 ) -> Result<serde_json::Value, CampaignError> {
     let Query { dirs, x, y, .. } = *q;
-    let failed = |e: crate::observe::fit::FitError| CampaignError {
+    let failed = |e: FitError| CampaignError {
         file: dirs[0].join("results.csv").display().to_string(),
         message: format!("--fit: {e}"),
     };
@@ -326,7 +327,18 @@ pub fn fit(
                     xs.extend(std::iter::repeat_n(xv, p.values.len()));
                     ys.extend(&p.values);
                 }
-                let c = crate::observe::fit::zero_crossing(&xs, &ys).map_err(failed)?;
+                // A group of a campaign still running may not have 3 runs yet: it is
+                // listed without a line rather than failing the other groups' fits.
+                let c = match crate::observe::fit::zero_crossing(&xs, &ys) {
+                    Err(e @ FitError::TooFewPoints { .. }) => {
+                        let skipped = e.to_string();
+                        out.push(
+                            serde_json::json!({"group": g, "n": xs.len(), "skipped": skipped}),
+                        );
+                        continue;
+                    }
+                    c => c.map_err(failed)?,
+                };
                 let mut v = serde_json::json!({
                     "group": g,
                     "intercept": c.line.intercept,
