@@ -30,7 +30,10 @@ done
     ratio=$("$bin" formula critical-shields --beta-deg "$beta" | jq .velocity_ratio)
     predicted="" over_flat=""
     [ -n "$flat_onset" ] && predicted=$(awk -v u="$flat_onset" -v r="$ratio" 'BEGIN { print u * r }')
-    [ -n "$flat_peak" ] && over_flat=$(awk -v p="$peak" -v f="$flat_peak" 'BEGIN { printf "%.3f", p / f }')
+    # peak_flux_kg_m_s is the signed q_x of largest magnitude; the seed's ratio is of the
+    # onshore peaks (§4.3.2.3), so a peak that is offshore (the sawtooth at β = +10°) gets none.
+    [ -n "$flat_peak" ] && over_flat=$(awk -v p="$peak" -v f="$flat_peak" \
+      'BEGIN { if (p > 0 && f > 0) printf "%.3f", p / f }')
     seed_onset="" seed_peak=""
     if [ "$phi" = 90 ]; then
       case "$beta" in 0) seed_onset=-0.80 ;; 10) seed_onset=-0.64 ;; -10) seed_onset=-0.96 ;; esac
