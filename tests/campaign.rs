@@ -265,6 +265,67 @@ fn collect_rebuilds_the_same_manifest_and_results_from_the_run_folders() {
     assert_eq!(read(&dir.join("out/results.csv")), results);
 }
 
+/// results.csv's periods are recomputed from each run's flux.csv (spec/campaign.md,
+/// "Across sessions"): they equal summary.json's, number for number, and a summary
+/// written before a statistic existed (here: the onshore and offshore peaks taken out of
+/// it, as in runs made before 2026-12-20) still gives that statistic.
+#[test]
+fn results_periods_are_recomputed_from_flux_csv_and_equal_the_summary() {
+    let dir = scratch("campaign_recompute");
+    // A 3 ms wave period: each 6 ms run has two whole periods.
+    write_campaign(
+        &dir,
+        &format!("{SWEEP}\"forcing.eq_2_1.period_s\" = [0.003]\n"),
+        "",
+    );
+    ok(&dir, &["campaign", "c.toml", "--out", "out", "--quiet"]);
+    let results = read(&dir.join("out/results.csv"));
+    let mut reader = csv::Reader::from_reader(results.as_bytes());
+    let header = reader.headers().unwrap().clone();
+    let first = header.iter().position(|h| h == "period").unwrap();
+    let mut cells = 0;
+    for record in reader.records() {
+        let record = record.unwrap();
+        let summary = dir.join("out/runs").join(&record[0]).join("summary.json");
+        let s: serde_json::Value = serde_json::from_str(&read(&summary)).unwrap();
+        let p = &s["periods"][record[first].parse::<usize>().unwrap()];
+        for (key, cell) in header.iter().zip(record.iter()).skip(first) {
+            let expected = match &p[key] {
+                serde_json::Value::Null => String::new(),
+                v => v.to_string(),
+            };
+            assert_eq!(cell, expected, "{key} of {}", summary.display());
+            cells += 1;
+        }
+    }
+    // 2 runs × 2 periods × 16 statistics.
+    assert_eq!(cells, 64, "{results}");
+    for run in std::fs::read_dir(dir.join("out/runs")).unwrap() {
+        let summary = run.unwrap().path().join("summary.json");
+        let mut s: serde_json::Value = serde_json::from_str(&read(&summary)).unwrap();
+        for p in s["periods"].as_array_mut().unwrap() {
+            let p = p.as_object_mut().unwrap();
+            assert!(p.remove("peak_onshore_flux_kg_m_s").is_some());
+            assert!(p.remove("peak_offshore_flux_kg_m_s").is_some());
+        }
+        std::fs::write(&summary, s.to_string()).unwrap();
+    }
+    ok(&dir, &["campaign", "--collect", "out"]);
+    assert_eq!(read(&dir.join("out/results.csv")), results);
+    // A finished run without its flux.csv is an error naming that file, and results.csv
+    // is left as it was.
+    let run = std::fs::read_dir(dir.join("out/runs"))
+        .unwrap()
+        .next()
+        .unwrap()
+        .unwrap();
+    std::fs::remove_file(run.path().join("flux.csv")).unwrap();
+    let e = error(&dir, &["campaign", "--collect", "out"]);
+    let name = run.file_name().into_string().unwrap();
+    assert!(e.contains(&format!("runs/{name}/flux.csv")), "{e}");
+    assert_eq!(read(&dir.join("out/results.csv")), results);
+}
+
 #[test]
 fn the_slurm_array_script_runs_each_task_like_the_campaign() {
     let dir = scratch("campaign_slurm");

@@ -4,8 +4,8 @@ use std::f64::consts::PI;
 use surfdem::observe::periods::{period_stats, Sample};
 
 /// q = Q sin(2πt/T) sampled n times a period over two periods: net flux 0, onshore and
-/// offshore transport ±QT/π, half-cycle transports, peak Q; across the flow
-/// q_y = q̄_y + Q sin gives eq 4.2's q_t = −q̄_y T (along z′ = −y) and its fraction
+/// offshore transport ±QT/π, half-cycle transports, peak Q (onshore +Q, offshore −Q);
+/// across the flow q_y = q̄_y + Q sin gives eq 4.2's q_t = −q̄_y T (along z′ = −y) and its fraction
 /// q_t/q_c = −q̄_y π/(2Q) of the total transport q_c = 2QT/π; u = cos gives
 /// ⟨u³⟩ = 0; the first period is flagged transient.
 #[test]
@@ -53,8 +53,43 @@ fn sinusoidal_flux_gives_the_analytic_period_statistics() {
         assert!((s.first_half_transport_kg_m - half).abs() < 1e-4 * half);
         assert!((s.second_half_transport_kg_m + half).abs() < 1e-4 * half);
         assert!((s.peak_flux_kg_m_s.abs() - q_amp).abs() < 1e-9);
+        // Samples fall on the crests (n divisible by 4): the extremes are ±Q to round-off.
+        assert!((s.peak_onshore_flux_kg_m_s - q_amp).abs() < 1e-12);
+        assert!((s.peak_offshore_flux_kg_m_s + q_amp).abs() < 1e-12);
         assert!(s.mean_u_cubed_m3_s3.unwrap().abs() < 1e-12);
     }
+}
+
+/// The peak onshore flux of §4.3.2.3 is the largest q_x, not the signed extreme: with a
+/// stronger offshore lobe (q = 0.5 sin onshore, 0.9 sin offshore, as the sawtooth on
+/// β = +10°) the peak flux is −0.9 but the onshore peak 0.5; a period with no offshore
+/// flux (q = 0.5 max(sin, 0)) has an offshore peak of 0, not of its smallest positive q.
+#[test]
+fn onshore_and_offshore_peaks_are_the_largest_and_smallest_flux() {
+    let (t_wave, n) = (6.0, 600);
+    let dt = t_wave / n as f64;
+    let samples: Vec<Sample> = (0..2 * n)
+        .map(|i| {
+            let t = i as f64 * dt;
+            let w = (2.0 * PI * t / t_wave).sin();
+            let offshore = if i < n { 0.9 } else { 0.0 };
+            Sample {
+                t,
+                u: w,
+                a: 0.0,
+                q: if w > 0.0 { 0.5 * w } else { offshore * w },
+                q_y: 0.0,
+            }
+        })
+        .collect();
+    let p = period_stats(&samples, dt, t_wave);
+    // The crests are samples (n divisible by 4): extremes exact to round-off.
+    let close = |a: f64, b: f64| (a - b).abs() < 1e-12;
+    assert!(close(p[0].peak_flux_kg_m_s, -0.9), "{:?}", p[0]);
+    assert!(close(p[0].peak_onshore_flux_kg_m_s, 0.5), "{:?}", p[0]);
+    assert!(close(p[0].peak_offshore_flux_kg_m_s, -0.9), "{:?}", p[0]);
+    assert!(close(p[1].peak_onshore_flux_kg_m_s, 0.5), "{:?}", p[1]);
+    assert_eq!(p[1].peak_offshore_flux_kg_m_s, 0.0, "{:?}", p[1]);
 }
 
 /// The seed's incipient-motion criterion (§4.4.2): u = sin(2πt/T); the flux follows the

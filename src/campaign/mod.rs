@@ -105,8 +105,8 @@ pub fn write_manifest(out: &Path, axes: &[String], rows: &[Row]) -> Result<(), C
     write_atomic(&out.join("manifest.csv"), &text)
 }
 
-/// The per-period statistics of `summary.json` that results.csv carries.
-const PERIOD_COLUMNS: [&str; 14] = [
+/// The per-period statistics that results.csv carries (`PeriodStats`).
+const PERIOD_COLUMNS: [&str; 16] = [
     "period",
     "transient",
     "net_flux_kg_m_s",
@@ -116,6 +116,8 @@ const PERIOD_COLUMNS: [&str; 14] = [
     "transverse_transport_kg_m",
     "transverse_fraction",
     "peak_flux_kg_m_s",
+    "peak_onshore_flux_kg_m_s",
+    "peak_offshore_flux_kg_m_s",
     "mean_u_cubed_m3_s3",
     "a_spike_m_s2",
     "impulse_m_s",
@@ -123,14 +125,20 @@ const PERIOD_COLUMNS: [&str; 14] = [
     "onset_offshore_u_m_s",
 ];
 
-/// Writes `DIR/results.csv` from the finished runs' summaries.
+/// Writes `DIR/results.csv` from the finished runs: each one's periods recomputed from its
+/// flux.csv (`period_stats_of_folder`), so that runs made before a statistic was added
+/// carry it too.
 pub fn write_results(out: &Path, axes: &[String], rows: &[Row]) -> Result<(), CampaignError> {
     let mut lines = Vec::new();
     for r in rows.iter().filter(|r| r.status == Status::Done) {
-        let path = out.join("runs").join(&r.spec.name).join("summary.json");
+        let dir = out.join("runs").join(&r.spec.name);
+        let path = dir.join("summary.json");
         let text = std::fs::read_to_string(&path).map_err(|e| io_error(&path, e))?;
         let s: serde_json::Value = serde_json::from_str(&text).map_err(|e| io_error(&path, e))?;
-        for p in s["periods"].as_array().into_iter().flatten() {
+        let periods = run::summary::period_stats_of_folder(&dir, &s)
+            .map_err(|e| io_error(&dir, e).message_only())?;
+        let periods = serde_json::to_value(periods).expect("period statistics serialise");
+        for p in periods.as_array().into_iter().flatten() {
             let cell = |k: &str| match &p[k] {
                 serde_json::Value::Null => String::new(),
                 v => v.to_string(),

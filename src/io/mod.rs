@@ -3,6 +3,7 @@
 //! systems), so that a reader, or a run killed mid-write, never sees half a file under the
 //! final name; and the VTK frames of `surfdem run --vtk` ([`vtk`]).
 
+pub mod columns;
 pub mod vtk;
 
 use std::path::{Path, PathBuf};

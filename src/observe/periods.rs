@@ -6,7 +6,9 @@
 //! of eq 4.2), the transverse transport q_t = −∫ q_y dt (eq 4.2's, along the seed's
 //! transverse axis z′ = −y: positive down a slope α > 0, spec/bed-frame.md) and its
 //! fraction q_t/q_c of the total (the ordinate of seed Fig. 4.4 bottom, k α by eq 4.2),
-//! peak flux (the signed q_x of largest magnitude), transport in each half cycle (King's
+//! peak flux (the signed q_x of largest magnitude) and the peak onshore and offshore
+//! fluxes (largest and smallest q_x, 0 if none; §4.3.2.3 compares onshore peaks across
+//! slopes), transport in each half cycle (King's
 //! half-sine pulses put all forcing in the first), and the forcing statistics ⟨u³⟩,
 //! a_spike (eq 3.17) and impulse (eq 3.15) from the sampled u∞ and a∞
 //! (`theory::wave_stats`), and the seed's incipient-motion points (§4.4.2): in the
@@ -59,6 +61,10 @@ pub struct PeriodStats {
     /// q_t / q_c with q_c the total transport (None when nothing moved): eq 4.2 gives k α.
     pub transverse_fraction: Option<f64>,
     pub peak_flux_kg_m_s: f64,
+    /// Largest q_x ≥ 0 (0 if none): the peak onshore flux of §4.3.2.3.
+    pub peak_onshore_flux_kg_m_s: f64,
+    /// Smallest q_x ≤ 0 (0 if none).
+    pub peak_offshore_flux_kg_m_s: f64,
     pub first_half_transport_kg_m: f64,
     pub second_half_transport_kg_m: f64,
     pub mean_u_cubed_m3_s3: Option<f64>,
@@ -103,6 +109,8 @@ pub fn period_stats(samples: &[Sample], dt: f64, period: f64) -> Vec<PeriodStats
                 transverse_transport_kg_m: q_t,
                 transverse_fraction: (q_c > 0.0).then(|| q_t / q_c),
                 peak_flux_kg_m_s: peak,
+                peak_onshore_flux_kg_m_s: q.iter().fold(0.0, |m: f64, &x| m.max(x)),
+                peak_offshore_flux_kg_m_s: q.iter().fold(0.0, |m: f64, &x| m.min(x)),
                 first_half_transport_kg_m: integral(&q[..half]),
                 second_half_transport_kg_m: integral(&q[half..]),
                 mean_u_cubed_m3_s3: wave.map(|w| w.u3),

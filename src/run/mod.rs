@@ -55,6 +55,11 @@ pub struct RunOptions {
     pub stop_after: Option<u64>,
 }
 
+/// Steps of `dt` between outputs every `interval` seconds (at least one).
+pub fn every(interval: f64, dt: f64) -> u64 {
+    ((interval / dt).round() as u64).max(1)
+}
+
 /// Integer step cadences.
 #[derive(Debug, Clone, Copy, serde::Serialize, serde::Deserialize)]
 pub struct Steps {
@@ -67,7 +72,7 @@ pub struct Steps {
 
 impl Steps {
     fn of(scene: &Scene) -> Steps {
-        let every = |s: f64| ((s / scene.dt).round() as u64).max(1);
+        let every = |s: f64| every(s, scene.dt);
         Steps {
             total: (scene.duration / scene.dt).round() as u64,
             output: every(scene.cadence.output),

@@ -3,10 +3,11 @@
 //! golden snapshots and the resume test compare.
 
 use super::state::RunState;
-use crate::observe::periods::period_stats;
-use crate::scene::Scene;
+use crate::observe::periods::{period_stats, PeriodStats, Sample};
+use crate::scene::{file::SceneFile, Scene};
 use crate::sim::Model;
 use serde_json::json;
+use std::path::Path;
 
 /// FNV-1a over the bits of the whole physical state: every body's position, velocity,
 /// spin, angular momentum and orientation, the history (a_max, ξ) of every live contact
@@ -97,4 +98,40 @@ pub fn failed(scene: &Scene, model: &Model, reason: &str) -> serde_json::Value {
         "steps": model.steps(),
         "simulated_time_s": model.time(),
     })
+}
+
+/// The per-period statistics of the finished run in `dir`, recomputed from its flux.csv at
+/// the output cadence and wave period its `summary` (summary.json) records: the same
+/// [`period_stats`] over the same samples (flux.csv prints every f64 exactly), so they
+/// equal the summary's own and carry any statistic added since the run (spec/campaign.md).
+/// `None` for forcing without a period.
+pub fn period_stats_of_folder(
+    dir: &Path,
+    summary: &serde_json::Value,
+) -> Result<Option<Vec<PeriodStats>>, String> {
+    let at = |e: &dyn std::fmt::Display| format!("{}: {e}", dir.join("summary.json").display());
+    let scene: SceneFile = serde_json::from_value(summary["scene"].clone()).map_err(|e| at(&e))?;
+    let dt = summary["dt_s"].as_f64().ok_or_else(|| at(&"no dt_s"))?;
+    let Some(period) = scene.forcing.as_ref().and_then(|f| f.period_s()) else {
+        return Ok(None);
+    };
+    let dt_out = super::every(scene.run.output_interval_s, dt) as f64 * dt;
+    let names = [
+        "t_s",
+        "u_inf_m_s",
+        "a_inf_x_m_s2",
+        "q_x_kg_m_s",
+        "q_y_kg_m_s",
+    ];
+    let c = crate::io::columns::read(&dir.join("flux.csv"), &names)?;
+    let samples: Vec<Sample> = (0..c[0].len())
+        .map(|i| Sample {
+            t: c[0][i],
+            u: c[1][i],
+            a: c[2][i],
+            q: c[3][i],
+            q_y: c[4][i],
+        })
+        .collect();
+    Ok(Some(period_stats(&samples, dt_out, period)))
 }

@@ -256,6 +256,18 @@ pub enum ForcingSection {
     TimeSeries(SeriesFile),
 }
 
+impl ForcingSection {
+    /// The wave period of a wave table (`Forcing::period`'s); `None` for steady forcing and
+    /// time series.
+    pub fn period_s(&self) -> Option<f64> {
+        match self {
+            ForcingSection::Eq21(w) | ForcingSection::Eq314Literal(w) => Some(w.period_s),
+            ForcingSection::KingHalfSine(w) => Some(w.period_s),
+            _ => None,
+        }
+    }
+}
+
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct SeriesWave {

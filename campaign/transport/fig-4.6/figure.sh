@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Seed Fig. 4.6 and §4.3.2.2–3 from Fig. 2.3's runs (campaign/transport/fig-2.3): per
 # waveform φ and bed slope β, the offshore incipient-motion velocity (§4.4.2: u∞ at the
-# first offshore flux beyond 0.1 kg m⁻¹ s⁻¹) and the peak flux, each as mean, 95 % CI and n
+# first offshore flux beyond 0.1 kg m⁻¹ s⁻¹) and the peak onshore flux (the largest q_x,
+# `peak_onshore_flux_kg_m_s`; results.csv is collected first so that runs made before that
+# statistic existed carry it, spec/campaign.md), each as mean, 95 % CI and n
 # over seeds; beside them eq 4.13's onset, the flat bed's measured onset times
 # u_c/u_c0 = √(θc/θc0) (`surfdem formula critical-shields`, Φ = 26° as the seed), the
 # seed's onsets (0.80 m/s flat, 0.64 at β = +10°, 0.96 at −10°; sawtooth), the peak over
@@ -13,27 +15,25 @@
 set -euo pipefail
 bin=$1 out=$2
 here=$(cd "$(dirname "$0")" && pwd)
+"$bin" campaign --collect "$out" >/dev/null
 source "$here/../figure-helpers.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-for y in onset_offshore_u_m_s peak_flux_kg_m_s; do
+for y in onset_offshore_u_m_s peak_onshore_flux_kg_m_s; do
   "$bin" campaign --summarise "$out" --x domain.beta_deg --group forcing.eq_2_1.phi_deg --y $y \
     --table "$tmp/$y.csv" --columns phi_deg,beta_deg,tan_beta,mean,ci95,n >/dev/null
 done
 {
-  echo "phi_deg,beta_deg,onset_offshore_mean_m_s,onset_offshore_ci95_m_s,onset_n,onset_eq_4_13_m_s,seed_onset_m_s,peak_flux_mean_kg_m_s,peak_flux_ci95_kg_m_s,peak_n,peak_over_flat,seed_peak_over_flat"
-  tail -n +2 "$tmp/peak_flux_kg_m_s.csv" | while IFS=, read -r phi beta _ peak peak_ci peak_n; do
+  echo "phi_deg,beta_deg,onset_offshore_mean_m_s,onset_offshore_ci95_m_s,onset_n,onset_eq_4_13_m_s,seed_onset_m_s,peak_onshore_flux_mean_kg_m_s,peak_onshore_flux_ci95_kg_m_s,peak_n,peak_over_flat,seed_peak_over_flat"
+  tail -n +2 "$tmp/peak_onshore_flux_kg_m_s.csv" | while IFS=, read -r phi beta _ peak peak_ci peak_n; do
     row() { awk -F, -v p="$1" -v b="$2" '$1 == p && $2 == b' "$3"; }
     onset=$(row "$phi" "$beta" "$tmp/onset_offshore_u_m_s.csv" | cut -d, -f4-6)
     flat_onset=$(row "$phi" 0 "$tmp/onset_offshore_u_m_s.csv" | cut -d, -f4)
-    flat_peak=$(row "$phi" 0 "$tmp/peak_flux_kg_m_s.csv" | cut -d, -f4)
+    flat_peak=$(row "$phi" 0 "$tmp/peak_onshore_flux_kg_m_s.csv" | cut -d, -f4)
     ratio=$("$bin" formula critical-shields --beta-deg "$beta" | jq .velocity_ratio)
     predicted="" over_flat=""
     [ -n "$flat_onset" ] && predicted=$(awk -v u="$flat_onset" -v r="$ratio" 'BEGIN { print u * r }')
-    # peak_flux_kg_m_s is the signed q_x of largest magnitude; the seed's ratio is of the
-    # onshore peaks (§4.3.2.3), so a peak that is offshore (the sawtooth at β = +10°) gets none.
-    [ -n "$flat_peak" ] && over_flat=$(awk -v p="$peak" -v f="$flat_peak" \
-      'BEGIN { if (p > 0 && f > 0) printf "%.3f", p / f }')
+    [ -n "$flat_peak" ] && over_flat=$(awk -v p="$peak" -v f="$flat_peak" 'BEGIN { printf "%.3f", p / f }')
     seed_onset="" seed_peak=""
     if [ "$phi" = 90 ]; then
       case "$beta" in 0) seed_onset=-0.80 ;; 10) seed_onset=-0.64 ;; -10) seed_onset=-0.96 ;; esac

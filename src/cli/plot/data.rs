@@ -9,41 +9,9 @@ fn at(path: &Path, e: impl std::fmt::Display) -> CliError {
     CliError(format!("{}: {e}", path.display()))
 }
 
-/// Columns of a CSV file, by header name; an empty cell is NaN (callers filter it).
+/// Columns of a CSV file, by header name ([`crate::io::columns::read`]).
 pub fn read_columns(path: &Path, names: &[&str]) -> Result<Vec<Vec<f64>>, CliError> {
-    let mut reader = csv::Reader::from_path(path).map_err(|e| at(path, e))?;
-    let header = reader.headers().map_err(|e| at(path, e))?.clone();
-    let index: Vec<usize> = names
-        .iter()
-        .map(|n| {
-            header.iter().position(|h| h == *n).ok_or_else(|| {
-                let have: Vec<&str> = header.iter().collect();
-                at(path, format!("no column {n}: it has {}", have.join(", ")))
-            })
-        })
-        .collect::<Result<_, _>>()?;
-    let mut cols = vec![Vec::new(); names.len()];
-    for (row, record) in reader.records().enumerate() {
-        let record = record.map_err(|e| at(path, e))?;
-        for (c, &i) in index.iter().enumerate() {
-            let cell = &record[i];
-            let value = if cell.is_empty() {
-                f64::NAN
-            } else {
-                cell.parse::<f64>().map_err(|_| {
-                    at(
-                        path,
-                        format!("row {}: {} = {cell:?} is not a number", row + 2, names[c]),
-                    )
-                })?
-            };
-            cols[c].push(value);
-        }
-    }
-    if cols[0].is_empty() {
-        return Err(at(path, "no data rows"));
-    }
-    Ok(cols)
+    crate::io::columns::read(path, names).map_err(CliError)
 }
 
 /// The scene copy `surfdem run` leaves in its folder (`scene.toml`), if readable.
