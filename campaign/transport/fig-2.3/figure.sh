@@ -22,8 +22,8 @@ trap 'rm -rf "$within"' EXIT
 mkdir "$within/runs"
 cp "$out/campaign.json" "$within/"
 for run in "$out"/runs/*; do
-  beta=$(sed -n 's/.*beta_deg=\([-0-9.]*\),.*/\1/p' <<< "${run##*/}")
-  awk -v b="$beta" 'BEGIN { exit !(b >= -7 && b <= 7) }' && ln -s "$(cd "$run" && pwd)" "$within/runs/"
+  beta=$(sed -n 's/.*beta_deg=\([-0-9.]*\).*/\1/p' <<< "${run##*/}")
+  awk -v b="$beta" 'BEGIN { exit !(b >= -7 && b <= 7) }' && ln -s "$(realpath "$run")" "$within/runs/"
 done
 "$bin" campaign --collect "$within" > /dev/null
 "$bin" campaign --summarise "$within" --x $x --group $group --y $y --fit zero-crossing |
