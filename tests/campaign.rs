@@ -635,6 +635,64 @@ fn summarise_fits_the_equilibrium_slope_and_eq_3_18() {
     assert_eq!(fit["runs"].as_u64(), Some(10));
 }
 
+/// `--fit zero-crossing --fit-x-range LO,HI` fits only the points in the range (the
+/// summary keeps them all), and each line lists where the point means change sign by
+/// interpolation between the two slopes around it. q = 0.1 (1 − tan β / tan 7°) on
+/// |β| ≤ 5° with β = ±10° off that line: the range fit crosses at 7° exactly, the fit
+/// through every run does not, and the bracket (5°, 10°) gives the interpolated tangent.
+#[test]
+fn a_fit_over_a_range_and_the_crossing_between_the_slopes_around_it() {
+    let dir = scratch("campaign_fit_range");
+    let t7 = 7f64.to_radians().tan();
+    let q = |beta: f64| {
+        if beta.abs() < 7.0 {
+            0.1 * (1.0 - beta.to_radians().tan() / t7)
+        } else if beta > 0.0 {
+            -0.5
+        } else {
+            0.9
+        }
+    };
+    let mut rows = String::from("name,domain.beta_deg,seed,period,transient,net_flux_kg_m_s\n");
+    for beta in [-10.0, -5.0, 0.0, 5.0, 10.0] {
+        rows += &format!("r{beta},{beta},1,1,false,{}\n", q(beta));
+    }
+    std::fs::write(dir.join("results.csv"), &rows).unwrap();
+    let line = "campaign --summarise . --x domain.beta_deg --y net_flux_kg_m_s --fit zero-crossing";
+    let all = ok(&dir, &words(line));
+    let v = ok(&dir, &words(&format!("{line} --fit-x-range -7,7")));
+    assert_eq!(v["points"].as_array().unwrap().len(), 5, "{v}");
+    assert_eq!(v["fit"]["x_range"], serde_json::json!([-7.0, 7.0]), "{v}");
+    let (fitted, full) = (&v["fit"]["lines"][0], &all["fit"]["lines"][0]);
+    assert_eq!(fitted["n"].as_u64(), Some(3), "{v}");
+    // Three points on one line: the crossing is exact to rounding.
+    assert!(
+        (fitted["x0_deg"].as_f64().unwrap() - 7.0).abs() < 1e-9,
+        "{v}"
+    );
+    assert!(
+        (full["x0_deg"].as_f64().unwrap() - 7.0).abs() > 0.1,
+        "{all}"
+    );
+    // The bracket of the whole summary: the means at 5° and 10°, interpolated in tan β.
+    let (t5, t10) = (5f64.to_radians().tan(), 10f64.to_radians().tan());
+    let x0 = t5 - q(5.0) * (t10 - t5) / (q(10.0) - q(5.0));
+    let b = full["brackets"].as_array().unwrap();
+    assert_eq!(b.len(), 1, "{all}");
+    assert_eq!(b[0]["between"], serde_json::json!(["5", "10"]), "{all}");
+    assert!((b[0]["x0"].as_f64().unwrap() - x0).abs() < 1e-15, "{all}");
+    assert!((b[0]["x0_deg"].as_f64().unwrap() - x0.atan().to_degrees()).abs() < 1e-12);
+    // Within ±7° no mean changes sign.
+    assert_eq!(fitted["brackets"], serde_json::json!([]), "{v}");
+    for bad in ["7,-7", "7", "a,1", "nan,1"] {
+        let e = error(&dir, &words(&format!("{line} --fit-x-range {bad}")));
+        assert!(
+            e.contains("--fit-x-range") && e.contains("LO <= HI"),
+            "{bad}: {e}"
+        );
+    }
+}
+
 /// `--summarise … --fit eq-4.2`: the line through the origin y = k α (α in radians) per
 /// group and over all runs. Two waveforms with k = 0.4 and 0.6 over α = 0, 5, 10°, each
 /// point's two seeds at k α ± 0.01: the ± cancel in Σ α y, so each k is exact and its

@@ -332,9 +332,9 @@ pub fn fit(
                 let c = match crate::observe::fit::zero_crossing(&xs, &ys) {
                     Err(e @ FitError::TooFewPoints { .. }) => {
                         let skipped = e.to_string();
-                        out.push(
-                            serde_json::json!({"group": g, "n": xs.len(), "skipped": skipped}),
-                        );
+                        let brackets = brackets(points, x, angle).map_err(bad_x)?;
+                        out.push(serde_json::json!({"group": g, "n": xs.len(),
+                                                    "skipped": skipped, "brackets": brackets}));
                         continue;
                     }
                     c => c.map_err(failed)?,
@@ -345,6 +345,7 @@ pub fn fit(
                     "slope": c.line.slope,
                     "x0": with_ci(c.x0, c.standard_error, c.dof),
                     "n": xs.len(),
+                    "brackets": brackets(points, x, angle).map_err(bad_x)?,
                 });
                 if angle {
                     let ci = t975(c.dof).map(|t| t * c.standard_error);
@@ -439,4 +440,45 @@ fn abscissa(p: &Point, x: &str, tangent: bool) -> Result<f64, String> {
         p.x.parse()
             .map_err(|_| format!("{x} = {:?} is not a number", p.x))?;
     Ok(if tangent { v.to_radians().tan() } else { v })
+}
+
+/// Where the point means change sign between neighbouring x values (sorted), each
+/// crossing by linear interpolation in the abscissa (tan x for an angle), with the bracket
+/// it lies in: a crossing that assumes no line beyond the two points around it.
+fn brackets(points: &[Point], x: &str, angle: bool) -> Result<Vec<serde_json::Value>, String> {
+    let mut out = Vec::new();
+    for pair in points.windows(2) {
+        let (m0, m1) = (pair[0].mean, pair[1].mean);
+        if (m0 < 0.0) == (m1 < 0.0) {
+            continue;
+        }
+        let (a0, a1) = (abscissa(&pair[0], x, angle)?, abscissa(&pair[1], x, angle)?);
+        let x0 = a0 - m0 * (a1 - a0) / (m1 - m0);
+        let mut b = serde_json::json!({"between": [pair[0].x, pair[1].x], "x0": x0});
+        if angle {
+            b["x0_deg"] = serde_json::json!(x0.atan().to_degrees());
+        }
+        out.push(b);
+    }
+    Ok(out)
+}
+
+/// The groups with only the points whose x lies in [lo, hi] (`--fit-x-range`: a fit over
+/// the range where a law is said to hold, e.g. |β| ≤ 7° in seed Fig. 2.3).
+pub fn within(
+    groups: &[(String, Vec<Point>)],
+    x: &str,
+    (lo, hi): (f64, f64),
+) -> Result<Vec<(String, Vec<Point>)>, String> {
+    let mut out = Vec::new();
+    for (g, points) in groups {
+        let mut kept = Vec::new();
+        for p in points {
+            if (lo..=hi).contains(&abscissa(p, x, false)?) {
+                kept.push(p.clone());
+            }
+        }
+        out.push((g.clone(), kept));
+    }
+    Ok(out)
 }

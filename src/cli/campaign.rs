@@ -40,6 +40,14 @@ pub struct Args {
     /// `eq-4.2` (k of y = k α through the origin, α an angle key in radians).
     #[arg(long, requires = "summarise", value_enum)]
     pub fit: Option<summarise::FitKind>,
+    /// --fit only the points with LO <= x <= HI (x in its own units, degrees for an angle).
+    #[arg(
+        long,
+        requires = "fit",
+        value_name = "LO,HI",
+        allow_hyphen_values = true
+    )]
+    pub fit_x_range: Option<String>,
     /// The --table's column names, comma-separated, replacing the default ones.
     #[arg(long, requires = "table", value_delimiter = ',')]
     pub columns: Option<Vec<String>>,
@@ -80,7 +88,19 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
         }
         let mut out = summarise::to_json(&q, &points);
         if let Some(kind) = args.fit {
-            out["fit"] = summarise::fit(kind, &q, &points).map_err(err)?;
+            let ranged;
+            let fitted = match &args.fit_x_range {
+                Some(r) => {
+                    ranged = summarise::within(&points, x, x_range(r)?)
+                        .map_err(|m| CliError(format!("--fit-x-range: {m}")))?;
+                    &ranged
+                }
+                None => &points,
+            };
+            out["fit"] = summarise::fit(kind, &q, fitted).map_err(err)?;
+            if let Some(r) = &args.fit_x_range {
+                out["fit"]["x_range"] = serde_json::json!(x_range(r)?);
+            }
         }
         return Ok(out);
     }
@@ -93,5 +113,24 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
     match args.emit.as_deref() {
         Some(_) => campaign::emit_slurm(file, out).map_err(err),
         None => campaign::run_campaign(file, out, jobs, args.quiet).map_err(err),
+    }
+}
+
+/// `--fit-x-range LO,HI`: two finite numbers, LO <= HI.
+fn x_range(text: &str) -> Result<(f64, f64), CliError> {
+    let bad = || {
+        CliError(format!(
+            "--fit-x-range {text:?}: give LO,HI, two numbers with LO <= HI"
+        ))
+    };
+    let (lo, hi) = text.split_once(',').ok_or_else(bad)?;
+    let (lo, hi): (f64, f64) = (
+        lo.trim().parse().map_err(|_| bad())?,
+        hi.trim().parse().map_err(|_| bad())?,
+    );
+    if lo.is_finite() && hi.is_finite() && lo <= hi {
+        Ok((lo, hi))
+    } else {
+        Err(bad())
     }
 }

@@ -4,9 +4,10 @@
 # waveform the runs' line against tan β and where it crosses zero: the equilibrium slope
 # with its 95 % interval, in degrees too) and fig-2.3.{svg,png}: every run and the mean
 # with its 95 % CI per waveform, divided by the φ = 0 flat-bed mean as the seed does, with
-# the seed's sawtooth equilibrium slope (≈ 7°) drawn. fit-within-7.json: the same fit over
-# the runs with |β| ≤ 7° only, where the seed calls the response close to linear (its line
-# extrapolates where no run on that range changes sign).
+# the seed's sawtooth equilibrium slope (≈ 7°) drawn; each line's `brackets` give the
+# crossing interpolated between the two slopes whose means change sign. fit-within-7.json:
+# the same fit over the runs with |β| ≤ 7° only (`--fit-x-range`), where the seed calls the
+# response close to linear (its line extrapolates where no run on that range changes sign).
 #   bash campaign/transport/fig-2.3/figure.sh BINARY OUT
 # OUT: the --out folder of campaign.toml (running or finished; the φ = 0, β = 0 point must
 # have finished).
@@ -17,17 +18,8 @@ source "$here/../figure-helpers.sh"
 x=domain.beta_deg group=forcing.eq_2_1.phi_deg y=net_flux_kg_m_s
 table_and_fit "$bin" "$out" "$here" $x $group $y \
   phi_deg,beta_deg,tan_beta,net_flux_mean,net_flux_ci95,n zero-crossing
-within=$(mktemp -d)
-trap 'rm -rf "$within"' EXIT
-mkdir "$within/runs"
-cp "$out/campaign.json" "$within/"
-for run in "$out"/runs/*; do
-  beta=$(sed -n 's/.*beta_deg=\([-0-9.]*\).*/\1/p' <<< "${run##*/}")
-  awk -v b="$beta" 'BEGIN { exit !(b >= -7 && b <= 7) }' && ln -s "$(realpath "$run")" "$within/runs/"
-done
-"$bin" campaign --collect "$within" > /dev/null
-"$bin" campaign --summarise "$within" --x $x --group $group --y $y --fit zero-crossing |
-  jq '.fit' > "$here/fit-within-7.json"
+"$bin" campaign --summarise "$out" --x $x --group $group --y $y --fit zero-crossing \
+  --fit-x-range=-7,7 | jq '.fit' > "$here/fit-within-7.json"
 q0=$(awk -F, 'NR > 1 && $1 == 0 && $2 == 0 { print $4 }' "$here/summary.csv")
 [ -n "$q0" ] || { echo "figure.sh: no finished phi = 0, beta = 0 run in $out" >&2; exit 2; }
 draw "$bin" "$out" "$here" fig-2.3 --x $x --y $y --group $group --normalise-by "$q0" \
