@@ -2,9 +2,9 @@
 # Seed Fig. 4.6 and §4.3.2.2–3 from Fig. 2.3's runs (campaign/transport/fig-2.3): per
 # waveform φ and bed slope β, the offshore incipient-motion velocity (§4.4.2: u∞ at the
 # first offshore flux beyond 0.1 kg m⁻¹ s⁻¹) and the peak onshore flux (the largest q_x,
-# `peak_onshore_flux_kg_m_s`; results.csv is collected first so that runs made before that
-# statistic existed carry it, spec/campaign.md), each as mean, 95 % CI and n
-# over seeds; beside them eq 4.13's onset, the flat bed's measured onset times
+# `peak_onshore_flux_kg_m_s`; results.csv recomputes every run's periods from its flux.csv,
+# so runs made before that statistic existed carry it, spec/campaign.md), each as mean,
+# 95 % CI and n over seeds; beside them eq 4.13's onset, the flat bed's measured onset times
 # u_c/u_c0 = √(θc/θc0) (`surfdem formula critical-shields`, Φ = 26° as the seed), the
 # seed's onsets (0.80 m/s flat, 0.64 at β = +10°, 0.96 at −10°; sawtooth), the peak over
 # the flat bed's, and the seed's (+50 % at −10°, −25 % at +10°). Writes summary.csv, and
@@ -15,7 +15,6 @@
 set -euo pipefail
 bin=$1 out=$2
 here=$(cd "$(dirname "$0")" && pwd)
-"$bin" campaign --collect "$out" >/dev/null
 source "$here/../figure-helpers.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
