@@ -10,11 +10,14 @@
 # the flat bed's, and the seed's (+50 % at −10°, −25 % at +10°). Writes summary.csv, and
 # the figures fig-4.6-sawtooth.{svg,png} (top) and fig-4.6-skewed.{svg,png} (bottom, φ = 0):
 # u∞ and q_x over the second period, one line a slope (seed 1).
-#   bash campaign/transport/fig-4.6/figure.sh BINARY OUT
-# OUT: the --out folder of fig-2.3/campaign.toml (running or finished).
+#   bash campaign/transport/fig-4.6/figure.sh BINARY OUT [DEST]
+# OUT: the --out folder of fig-2.3/campaign.toml or of sawtooth-1.25.toml (running or
+# finished); DEST: where the table and figures go (default: beside this script). A waveform
+# without runs in OUT gets no figure.
 set -euo pipefail
 bin=$1 out=$2
 here=$(cd "$(dirname "$0")" && pwd)
+dest=${3:-$here}
 source "$here/../figure-helpers.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
@@ -41,10 +44,14 @@ done
     [ -n "$onset" ] || onset=",,0"
     echo "$phi,$beta,$onset,$predicted,$seed_onset,$peak,$peak_ci,$peak_n,$over_flat,$seed_peak"
   done
-} > "$here/summary.csv"
+} > "$dest/summary.csv"
+first=$(ls -d "$out"/runs/*/ | head -n 1)
+umax=$(sed -n 's/^u_max_m_s = //p' "$first/scene.toml")
 for case in "90 sawtooth" "0 skewed"; do
   set -- $case
-  draw "$bin" "$out" "$here" "fig-4.6-$2" --series domain.beta_deg \
+  awk -F, -v p="$1" 'NR > 1 && $1 == p { found = 1 } END { exit !found }' "$dest/summary.csv" ||
+    continue
+  draw "$bin" "$out" "$dest" "fig-4.6-$2" --series domain.beta_deg \
     --select forcing.eq_2_1.phi_deg="$1" --period 1 \
-    --title "Eq 2.1 at φ = $1° over slopes β, second period (seed 1; seed Fig. 4.6)"
+    --title "Eq 2.1 at φ = $1°, U_max = $umax m/s, over slopes β, second period (seed 1; seed Fig. 4.6)"
 done
