@@ -20,6 +20,37 @@ table_and_fit "$bin" "$out" "$here" $x $group $y \
   phi_deg,beta_deg,tan_beta,net_flux_mean,net_flux_ci95,n zero-crossing
 "$bin" campaign --summarise "$out" --x $x --group $group --y $y --fit zero-crossing \
   --fit-x-range=-7,7 | jq '.fit' > "$here/fit-within-7.json"
+# table.md: the summary as Markdown (mean ± 95 % CI (n) per waveform and slope), then each
+# waveform's crossings, for VALIDATION.md.
+{
+  betas=$(awk -F, 'NR > 1 { print $2 }' "$here/summary.csv" | sort -gu | tr '\n' ' ')
+  printf '| φ |'; for b in $betas; do printf ' β = %s° |' "$b"; done; echo
+  printf '|---|'; for b in $betas; do printf -- '---|'; done; echo
+  awk -F, -v betas="$betas" '
+    NR > 1 {
+      v = sprintf("%.4f", $4); if ($5 != "") v = v sprintf(" ± %.4f", $5)
+      cell[$1, $2] = v " (" $6 ")"; if (!($1 in seen)) { seen[$1] = 1; order[++n] = $1 }
+    }
+    END {
+      split(betas, b, " ")
+      for (i = 1; i <= n; i++) {
+        line = "| " order[i] "° |"
+        for (j = 1; j in b; j++) line = line " " ((order[i], b[j]) in cell ? cell[order[i], b[j]] : "—") " |"
+        print line
+      }
+    }' "$here/summary.csv"
+  echo
+  echo "| φ | line over every run: crossing (95 % interval), n | over \|β\| ≤ 7° | between the slopes whose means change sign |"
+  echo "|---|---|---|---|"
+  jq -r --slurpfile within "$here/fit-within-7.json" '
+    def r(k): . * k | round / k;
+    def crossing: if .x0_deg then "\(.x0_deg | r(100))° (\(.x0_deg_interval | map(r(10)) |
+      join("° to "))°), n = \(.n)" else "— (n = \(.n))" end;
+    .lines[] | . as $all | ($within[0].lines[] | select(.group == $all.group)) as $in |
+    "| \(.group)° | \($all | crossing) | \($in | crossing) | \(if (.brackets | length) > 0
+      then [.brackets[] | "\(.x0_deg | r(100))° (\(.between | join("° to "))°)"] | join(", ")
+      else "none" end) |"' "$here/fit.json"
+} > "$here/table.md"
 q0=$(awk -F, 'NR > 1 && $1 == 0 && $2 == 0 { print $4 }' "$here/summary.csv")
 [ -n "$q0" ] || { echo "figure.sh: no finished phi = 0, beta = 0 run in $out" >&2; exit 2; }
 draw "$bin" "$out" "$here" fig-2.3 --x $x --y $y --group $group --normalise-by "$q0" \
