@@ -8,6 +8,7 @@
 # crossing interpolated between the two slopes whose means change sign. fit-within-7.json:
 # the same fit over the runs with |β| ≤ 7° only (`--fit-x-range`), where the seed calls the
 # response close to linear (its line extrapolates where no run on that range changes sign).
+# table.md: both as Markdown, for VALIDATION.md.
 #   bash campaign/transport/fig-2.3/figure.sh BINARY OUT
 # OUT: the --out folder of campaign.toml (running or finished; the φ = 0, β = 0 point must
 # have finished).
@@ -20,8 +21,7 @@ table_and_fit "$bin" "$out" "$here" $x $group $y \
   phi_deg,beta_deg,tan_beta,net_flux_mean,net_flux_ci95,n zero-crossing
 "$bin" campaign --summarise "$out" --x $x --group $group --y $y --fit zero-crossing \
   --fit-x-range=-7,7 | jq '.fit' > "$here/fit-within-7.json"
-# table.md: the summary as Markdown (mean ± 95 % CI (n) per waveform and slope), then each
-# waveform's crossings, for VALIDATION.md.
+# table.md: the summary (mean ± 95 % CI (n) per waveform and slope), then the crossings.
 {
   betas=$(awk -F, 'NR > 1 { print $2 }' "$here/summary.csv" | sort -gu | tr '\n' ' ')
   printf '| φ |'; for b in $betas; do printf ' β = %s° |' "$b"; done; echo
