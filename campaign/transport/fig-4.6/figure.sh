@@ -7,9 +7,10 @@
 # 95 % CI and n over seeds; beside them eq 4.13's onset, the flat bed's measured onset times
 # u_c/u_c0 = √(θc/θc0) (`surfdem formula critical-shields`, Φ = 26° as the seed), the
 # seed's onsets (0.80 m/s flat, 0.64 at β = +10°, 0.96 at −10°; sawtooth), the peak over
-# the flat bed's, and the seed's (+50 % at −10°, −25 % at +10°). Writes summary.csv, and
-# the figures fig-4.6-sawtooth.{svg,png} (top) and fig-4.6-skewed.{svg,png} (bottom, φ = 0):
-# u∞ and q_x over the second period, one line a slope (seed 1).
+# the flat bed's, and the seed's (+50 % at −10°, −25 % at +10°). Writes summary.csv,
+# table.md (the same as Markdown) and the figures fig-4.6-sawtooth.{svg,png} (top) and
+# fig-4.6-skewed.{svg,png} (bottom, φ = 0): u∞ and q_x over the second period, one line a
+# slope (seed 1).
 #   bash campaign/transport/fig-4.6/figure.sh BINARY OUT [DEST]
 # OUT: the --out folder of fig-2.3/campaign.toml or of sawtooth-1.25.toml (running or
 # finished); DEST: where the table and figures go (default: beside this script). A waveform
@@ -45,6 +46,21 @@ done
     echo "$phi,$beta,$onset,$predicted,$seed_onset,$peak,$peak_ci,$peak_n,$over_flat,$seed_peak"
   done
 } > "$dest/summary.csv"
+# table.md: the same as Markdown for VALIDATION.md (onsets as |u∞|).
+awk -F, '
+  function cell(m, c, n) {
+    if (m == "") return "—"
+    return sprintf("%.3f", m < 0 ? -m : m) (c == "" ? "" : sprintf(" ± %.3f", c)) " (" n ")"
+  }
+  function plain(v) { return v == "" ? "—" : sprintf("%.3f", v < 0 ? -v : v) }
+  NR == 1 {
+    print "| φ | β | offshore onset \\|u∞\\| (m/s), mean ± 95 % CI (n) | eq 4.13 from the flat bed | seed | peak onshore flux (kg m⁻¹ s⁻¹) | peak over the flat bed | seed |"
+    print "|---|---|---|---|---|---|---|---|"
+    next
+  }
+  { print "| " $1 "° | " $2 "° | " cell($3, $4, $5) " | " plain($6) " | " plain($7) " | " \
+      cell($8, $9, $10) " | " ($11 == "" ? "—" : $11) " | " ($12 == "" ? "—" : $12) " |" }
+' "$dest/summary.csv" > "$dest/table.md"
 first=$(ls -d "$out"/runs/*/ | head -n 1)
 umax=$(sed -n 's/^u_max_m_s = //p' "$first/scene.toml")
 for case in "90 sawtooth" "0 skewed"; do
