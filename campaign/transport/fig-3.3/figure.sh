@@ -4,16 +4,22 @@
 # ratio simulated / Ribberink per U_max: spec/transport-laws.md) and the figure
 # fig-3.3.{svg,png}: every run, the mean with its 95 % CI per reading, and Ribberink (1998);
 # series.{svg,png}: the pulses of seed 1, u∞ and q_x against time, one line a U_max.
-#   bash campaign/transport/fig-3.3/figure.sh BINARY OUT OUT_KAPPA_1
-# OUT, OUT_KAPPA_1: the --out folders of campaign.toml and kappa-1.toml.
+#   bash campaign/transport/fig-3.3/figure.sh BINARY OUT [OUT_KAPPA_1]
+# OUT, OUT_KAPPA_1: the --out folders of campaign.toml and kappa-1.toml (running or
+# finished); without OUT_KAPPA_1, or before it has a finished run, κ_l = 1 is left out.
 set -euo pipefail
-bin=$1 out=$2 k1=$3
+bin=$1 out=$2 k1=${3:-}
+[ -n "$k1" ] && [ -s "$k1/results.csv" ] || k1=""
 here=$(cd "$(dirname "$0")" && pwd)
 source "$here/../figure-helpers.sh"
 x=forcing.king_half_sine.u_max_m_s y=onshore_transport_kg_m
 columns=u_max_m_s,transport_mean_kg_m,transport_ci95_kg_m,n
 "$bin" campaign --summarise "$out" --x $x --y $y --period 0 --table "$here/summary.csv" --columns $columns >/dev/null
-"$bin" campaign --summarise "$k1" --x $x --y $y --period 0 --table "$here/summary-kappa-1.csv" --columns $columns >/dev/null
+if [ -n "$k1" ]; then
+  "$bin" campaign --summarise "$k1" --x $x --y $y --period 0 --table "$here/summary-kappa-1.csv" --columns $columns >/dev/null
+else
+  echo "$columns" > "$here/summary-kappa-1.csv"
+fi
 # Per U_max: Ribberink and Wilson for the same pulse, and each reading's mean / Ribberink.
 mean_at() { awk -F, -v u="$2" 'NR > 1 && $1 == u { print $2 }' "$1"; }
 {
@@ -26,7 +32,7 @@ mean_at() { awk -F, -v u="$2" 'NR > 1 && $1 == u { print $2 }' "$1"; }
     printf '%s,%.4f,%.4f,%s,%s\n' "$u" "$r" "$w" "$(ratio "$a")" "$(ratio "$b")"
   done
 } > "$here/reference.csv"
-draw "$bin" "$out" "$here" fig-3.3 --pool "$k1" --x $x --y $y --period 0 --group fluid.mixing_length_constant \
+draw "$bin" "$out" "$here" fig-3.3 ${k1:+--pool "$k1"} --x $x --y $y --period 0 --group fluid.mixing_length_constant \
   --reference "half-sine-transport --u-max {x}" --reference-field transport_kg_m \
   --reference-label "Ribberink (1998) with Swart f_w, k_s = 2.5 D" \
   --title "King half-sine pulse from rest (T = 5 s, seed Fig. 3.3)" \
