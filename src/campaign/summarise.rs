@@ -329,10 +329,10 @@ pub fn fit(
                 }
                 // A group of a campaign still running may not have 3 runs yet: it is
                 // listed without a line rather than failing the other groups' fits.
+                let brackets = brackets(points, x, angle).map_err(bad_x)?;
                 let c = match crate::observe::fit::zero_crossing(&xs, &ys) {
                     Err(e @ FitError::TooFewPoints { .. }) => {
                         let skipped = e.to_string();
-                        let brackets = brackets(points, x, angle).map_err(bad_x)?;
                         out.push(serde_json::json!({"group": g, "n": xs.len(),
                                                     "skipped": skipped, "brackets": brackets}));
                         continue;
@@ -345,7 +345,7 @@ pub fn fit(
                     "slope": c.line.slope,
                     "x0": with_ci(c.x0, c.standard_error, c.dof),
                     "n": xs.len(),
-                    "brackets": brackets(points, x, angle).map_err(bad_x)?,
+                    "brackets": brackets,
                 });
                 if angle {
                     let ci = t975(c.dof).map(|t| t * c.standard_error);

@@ -88,18 +88,19 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
         }
         let mut out = summarise::to_json(&q, &points);
         if let Some(kind) = args.fit {
+            let range = args.fit_x_range.as_deref().map(x_range).transpose()?;
             let ranged;
-            let fitted = match &args.fit_x_range {
+            let fitted = match range {
                 Some(r) => {
-                    ranged = summarise::within(&points, x, x_range(r)?)
+                    ranged = summarise::within(&points, x, r)
                         .map_err(|m| CliError(format!("--fit-x-range: {m}")))?;
                     &ranged
                 }
                 None => &points,
             };
             out["fit"] = summarise::fit(kind, &q, fitted).map_err(err)?;
-            if let Some(r) = &args.fit_x_range {
-                out["fit"]["x_range"] = serde_json::json!(x_range(r)?);
+            if let Some(r) = range {
+                out["fit"]["x_range"] = serde_json::json!(r);
             }
         }
         return Ok(out);
