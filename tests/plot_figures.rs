@@ -601,6 +601,20 @@ fn campaign_plots_normalise_the_simulated_values_only() {
         means.iter().all(|m| (m - line).abs() > 20.0),
         "{means:?} {line}"
     );
+    // The legend's sample is dashed like the line: two 9 px dashes at one height.
+    let sample: Vec<Vec<(f64, f64)>> = elements(&svg, "polyline")
+        .into_iter()
+        .filter(|e| attr(e, "stroke") == Some("#000000") && attr(e, "stroke-width") == Some("2"))
+        .map(vertices)
+        .filter(|v| v.len() == 2 && v[0].1 == v[1].1 && v[0].1 != line)
+        .collect();
+    assert_eq!(sample.len(), 2, "{sample:?}");
+    assert!(
+        sample
+            .iter()
+            .all(|v| (v[1].0 - v[0].0).abs() == 9.0 && v[0].1 == sample[0][0].1),
+        "{sample:?}"
+    );
     let e = error(&dir, &[&args[..], &["--normalise-by", "0"]].concat());
     assert!(
         e.contains("--normalise-by 0") && e.contains("non-zero"),

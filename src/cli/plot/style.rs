@@ -5,10 +5,10 @@ use plotters::prelude::*;
 use plotters::style::TextStyle;
 
 /// Font sizes as plotters takes them (the SVG font-size is the size / 1.24).
-const TITLE: f64 = 26.0;
+pub const TITLE: f64 = 26.0;
 const AXIS: f64 = 21.0;
 const TICK: f64 = 17.0;
-const LEGEND: f64 = 17.0;
+pub const LEGEND: f64 = 17.0;
 
 pub fn title() -> TextStyle<'static> {
     ("sans-serif", TITLE).into_font().color(&BLACK)

@@ -124,9 +124,48 @@ pub fn sample(range: Range<f64>, n: usize, mut f: impl FnMut(f64) -> f64) -> Vec
         .collect()
 }
 
-/// The corner whose box (40 % of the width, 35 % of the height) holds the fewest points
-/// and curve samples, upper corners first on a tie.
-fn emptiest_corner(c: &Chart, xr: &Range<f64>, yr: &Range<f64>) -> SeriesLabelPosition {
+/// The legend box's width and height as fractions of a plot of `plot_px` pixels: each entry
+/// a row of the legend font's height, as wide as the longest label at about half an em a
+/// character, plus the sample mark, padding and the margin from the plot's edge.
+fn legend_box(c: &Chart, plot_px: (u32, u32)) -> (f64, f64) {
+    let labels = c
+        .series
+        .iter()
+        .map(|s| s.label.as_str())
+        .filter(|l| !l.is_empty())
+        .chain(c.references.iter().map(|r| r.label()));
+    let (entries, chars) = labels.fold((0, 0), |(n, w), l| (n + 1, w.max(l.chars().count())));
+    let em = style::LEGEND;
+    let width = 0.5 * em * chars as f64 + 70.0;
+    let height = (em + 6.0) * entries as f64 + 30.0;
+    (
+        (width / plot_px.0.max(1) as f64).min(1.0),
+        (height / plot_px.1.max(1) as f64).min(1.0),
+    )
+}
+
+/// The plot's size in pixels inside a chart area of `area_px`: less the margins, the
+/// tick-label areas and (`titled`) the title's line.
+fn plot_px(area_px: (u32, u32), titled: bool) -> (u32, u32) {
+    let title = if titled { style::TITLE as u32 + 10 } else { 0 };
+    (
+        area_px
+            .0
+            .saturating_sub(style::Y_LABEL_AREA + 2 * style::MARGIN),
+        area_px
+            .1
+            .saturating_sub(style::X_LABEL_AREA + 2 * style::MARGIN + title),
+    )
+}
+
+/// The corner whose legend box (`size`: width and height as fractions of the plot) holds
+/// the fewest points and curve samples, upper corners first on a tie, and that number.
+fn emptiest_corner(
+    c: &Chart,
+    xr: &Range<f64>,
+    yr: &Range<f64>,
+    size: (f64, f64),
+) -> (SeriesLabelPosition, usize) {
     let (xs, ys) = (xr.end - xr.start, yr.end - yr.start);
     let points: Vec<Xy> = c
         .series
@@ -151,20 +190,42 @@ fn emptiest_corner(c: &Chart, xr: &Range<f64>, yr: &Range<f64>) -> SeriesLabelPo
         (SeriesLabelPosition::LowerLeft, false, false),
         (SeriesLabelPosition::LowerRight, true, false),
     ];
+    // Within `extent` of the low (far: the high) edge, as a fraction of the axis.
+    let within = |t: f64, extent: f64, far: bool| {
+        if far {
+            t > 1.0 - extent
+        } else {
+            t < extent
+        }
+    };
     let count = |right: bool, upper: bool| {
         points
             .iter()
-            .filter(|(u, v)| {
-                (if right { *u > 0.6 } else { *u < 0.4 })
-                    && (if upper { *v > 0.65 } else { *v < 0.35 })
-            })
+            .filter(|(u, v)| within(*u, size.0, right) && within(*v, size.1, upper))
             .count()
     };
     corners
         .into_iter()
-        .min_by_key(|(_, right, upper)| count(*right, *upper))
-        .map(|(p, _, _)| p)
+        .map(|(p, right, upper)| (p, count(right, upper)))
+        .min_by_key(|(_, n)| *n)
         .expect("four corners")
+}
+
+/// The legend's corner and the y range that leaves it room: the emptiest corner of `yr`;
+/// if every corner's box covers something, `yr` with its top raised by the legend's height
+/// (unless the chart fixes its y range), so that the upper corners are clear.
+fn place_legend(
+    c: &Chart,
+    xr: &Range<f64>,
+    yr: Range<f64>,
+    size: (f64, f64),
+) -> (SeriesLabelPosition, Range<f64>) {
+    let (corner, covered) = emptiest_corner(c, xr, &yr, size);
+    if covered == 0 || c.y_range.is_some() || size.1 >= 0.5 {
+        return (corner, yr);
+    }
+    let raised = yr.start..yr.start + (yr.end - yr.start) / (1.0 - size.1);
+    (emptiest_corner(c, xr, &raised, size).0, raised)
 }
 
 fn msg(e: impl std::fmt::Display) -> String {
@@ -176,6 +237,14 @@ pub fn draw<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, c: &Chart) -> Res
     let (xs, ys) = c.extent();
     let xr = c.x_range.clone().unwrap_or_else(|| style::padded(xs));
     let yr = c.y_range.clone().unwrap_or_else(|| style::padded(ys));
+    let (position, yr) = match &c.legend {
+        Legend::None => (None, yr),
+        Legend::Best => {
+            let size = legend_box(c, plot_px(area.dim_in_pixel(), c.title.is_some()));
+            let (corner, yr) = place_legend(c, &xr, yr, size);
+            (Some(corner), yr)
+        }
+    };
     let mut builder = ChartBuilder::on(area);
     builder
         .margin(style::MARGIN)
@@ -295,15 +364,19 @@ pub fn draw<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, c: &Chart) -> Res
         match r {
             Reference::Points { .. } => legend
                 .legend(move |(x, y)| TriangleMarker::new((x + 12, y), 8, black.stroke_width(2))),
-            _ => legend.legend(move |(x, y)| {
+            Reference::Curve { .. } => legend.legend(move |(x, y)| {
                 PathElement::new(vec![(x, y), (x + 24, y)], black.stroke_width(2))
             }),
+            // A stated value's sample is dashed like its line: two 9 px dashes.
+            Reference::Horizontal { .. } | Reference::Vertical { .. } => {
+                legend.legend(move |(x, y)| {
+                    EmptyElement::at((x, y))
+                        + PathElement::new(vec![(0, 0), (9, 0)], black.stroke_width(2))
+                        + PathElement::new(vec![(15, 0), (24, 0)], black.stroke_width(2))
+                })
+            }
         };
     }
-    let position = match &c.legend {
-        Legend::None => None,
-        Legend::Best => Some(emptiest_corner(c, &xr, &yr)),
-    };
     if let Some(position) = position {
         chart
             .configure_series_labels()
@@ -317,4 +390,86 @@ pub fn draw<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, c: &Chart) -> Res
             .map_err(msg)?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Seed Fig. 4.2 bottom as first drawn: one mean low in the middle, the stand-in's
+    /// points falling across the top, and a long reference label.
+    fn one_mean_under_a_falling_reference() -> Chart {
+        let mut c = Chart::new("beta", "transport");
+        c.series.push(Series {
+            label: "mean ± 95 % CI over seeds".into(),
+            colour: style::PALETTE[0],
+            mark: Mark::Means(vec![None]),
+            points: vec![(0.0, 0.51)],
+        });
+        c.references.push(Reference::Points {
+            label: "Ribberink (1998), Swart f_w, θc(β) of eq 4.13".into(),
+            points: (-10..=10)
+                .map(|b| (b as f64, 1.0375 - 0.0096 * b as f64))
+                .collect(),
+        });
+        c
+    }
+
+    #[test]
+    fn legend_box_covers_the_legend_plotters_draws() {
+        // The committed fig-4.2.svg (2 entries and a third of 46 characters, 17-point
+        // legend font) drew its legend 422 x 81 px, 12 px in from the corner, on a
+        // 779 x 516 px plot (900 x 640 less margins, tick labels and title); the box
+        // counted must hold it, and not be more than a tenth wider or taller.
+        let mut c = one_mean_under_a_falling_reference();
+        c.series.push(Series {
+            label: "single runs (one per seed)".into(),
+            colour: style::PALETTE[0],
+            mark: Mark::Runs,
+            points: vec![(0.0, 0.51)],
+        });
+        let (w, h) = legend_box(&c, plot_px((900, 640), true));
+        let (pw, ph) = (779.0, 516.0);
+        assert!(
+            w * pw >= 434.0 && w * pw <= 1.1 * 434.0,
+            "width {} px",
+            w * pw
+        );
+        assert!(
+            h * ph >= 93.0 && h * ph <= 1.1 * 93.0 + 10.0,
+            "height {} px",
+            h * ph
+        );
+    }
+
+    #[test]
+    fn legend_raises_the_top_when_every_corner_covers_a_point() {
+        let c = one_mean_under_a_falling_reference();
+        let (xr, yr) = (-11.0..11.0, 0.48..1.17);
+        let size = (0.59, 0.19);
+        assert!(
+            emptiest_corner(&c, &xr, &yr, size).1 > 0,
+            "no corner is clear at first"
+        );
+        let (corner, raised) = place_legend(&c, &xr, yr.clone(), size);
+        assert_eq!(raised.start, yr.start);
+        assert!(raised.end > yr.end);
+        assert_eq!(emptiest_corner(&c, &xr, &raised, size), (corner, 0));
+    }
+
+    #[test]
+    fn legend_keeps_the_range_when_a_corner_is_clear() {
+        // A rising line leaves the upper left and lower right clear: upper first.
+        let mut c = Chart::new("x", "y");
+        c.series.push(Series {
+            label: "rising".into(),
+            colour: style::PALETTE[0],
+            mark: Mark::Line,
+            points: (0..=10).map(|k| (k as f64, k as f64)).collect(),
+        });
+        let (xr, yr) = (0.0..10.0, 0.0..10.0);
+        let (corner, kept) = place_legend(&c, &xr, yr.clone(), (0.3, 0.2));
+        assert_eq!(kept, yr);
+        assert!(matches!(corner, SeriesLabelPosition::UpperLeft));
+    }
 }
