@@ -9,21 +9,24 @@
 # the same fit over the runs with |β| ≤ 7° only (`--fit-x-range`), where the seed calls the
 # response close to linear (its line extrapolates where no run on that range changes sign).
 # table.md: both as Markdown, for VALIDATION.md.
-#   bash campaign/transport/fig-2.3/figure.sh BINARY OUT
-# OUT: the --out folder of campaign.toml (running or finished; the φ = 0, β = 0 point must
-# have finished).
+#   bash campaign/transport/fig-2.3/figure.sh BINARY OUT [DEST]
+# OUT: the --out folder of campaign.toml, or of a sweep of the same keys such as
+# fig-4.6/sawtooth-1.25.toml (running or finished; a β = 0 point must have finished: φ = 0's,
+# else the flat bed of the smallest φ in OUT divides instead, as the seed's Fig. 4.5
+# divides by a constant); DEST: where the tables and figure go (default: beside this script).
 set -euo pipefail
 bin=$1 out=$2
 here=$(cd "$(dirname "$0")" && pwd)
+dest=${3:-$here}
 source "$here/../figure-helpers.sh"
 x=domain.beta_deg group=forcing.eq_2_1.phi_deg y=net_flux_kg_m_s
-table_and_fit "$bin" "$out" "$here" $x $group $y \
+table_and_fit "$bin" "$out" "$dest" $x $group $y \
   phi_deg,beta_deg,tan_beta,net_flux_mean,net_flux_ci95,n zero-crossing
 "$bin" campaign --summarise "$out" --x $x --group $group --y $y --fit zero-crossing \
-  --fit-x-range=-7,7 | jq '.fit' > "$here/fit-within-7.json"
+  --fit-x-range=-7,7 | jq '.fit' > "$dest/fit-within-7.json"
 # table.md: the summary (mean ± 95 % CI (n) per waveform and slope), then the crossings.
 {
-  betas=$(awk -F, 'NR > 1 { print $2 }' "$here/summary.csv" | sort -gu | tr '\n' ' ')
+  betas=$(awk -F, 'NR > 1 { print $2 }' "$dest/summary.csv" | sort -gu | tr '\n' ' ')
   printf '| φ |'; for b in $betas; do printf ' β = %s° |' "$b"; done; echo
   printf '|---|'; for b in $betas; do printf -- '---|'; done; echo
   awk -F, -v betas="$betas" '
@@ -38,23 +41,26 @@ table_and_fit "$bin" "$out" "$here" $x $group $y \
         for (j = 1; j in b; j++) line = line " " ((order[i], b[j]) in cell ? cell[order[i], b[j]] : "—") " |"
         print line
       }
-    }' "$here/summary.csv"
+    }' "$dest/summary.csv"
   echo
   echo "| φ | line over every run: crossing (95 % interval), n | over \|β\| ≤ 7° | between the slopes whose means change sign |"
   echo "|---|---|---|---|"
-  jq -r --slurpfile within "$here/fit-within-7.json" '
+  jq -r --slurpfile within "$dest/fit-within-7.json" '
     def r(k): . * k | round / k;
     def crossing: if .x0_deg then "\(.x0_deg | r(100))° (\(.x0_deg_interval | map(r(10)) |
       join("° to "))°), n = \(.n)" else "— (n = \(.n))" end;
     .lines[] | . as $all | ($within[0].lines[] | select(.group == $all.group)) as $in |
     "| \(.group)° | \($all | crossing) | \($in | crossing) | \(if (.brackets | length) > 0
       then [.brackets[] | "\(.x0_deg | r(100))° (\(.between | join("° to "))°)"] | join(", ")
-      else "none" end) |"' "$here/fit.json"
-} > "$here/table.md"
-q0=$(awk -F, 'NR > 1 && $1 == 0 && $2 == 0 { print $4 }' "$here/summary.csv")
-[ -n "$q0" ] || { echo "figure.sh: no finished phi = 0, beta = 0 run in $out" >&2; exit 2; }
-draw "$bin" "$out" "$here" fig-2.3 --x $x --y $y --group $group --normalise-by "$q0" \
+      else "none" end) |"' "$dest/fit.json"
+} > "$dest/table.md"
+flat=$(awk -F, 'NR > 1 && $2 == 0 { print $1, $4 }' "$dest/summary.csv" | sort -g | head -n 1)
+[ -n "$flat" ] || { echo "figure.sh: no finished beta = 0 run in $out" >&2; exit 2; }
+read -r phi0 q0 <<< "$flat"
+first=$(ls -d "$out"/runs/*/ | head -n 1)
+umax=$(sed -n 's/^u_max_m_s = //p' "$first/scene.toml")
+draw "$bin" "$out" "$dest" fig-2.3 --x $x --y $y --group $group --normalise-by "$q0" \
   --reference-vline 7 --reference-label "seed: sawtooth equilibrium slope ≈ 7°" \
-  --title "Net flux against bed slope (eq 2.1, T = 6 s, U_max = 1 m/s; seed Fig. 2.3)" \
+  --title "Net flux against bed slope (eq 2.1, T = 6 s, U_max = $umax m/s; seed Fig. 2.3)" \
   --x-label "bed slope β (°; positive: onshore flow runs uphill)" \
-  --y-label "net flux / flat-bed net flux of φ = 0"
+  --y-label "net flux / flat-bed net flux of φ = $phi0°"

@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Seed Fig. 4.2 (bottom) from its campaign (campaign/transport/fig-4.2): the onshore
+# transport of one King half-sine pulse from rest (U_max = 1.1 m/s, T = 5 s) against the
+# along-flow bed slope β (> 0: the pulse runs uphill), mean, 95 % CI and n over seeds.
+# King's sloping-bed runs are not available here, so the stand-in is Fig. 3.3's:
+# Ribberink (1998) with Swart's f_w (k_s = 2.5 D), its θc = 0.05 moved by the slope as
+# eq 4.13 moves it (`surfdem formula critical-shields`, Φ = 26°). Eq 4.13 is written for
+# offshore flow (β > 0 lowers θc), so an onshore pulse over β takes θc at −β: uphill
+# raises it. Writes summary.csv (beta_deg,tan_beta,transport_mean_kg_m,transport_ci95_kg_m,n),
+# reference.csv (per β: θc, Ribberink, ours over Ribberink, ours over our flat bed and
+# Ribberink over its flat bed), table.md (the same as Markdown, for VALIDATION.md) and
+# fig-4.2.{svg,png}: every run, the means with their CIs, and the stand-in every degree
+# (ribberink.csv).
+#   bash campaign/transport/fig-4.2/figure.sh BINARY OUT
+# OUT: the --out folder of campaign.toml (running or finished).
+set -euo pipefail
+bin=$1 out=$2
+here=$(cd "$(dirname "$0")" && pwd)
+source "$here/../figure-helpers.sh"
+x=domain.beta_deg y=onshore_transport_kg_m u=1.1
+"$bin" campaign --summarise "$out" --x $x --y $y --period 0 --table "$here/summary.csv" \
+  --columns beta_deg,tan_beta,transport_mean_kg_m,transport_ci95_kg_m,n >/dev/null
+theta_c() { "$bin" formula critical-shields --beta-deg "$(awk -v b="$1" 'BEGIN { print -b }')" | jq .theta_c; }
+ribberink() { "$bin" formula half-sine-transport --u-max $u --theta-c "$(theta_c "$1")" | jq .transport_kg_m; }
+flat=$(awk -F, 'NR > 1 && $1 == 0 { print $3 }' "$here/summary.csv")
+flat_ribberink=$(ribberink 0)
+{
+  echo "beta_deg,theta_c,ribberink_kg_m,over_ribberink,over_flat,ribberink_over_flat"
+  tail -n +2 "$here/summary.csv" | while IFS=, read -r beta _ mean _; do
+    r=$(ribberink "$beta")
+    awk -v b="$beta" -v t="$(theta_c "$beta")" -v r="$r" -v m="$mean" -v f="$flat" -v fr="$flat_ribberink" 'BEGIN {
+      printf "%s,%.4f,%.4f,%.3f,%s,%.3f\n", b, t, r, m / r, (f == "" ? "" : sprintf("%.3f", m / f)), r / fr }'
+  done
+} > "$here/reference.csv"
+# table.md: summary.csv and reference.csv side by side, as Markdown.
+awk -F, 'NR == FNR { if (FNR > 1) cell[$1] = sprintf("%.4f", $3) ($4 == "" ? "" : sprintf(" ± %.4f", $4)) " (" $5 ")"; next }
+  FNR == 1 {
+    print "| β | onshore transport (kg/m), mean ± 95 % CI (n) | θc (eq 4.13, onshore) | Ribberink (kg/m) | ours / Ribberink | ours / our flat bed | Ribberink / its flat bed |"
+    print "|---|---|---|---|---|---|---|"
+    next
+  }
+  { print "| " $1 "° | " cell[$1] " | " $2 " | " $3 " | " $4 " | " ($5 == "" ? "—" : $5) " | " $6 " |" }
+' "$here/summary.csv" "$here/reference.csv" > "$here/table.md"
+{ echo x,y; for beta in $(seq -10 10); do echo "$beta,$(ribberink "$beta")"; done; } > "$here/ribberink.csv"
+draw "$bin" "$out" "$here" fig-4.2 --x $x --y $y --period 0 \
+  --reference-csv "$here/ribberink.csv" \
+  --reference-label "Ribberink (1998), Swart f_w, θc(β) of eq 4.13" \
+  --title "King pulse over a sloping bed, U_max = $u m/s, T = 5 s (seed Fig. 4.2 bottom)" \
+  --x-label "bed slope β (degrees; > 0: the pulse runs uphill)" --y-label "onshore transport of the pulse (kg/m)"
