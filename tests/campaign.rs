@@ -756,3 +756,79 @@ fn a_folder_runs_one_campaign_at_a_time() {
     assert!(!lock.exists(), "the lock is released");
     assert_eq!(manifest_hashes(&dir.join("out")).len(), 1);
 }
+
+/// `--deadline` (spec/campaign.md, "Deadlines"): a run starts only if its particle-steps
+/// at the rate end by the deadline. Of a run and one ten times as long, at a rate that
+/// gives the short one 60 s, a deadline 300 s away starts the short one only; a past one
+/// starts none; the manifest marks the others deferred (pending again for the next
+/// campaign). Without --rate, a finished run's speed is used, and before any has finished
+/// the campaign asks for one.
+#[test]
+fn a_deadline_starts_only_the_runs_that_can_end_by_it() {
+    let dir = scratch("campaign_deadline");
+    write_campaign(&dir, "\"run.duration_s\" = [0.002, 0.02]\n", "");
+    let past = "campaign c.toml --out out --quiet --deadline 2000-01-01T00:00:00Z";
+    let e = error(&dir, &words(past));
+    assert!(e.contains("--rate PARTICLE_STEPS_PER_S"), "{e}");
+    let v = ok(&dir, &words(&format!("{past} --rate 1e9")));
+    assert_eq!(
+        (v["done"].as_u64(), v["deferred"].as_u64()),
+        (Some(0), Some(2))
+    );
+    let [short, long] = ["0.002", "0.02"].map(|d| dir.join(format!("out/runs/duration_s={d}")));
+    // Each run's particle-steps, as `surfdem check` counts them: ten times as many, to
+    // the whole step each duration rounds to (one in the short run's 3676).
+    let steps = |run: &Path| {
+        let scene = run.join("scene.toml");
+        ok(&dir, &["check", scene.to_str().unwrap()])["cost"]["particle_steps"]
+            .as_f64()
+            .unwrap()
+    };
+    let (p_short, p_long) = (steps(&short), steps(&long));
+    assert!((p_long / p_short - 10.0).abs() < 1e-3, "{p_short} {p_long}");
+    let soon = humantime::format_rfc3339_seconds(
+        std::time::SystemTime::now() + std::time::Duration::from_secs(300),
+    );
+    let line = format!(
+        "campaign c.toml --out out --quiet --deadline {soon} --rate {}",
+        p_short / 60.0
+    );
+    let v = ok(&dir, &words(&line));
+    assert_eq!(
+        (v["done"].as_u64(), v["deferred"].as_u64()),
+        (Some(1), Some(1))
+    );
+    assert!(short.join("summary.json").exists());
+    assert!(
+        !long.join("flux.csv").exists(),
+        "the long run never started"
+    );
+    let manifest = read(&dir.join("out/manifest.csv"));
+    assert!(
+        manifest.contains("duration_s=0.02,0.02,1,deferred,"),
+        "{manifest}"
+    );
+    for rate in ["0", "-1", "inf", "NaN"] {
+        let e = error(&dir, &words(&format!("{past} --rate={rate}")));
+        assert!(e.contains(&format!("--rate {rate} is out of range")), "{e}");
+    }
+    // Once a run has finished, its speed stands in for --rate: a day is enough for the rest.
+    let tomorrow = humantime::format_rfc3339_seconds(
+        std::time::SystemTime::now() + std::time::Duration::from_secs(86_400),
+    );
+    let v = ok(
+        &dir,
+        &words(&format!(
+            "campaign c.toml --out out --quiet --deadline {tomorrow}"
+        )),
+    );
+    assert_eq!(
+        (v["done"].as_u64(), v["deferred"].as_u64()),
+        (Some(2), Some(0))
+    );
+    let e = error(&dir, &words("campaign c.toml --out out --deadline 13:00"));
+    assert!(
+        e.contains("--deadline \"13:00\"") && e.contains("2026-12-22T13:00:00Z"),
+        "{e}"
+    );
+}

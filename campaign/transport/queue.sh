@@ -10,12 +10,18 @@
 #   setsid nohup bash campaign/transport/queue.sh BINARY [LIST] > LOG 2>&1 < /dev/null &
 # BINARY: a copied release binary (never target/release itself); LIST: campaign files, one a
 # line, optionally followed by its out folder, '#' comments (default queue.list beside
-# this script).
+# this script). With DEADLINE=TIME (UTC, e.g. 2026-12-22T13:10:00Z) in the environment,
+# each campaign starts only the runs that can end by then (`campaign --deadline`, at the
+# speed of its folder's slowest finished run, or RATE particle-steps/s when set), so the
+# session's last hour goes to the short runs further down the list.
 set -uo pipefail
 bin=$1
 here=$(cd "$(dirname "$0")" && pwd)
 list=${2:-$here/queue.list}
 jobs=2
+limit=()
+[ -z "${DEADLINE:-}" ] || limit=(--deadline "$DEADLINE")
+[ -z "${RATE:-}" ] || limit+=(--rate "$RATE")
 # rows OUT STATUS: the runs of OUT's manifest with that status (0 before it exists).
 rows() {
   local n
@@ -46,7 +52,7 @@ grep -v '^\s*\(#\|$\)' "$list" | {
     echo "queue: $file -> ${out#"$here"/} ($(date -u +%FT%TZ))"
     touch "$stamp"
     sleep 1
-    { nice -n 10 "$bin" campaign "$toml" --out "$out" --jobs $jobs --quiet ||
+    { nice -n 10 "$bin" campaign "$toml" --out "$out" --jobs $jobs --quiet "${limit[@]}" ||
         echo "queue: $file exited with $? ($(date -u +%FT%TZ))"; } &
     outs+=("$out") pids+=($!)
   done

@@ -16,11 +16,14 @@ use crate::scene::{self, Scene};
 use expand::{Campaign, CampaignError, RunSpec};
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
+use std::time::{Duration, SystemTime};
 
 /// Where a run stands.
 #[derive(Debug, Clone, PartialEq)]
 pub enum Status {
     Pending,
+    /// Not started: it could not end by `--deadline` (pending again in the next campaign).
+    Deferred,
     Running,
     Done,
     Failed(String),
@@ -30,6 +33,7 @@ impl std::fmt::Display for Status {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         match self {
             Status::Pending => write!(f, "pending"),
+            Status::Deferred => write!(f, "deferred"),
             Status::Running => write!(f, "running"),
             Status::Done => write!(f, "done"),
             Status::Failed(m) => write!(f, "failed: {m}"),
@@ -339,22 +343,61 @@ fn run_one(dir: &Path) -> Result<serde_json::Value, String> {
     result.map_err(|e| e.to_string())
 }
 
+/// `--deadline`: a run starts only if, at the particle-steps per second `rate` (default:
+/// the slowest finished run of the folder), it ends by `at`; the others are deferred.
+#[derive(Debug, Clone, Copy)]
+pub struct Deadline {
+    pub at: SystemTime,
+    pub rate: Option<f64>,
+}
+
+impl Deadline {
+    /// The rate the estimate uses: the given one, else the slowest run finished here.
+    fn rate(&self, out: &Path, rows: &[Row]) -> Result<f64, CampaignError> {
+        let slowest = rows
+            .iter()
+            .filter_map(|r| r.particle_steps_per_s)
+            .fold(None, |m: Option<f64>, v| Some(m.map_or(v, |m| m.min(v))));
+        self.rate.or(slowest).ok_or_else(|| {
+            io_error(
+                out,
+                "--deadline needs a speed, and no run of this folder has finished: \
+                 give --rate PARTICLE_STEPS_PER_S (e.g. from `surfdem check` on a run's scene)",
+            )
+        })
+    }
+
+    /// Whether a run of `particle_steps`, started now at `rate`, ends by the deadline.
+    fn fits(&self, particle_steps: f64, rate: f64) -> bool {
+        SystemTime::now() + Duration::from_secs_f64(particle_steps / rate) <= self.at
+    }
+}
+
 /// `surfdem campaign CAMPAIGN.toml --out DIR --jobs N`: expands, validates every run,
-/// then runs the unfinished ones `jobs` at a time, in campaign order.
+/// then runs the unfinished ones `jobs` at a time, in campaign order; with a `deadline`,
+/// only those that can end by it.
 pub fn run_campaign(
     path: &Path,
     out: &Path,
     jobs: usize,
     quiet: bool,
+    deadline: Option<Deadline>,
 ) -> Result<serde_json::Value, CampaignError> {
     let campaign = expand::expand(path)?;
     let _lock = lock::FolderLock::acquire(out)?;
     let (campaign, rows) = setup(campaign, out)?;
     let axes = campaign.axes.clone();
     let total = rows.len();
-    let pending: Vec<(usize, PathBuf)> = (0..total)
+    let deadline = match deadline {
+        Some(d) => Some((d, d.rate(out, &rows)?)),
+        None => None,
+    };
+    let pending: Vec<(usize, PathBuf, f64)> = (0..total)
         .filter(|&k| rows[k].status == Status::Pending)
-        .map(|k| (k, out.join("runs").join(&rows[k].spec.name)))
+        .map(|k| {
+            let dir = out.join("runs").join(&rows[k].spec.name);
+            (k, dir, rows[k].particle_steps)
+        })
         .collect();
     let state = Mutex::new(rows);
     let update = |k: usize, f: &dyn Fn(&mut Row)| -> Result<(), CampaignError> {
@@ -371,7 +414,7 @@ pub fn run_campaign(
     let errors = Mutex::new(Vec::new());
     let bar = crate::progress::bar(total as u64, quiet, "{bar:40} {pos}/{len} runs  ETA {msg}");
     pool.scope_fifo(|s| {
-        for (k, dir) in &pending {
+        for (k, dir, cost) in &pending {
             let (k, update, errors, state, axes, bar) = (*k, &update, &errors, &state, &axes, &bar);
             s.spawn_fifo(move |_| {
                 let record = |f: &dyn Fn(&mut Row)| {
@@ -379,6 +422,9 @@ pub fn run_campaign(
                         errors.lock().expect("error list").push(e);
                     }
                 };
+                if deadline.is_some_and(|(d, rate)| !d.fits(*cost, rate)) {
+                    return record(&|r| r.status = Status::Deferred);
+                }
                 record(&|r| r.status = Status::Running);
                 let result = std::panic::catch_unwind(|| run_one(dir))
                     .unwrap_or_else(|_| Err("the run panicked".into()));
@@ -412,6 +458,7 @@ pub fn run_campaign(
         "runs": total,
         "done": count(&|s| *s == Status::Done),
         "failed": count(&|s| matches!(s, Status::Failed(_))),
+        "deferred": count(&|s| *s == Status::Deferred),
     }))
 }
 

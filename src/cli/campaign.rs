@@ -57,6 +57,14 @@ pub struct Args {
     /// Scenes run at once (default: the number of cores).
     #[arg(long)]
     pub jobs: Option<usize>,
+    /// Start a run only if it can end by this UTC time (RFC 3339, e.g.
+    /// 2026-12-22T13:00:00Z), from its particle-steps at --rate; the others are left for a later campaign.
+    #[arg(long, value_name = "TIME", conflicts_with_all = ["emit", "collect", "summarise"])]
+    pub deadline: Option<String>,
+    /// Particle-steps per second a run makes, for --deadline (default: the slowest run
+    /// of the folder that has finished).
+    #[arg(long, requires = "deadline", value_name = "PARTICLE_STEPS_PER_S")]
+    pub rate: Option<f64>,
     /// No progress lines.
     #[arg(long)]
     pub quiet: bool,
@@ -113,8 +121,32 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
     };
     match args.emit.as_deref() {
         Some(_) => campaign::emit_slurm(file, out).map_err(err),
-        None => campaign::run_campaign(file, out, jobs, args.quiet).map_err(err),
+        None => {
+            let deadline = args
+                .deadline
+                .as_deref()
+                .map(|t| deadline(t, args.rate))
+                .transpose()?;
+            campaign::run_campaign(file, out, jobs, args.quiet, deadline).map_err(err)
+        }
     }
+}
+
+/// `--deadline TIME [--rate R]`: an RFC 3339 UTC time and a positive finite rate.
+fn deadline(text: &str, rate: Option<f64>) -> Result<campaign::Deadline, CliError> {
+    let at = humantime::parse_rfc3339_weak(text).map_err(|e| {
+        CliError(format!(
+            "--deadline {text:?}: {e}; give a UTC time such as 2026-12-22T13:00:00Z"
+        ))
+    })?;
+    if let Some(r) = rate.filter(|r| !(r.is_finite() && *r > 0.0)) {
+        return Err(CliError::flag_out_of_range(
+            "rate",
+            r,
+            "a finite number > 0",
+        ));
+    }
+    Ok(campaign::Deadline { at, rate })
 }
 
 /// `--fit-x-range LO,HI`: two finite numbers, LO <= HI.
