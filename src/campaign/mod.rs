@@ -357,7 +357,7 @@ impl Deadline {
         let slowest = rows
             .iter()
             .filter_map(|r| r.particle_steps_per_s)
-            .fold(None, |m: Option<f64>, v| Some(m.map_or(v, |m| m.min(v))));
+            .reduce(f64::min);
         self.rate.or(slowest).ok_or_else(|| {
             io_error(
                 out,
