@@ -832,3 +832,101 @@ fn a_deadline_starts_only_the_runs_that_can_end_by_it() {
         "{e}"
     );
 }
+
+/// `--queue LIST` (spec/campaign.md, "Queues"): the campaigns of the list run from one pool,
+/// in list order. With --jobs 1, polled while it runs, no two runs of the two campaigns are
+/// ever running at once and none of the second starts before the first's are done; each
+/// folder ends with the hashes of its campaign run alone. A list line that is not two
+/// paths, a folder named twice and a missing campaign file are refused before anything is
+/// written, naming the list's line; a past deadline defers every run of every campaign.
+#[test]
+fn a_queue_runs_its_campaigns_from_one_pool_in_list_order() {
+    let dir = scratch("campaign_queue");
+    for (name, durations) in [("a", "[0.004, 0.002]"), ("b", "[0.003]")] {
+        let text = format!(
+            "base = \"{ROOT}/scenes/quickstart.toml\"\n[sweep]\n\"run.duration_s\" = {durations}\n"
+        );
+        std::fs::write(dir.join(format!("{name}.toml")), text).unwrap();
+        ok(
+            &dir,
+            &words(&format!("campaign {name}.toml --out alone-{name} --quiet")),
+        );
+    }
+    std::fs::create_dir(dir.join("lists")).unwrap();
+    let list = "# two campaigns\n\n../a.toml ../out-a  # first\n../b.toml ../out-b\n";
+    std::fs::write(dir.join("lists/q.list"), list).unwrap();
+    let mut child = std::process::Command::new(env!("CARGO_BIN_EXE_surfdem"))
+        .current_dir(&dir)
+        .args(words("campaign --queue lists/q.list --jobs 1 --quiet"))
+        .stdout(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let statuses = |out: &str| -> Vec<String> {
+        std::fs::read_to_string(dir.join(out).join("manifest.csv"))
+            .unwrap_or_default()
+            .lines()
+            .skip(1)
+            .filter_map(|l| l.split(',').nth(3).map(String::from))
+            .collect()
+    };
+    let (mut polls, mut most_running) = (0, 0);
+    while child.try_wait().unwrap().is_none() {
+        let (a, b) = (statuses("out-a"), statuses("out-b"));
+        let running = a.iter().chain(&b).filter(|s| *s == "running").count();
+        most_running = most_running.max(running);
+        let b_started = b.iter().any(|s| s == "running" || s == "done");
+        // A row read mid-rename is absent, never wrong; a started b needs a's two rows done.
+        if b_started && a.len() == 2 {
+            assert!(a.iter().all(|s| s == "done"), "{a:?} {b:?}");
+        }
+        polls += 1;
+        std::thread::sleep(std::time::Duration::from_millis(2));
+    }
+    let output = child.wait_with_output().unwrap();
+    assert!(output.status.success());
+    assert!(polls > 10, "the queue ended before it could be watched");
+    assert_eq!(most_running, 1, "--jobs 1 over both campaigns");
+    let v: serde_json::Value = serde_json::from_slice(&output.stdout).unwrap();
+    let done: Vec<_> = (0..2).map(|i| v["campaigns"][i]["done"].as_u64()).collect();
+    assert_eq!(done, [Some(2), Some(1)], "{v}");
+    for name in ["a", "b"] {
+        assert_eq!(
+            manifest_hashes(&dir.join(format!("out-{name}"))),
+            manifest_hashes(&dir.join(format!("alone-{name}")))
+        );
+    }
+    let bad = [
+        ("../a.toml\n", "bad.list:1", "give CAMPAIGN.toml OUT_DIR"),
+        (
+            "../a.toml ../x\n../b.toml ../x/\n",
+            "bad.list:2",
+            "already that of lists/../a.toml",
+        ),
+        (
+            "../a.toml ../x\n../none.toml ../y\n",
+            "none.toml",
+            "No such file",
+        ),
+        ("# nothing\n", "bad.list", "names no campaign"),
+    ];
+    for (text, place, message) in bad {
+        std::fs::write(dir.join("lists/bad.list"), text).unwrap();
+        let e = error(&dir, &words("campaign --queue lists/bad.list --quiet"));
+        assert!(e.contains(place) && e.contains(message), "{text:?}: {e}");
+        assert!(!dir.join("x").exists(), "{text:?}: nothing written");
+    }
+    let past = "campaign --queue lists/q.list --quiet --deadline 2000-01-01T00:00:00Z";
+    let v = ok(&dir, &words(past));
+    let deferred: Vec<_> = (0..2)
+        .map(|i| v["campaigns"][i]["deferred"].as_u64())
+        .collect();
+    assert_eq!(
+        deferred,
+        [Some(0), Some(0)],
+        "finished runs are not deferred: {v}"
+    );
+    std::fs::remove_dir_all(dir.join("out-b/runs/duration_s=0.003/")).unwrap();
+    std::fs::remove_file(dir.join("out-b/manifest.csv")).unwrap();
+    let v = ok(&dir, &words(&format!("{past} --rate 1e9")));
+    assert_eq!(v["campaigns"][1]["deferred"].as_u64(), Some(1), "{v}");
+}

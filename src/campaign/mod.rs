@@ -9,6 +9,7 @@
 
 pub mod expand;
 pub mod lock;
+pub mod queue;
 pub mod summarise;
 
 use crate::run::{self, RunOptions};
@@ -373,6 +374,158 @@ impl Deadline {
     }
 }
 
+/// One campaign opened for running: its folder locked, its expansion written and its
+/// rows as found on disk.
+struct Open {
+    path: PathBuf,
+    out: PathBuf,
+    axes: Vec<String>,
+    state: Mutex<Vec<Row>>,
+    /// `--deadline` and the rate its estimate uses for this folder.
+    deadline: Option<(Deadline, f64)>,
+    _lock: lock::FolderLock,
+}
+
+impl Open {
+    /// Writes the expansion into `out`, whose lock is held (`setup`), and with a deadline
+    /// sets the rate.
+    fn new(
+        (path, out): &(PathBuf, PathBuf),
+        campaign: Campaign,
+        lock: lock::FolderLock,
+        deadline: Option<Deadline>,
+    ) -> Result<Open, CampaignError> {
+        let (campaign, rows) = setup(campaign, out)?;
+        let deadline = match deadline {
+            Some(d) => Some((d, d.rate(out, &rows)?)),
+            None => None,
+        };
+        Ok(Open {
+            path: path.clone(),
+            out: out.clone(),
+            axes: campaign.axes,
+            state: Mutex::new(rows),
+            deadline,
+            _lock: lock,
+        })
+    }
+
+    fn rows(&self) -> std::sync::MutexGuard<'_, Vec<Row>> {
+        self.state
+            .lock()
+            .expect("no job panics while holding the manifest")
+    }
+
+    /// The pending runs: row, folder and particle-steps.
+    fn pending(&self) -> Vec<(usize, PathBuf, f64)> {
+        let rows = self.rows();
+        (0..rows.len())
+            .filter(|&k| rows[k].status == Status::Pending)
+            .map(|k| {
+                let dir = self.out.join("runs").join(&rows[k].spec.name);
+                (k, dir, rows[k].particle_steps)
+            })
+            .collect()
+    }
+
+    /// Runs row `k` from `dir` (resuming it), or defers it if it cannot end by the
+    /// deadline; the manifest follows every change, results.csv every finished run.
+    /// Errors writing them go to `error` and the run goes on.
+    fn run_row(&self, k: usize, dir: &Path, cost: f64, error: &dyn Fn(CampaignError)) {
+        let record = |f: &dyn Fn(&mut Row)| {
+            let mut rows = self.rows();
+            f(&mut rows[k]);
+            if let Err(e) = write_manifest(&self.out, &self.axes, &rows) {
+                error(e);
+            }
+        };
+        if self.deadline.is_some_and(|(d, rate)| !d.fits(cost, rate)) {
+            return record(&|r| r.status = Status::Deferred);
+        }
+        record(&|r| r.status = Status::Running);
+        let result = std::panic::catch_unwind(|| run_one(dir))
+            .unwrap_or_else(|_| Err("the run panicked".into()));
+        match result {
+            Ok(summary) => {
+                record(&|r| finished(r, &summary));
+                // results.csv is pooled again whenever a run finishes.
+                if let Err(e) = write_results(&self.out, &self.axes, &self.rows()) {
+                    error(e);
+                }
+            }
+            Err(m) => record(&|r| r.status = Status::Failed(m.clone())),
+        }
+    }
+
+    /// Pools results.csv a last time and gives the reply: runs done, failed, deferred.
+    fn reply(self) -> Result<serde_json::Value, CampaignError> {
+        let rows = self.state.into_inner().expect("manifest lock");
+        write_results(&self.out, &self.axes, &rows)?;
+        let count = |f: &dyn Fn(&Status) -> bool| rows.iter().filter(|r| f(&r.status)).count();
+        Ok(serde_json::json!({
+            "campaign": self.path.display().to_string(),
+            "out": self.out.display().to_string(),
+            "runs": rows.len(),
+            "done": count(&|s| *s == Status::Done),
+            "failed": count(&|s| matches!(s, Status::Failed(_))),
+            "deferred": count(&|s| *s == Status::Deferred),
+        }))
+    }
+}
+
+/// Opens the campaigns `(file, out)`: every file is expanded (validated) and every folder
+/// locked before any folder is written.
+fn open_all(
+    campaigns: &[(PathBuf, PathBuf)],
+    deadline: Option<Deadline>,
+) -> Result<Vec<Open>, CampaignError> {
+    let expanded = campaigns
+        .iter()
+        .map(|(file, _)| expand::expand(file))
+        .collect::<Result<Vec<_>, _>>()?;
+    let locks = campaigns
+        .iter()
+        .map(|(_, out)| lock::FolderLock::acquire(out))
+        .collect::<Result<Vec<_>, _>>()?;
+    campaigns
+        .iter()
+        .zip(expanded.into_iter().zip(locks))
+        .map(|(files, (c, lock))| Open::new(files, c, lock, deadline))
+        .collect()
+}
+
+/// Runs the pending runs of every campaign, campaign by campaign and in each in campaign
+/// order, `jobs` at a time from one pool, so that no more than `jobs` run at once.
+fn run_all(campaigns: &[Open], jobs: usize, quiet: bool) -> Result<(), CampaignError> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs.max(1))
+        .build()
+        .map_err(|e| io_error(&campaigns[0].out, e))?;
+    let errors = Mutex::new(Vec::new());
+    let total = campaigns.iter().map(|c| c.rows().len()).sum::<usize>();
+    let bar = crate::progress::bar(total as u64, quiet, "{bar:40} {pos}/{len} runs  ETA {msg}");
+    pool.scope_fifo(|s| {
+        for c in campaigns {
+            for (k, dir, cost) in c.pending() {
+                let (errors, bar) = (&errors, &bar);
+                s.spawn_fifo(move |_| {
+                    c.run_row(k, &dir, cost, &|e| {
+                        errors.lock().expect("error list").push(e)
+                    });
+                    if !quiet {
+                        progress(campaigns, jobs, bar);
+                    }
+                });
+            }
+        }
+    });
+    bar.finish_and_clear();
+    match errors.into_inner().expect("error list").into_iter().next() {
+        Some(e) => Err(e),
+        None => Ok(()),
+    }
+}
+
 /// `surfdem campaign CAMPAIGN.toml --out DIR --jobs N`: expands, validates every run,
 /// then runs the unfinished ones `jobs` at a time, in campaign order; with a `deadline`,
 /// only those that can end by it.
@@ -383,96 +536,30 @@ pub fn run_campaign(
     quiet: bool,
     deadline: Option<Deadline>,
 ) -> Result<serde_json::Value, CampaignError> {
-    let campaign = expand::expand(path)?;
-    let _lock = lock::FolderLock::acquire(out)?;
-    let (campaign, rows) = setup(campaign, out)?;
-    let axes = campaign.axes.clone();
-    let total = rows.len();
-    let deadline = match deadline {
-        Some(d) => Some((d, d.rate(out, &rows)?)),
-        None => None,
-    };
-    let pending: Vec<(usize, PathBuf, f64)> = (0..total)
-        .filter(|&k| rows[k].status == Status::Pending)
-        .map(|k| {
-            let dir = out.join("runs").join(&rows[k].spec.name);
-            (k, dir, rows[k].particle_steps)
-        })
-        .collect();
-    let state = Mutex::new(rows);
-    let update = |k: usize, f: &dyn Fn(&mut Row)| -> Result<(), CampaignError> {
-        let mut rows = state
-            .lock()
-            .expect("no job panics while holding the manifest");
-        f(&mut rows[k]);
-        write_manifest(out, &axes, &rows)
-    };
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs.max(1))
-        .build()
-        .map_err(|e| io_error(out, e))?;
-    let errors = Mutex::new(Vec::new());
-    let bar = crate::progress::bar(total as u64, quiet, "{bar:40} {pos}/{len} runs  ETA {msg}");
-    pool.scope_fifo(|s| {
-        for (k, dir, cost) in &pending {
-            let (k, update, errors, state, axes, bar) = (*k, &update, &errors, &state, &axes, &bar);
-            s.spawn_fifo(move |_| {
-                let record = |f: &dyn Fn(&mut Row)| {
-                    if let Err(e) = update(k, f) {
-                        errors.lock().expect("error list").push(e);
-                    }
-                };
-                if deadline.is_some_and(|(d, rate)| !d.fits(*cost, rate)) {
-                    return record(&|r| r.status = Status::Deferred);
-                }
-                record(&|r| r.status = Status::Running);
-                let result = std::panic::catch_unwind(|| run_one(dir))
-                    .unwrap_or_else(|_| Err("the run panicked".into()));
-                match result {
-                    Ok(summary) => {
-                        record(&|r| finished(r, &summary));
-                        // results.csv is pooled again whenever a run finishes.
-                        let rows = state.lock().expect("manifest lock");
-                        if let Err(e) = write_results(out, axes, &rows) {
-                            errors.lock().expect("error list").push(e);
-                        }
-                    }
-                    Err(m) => record(&|r| r.status = Status::Failed(m.clone())),
-                }
-                if !quiet {
-                    progress(&state.lock().expect("manifest lock"), jobs, bar);
-                }
-            });
-        }
-    });
-    bar.finish_and_clear();
-    if let Some(e) = errors.into_inner().expect("error list").into_iter().next() {
-        return Err(e);
-    }
-    let rows = state.into_inner().expect("manifest lock");
-    write_results(out, &axes, &rows)?;
-    let count = |f: &dyn Fn(&Status) -> bool| rows.iter().filter(|r| f(&r.status)).count();
-    Ok(serde_json::json!({
-        "campaign": path.display().to_string(),
-        "out": out.display().to_string(),
-        "runs": total,
-        "done": count(&|s| *s == Status::Done),
-        "failed": count(&|s| matches!(s, Status::Failed(_))),
-        "deferred": count(&|s| *s == Status::Deferred),
-    }))
+    let mut open = open_all(&[(path.to_path_buf(), out.to_path_buf())], deadline)?;
+    run_all(&open, jobs, quiet)?;
+    open.remove(0).reply()
 }
 
-/// Runs done / total, and the ETA of the rest from the particle-steps per second the
-/// finished runs measured, `jobs` at a time: on the bar, or as one stderr line where
-/// there is none (a log).
-fn progress(rows: &[Row], jobs: usize, bar: &indicatif::ProgressBar) {
-    let done: Vec<&Row> = rows.iter().filter(|r| r.status == Status::Done).collect();
-    let left: f64 = rows
-        .iter()
-        .filter(|r| matches!(r.status, Status::Pending | Status::Running))
-        .map(|r| r.particle_steps)
-        .sum();
-    let rates: Vec<f64> = done.iter().filter_map(|r| r.particle_steps_per_s).collect();
+/// Runs done / total over `campaigns`, and the ETA of the rest from the particle-steps
+/// per second the finished runs measured, `jobs` at a time: on the bar, or as one stderr
+/// line where there is none (a log).
+fn progress(campaigns: &[Open], jobs: usize, bar: &indicatif::ProgressBar) {
+    let (mut done, mut total, mut left, mut rates) = (0, 0, 0.0, Vec::new());
+    for c in campaigns {
+        let rows = c.rows();
+        total += rows.len();
+        for r in rows.iter() {
+            match r.status {
+                Status::Done => {
+                    done += 1;
+                    rates.extend(r.particle_steps_per_s);
+                }
+                Status::Pending | Status::Running => left += r.particle_steps,
+                _ => {}
+            }
+        }
+    }
     let rate = rates.iter().sum::<f64>() / rates.len().max(1) as f64 * jobs.max(1) as f64;
     let eta = if rate > 0.0 {
         format!("{:.0} s", (left / rate).max(0.0))
@@ -480,13 +567,9 @@ fn progress(rows: &[Row], jobs: usize, bar: &indicatif::ProgressBar) {
         "unknown".into()
     };
     if bar.is_hidden() {
-        eprintln!(
-            "surfdem campaign: {}/{} done, ETA {eta}",
-            done.len(),
-            rows.len()
-        );
+        eprintln!("surfdem campaign: {done}/{total} done, ETA {eta}");
     } else {
-        bar.set_position(done.len() as u64);
+        bar.set_position(done as u64);
         bar.set_message(eta);
     }
 }

@@ -15,6 +15,10 @@ pub struct Args {
     /// Write a Slurm job array (`slurm`) into --out instead of running.
     #[arg(long, value_parser = ["slurm"])]
     pub emit: Option<String>,
+    /// Run the campaigns of this list (lines `CAMPAIGN.toml OUT_DIR`, relative to it) in
+    /// its order, --jobs runs at a time over all of them.
+    #[arg(long, value_name = "LIST", conflicts_with_all = ["campaign", "out", "emit", "collect", "summarise"])]
+    pub queue: Option<PathBuf>,
     /// Rebuild manifest.csv and results.csv of this campaign folder from its runs.
     #[arg(long, conflicts_with_all = ["campaign", "out", "emit", "summarise"])]
     pub collect: Option<PathBuf>,
@@ -113,22 +117,23 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
         }
         return Ok(out);
     }
+    let deadline = args
+        .deadline
+        .as_deref()
+        .map(|t| deadline(t, args.rate))
+        .transpose()?;
+    if let Some(list) = &args.queue {
+        return campaign::queue::run_queue(list, jobs, args.quiet, deadline).map_err(err);
+    }
     let (Some(file), Some(out)) = (&args.campaign, &args.out) else {
         return Err(CliError(
-            "give CAMPAIGN.toml --out DIR, --collect DIR, or --summarise DIR --x KEY --y COLUMN"
+            "give CAMPAIGN.toml --out DIR, --queue LIST, --collect DIR, or --summarise DIR --x KEY --y COLUMN"
                 .into(),
         ));
     };
     match args.emit.as_deref() {
         Some(_) => campaign::emit_slurm(file, out).map_err(err),
-        None => {
-            let deadline = args
-                .deadline
-                .as_deref()
-                .map(|t| deadline(t, args.rate))
-                .transpose()?;
-            campaign::run_campaign(file, out, jobs, args.quiet, deadline).map_err(err)
-        }
+        None => campaign::run_campaign(file, out, jobs, args.quiet, deadline).map_err(err),
     }
 }
 
