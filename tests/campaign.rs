@@ -930,3 +930,30 @@ fn a_queue_runs_its_campaigns_from_one_pool_in_list_order() {
     let v = ok(&dir, &words(&format!("{past} --rate 1e9")));
     assert_eq!(v["campaigns"][1]["deferred"].as_u64(), Some(1), "{v}");
 }
+
+/// `--deadline`'s speed follows the runs the campaign itself finishes (spec/campaign.md,
+/// "Deadlines"): at a --rate of 1e12 particle-steps/s every run fits, but once the first
+/// run has finished at this machine's real speed, a run 100 times as long no longer fits a
+/// deadline 3 times the first's whole campaign away, and is deferred.
+#[test]
+fn a_deadline_takes_the_speed_of_the_runs_the_campaign_finished() {
+    let dir = scratch("campaign_deadline_speed");
+    write_campaign(&dir, "\"run.duration_s\" = [0.002]\n", "");
+    let t0 = std::time::Instant::now();
+    ok(&dir, &words("campaign c.toml --out alone --quiet"));
+    let alone = t0.elapsed();
+    write_campaign(&dir, "\"run.duration_s\" = [0.002, 0.2]\n", "");
+    // Its ends: the short run alone ends well before the deadline (a third of the way),
+    // and the long one, at the short one's speed, 100 times its run's time after it
+    // (more than 3 × `alone` unless the run is under 2 % of its campaign's time).
+    let deadline = humantime::format_rfc3339_nanos(std::time::SystemTime::now() + alone * 3);
+    let line =
+        format!("campaign c.toml --out out --quiet --jobs 1 --deadline {deadline} --rate 1e12");
+    let v = ok(&dir, &words(&line));
+    assert_eq!(
+        (v["done"].as_u64(), v["deferred"].as_u64()),
+        (Some(1), Some(1)),
+        "{v} ({alone:?})"
+    );
+    assert!(dir.join("out/runs/duration_s=0.002/summary.json").exists());
+}

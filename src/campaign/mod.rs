@@ -344,8 +344,10 @@ fn run_one(dir: &Path) -> Result<serde_json::Value, String> {
     result.map_err(|e| e.to_string())
 }
 
-/// `--deadline`: a run starts only if, at the particle-steps per second `rate` (default:
-/// the slowest finished run of the folder), it ends by `at`; the others are deferred.
+/// `--deadline`: a run starts only if, at the speed of the slowest run this campaign (or
+/// queue) has finished, or before one has at the particle-steps per second `rate`
+/// (default: the slowest finished run of the folder), it ends by `at`; the others are
+/// deferred.
 #[derive(Debug, Clone, Copy)]
 pub struct Deadline {
     pub at: SystemTime,
@@ -353,7 +355,7 @@ pub struct Deadline {
 }
 
 impl Deadline {
-    /// The rate the estimate uses: the given one, else the slowest run finished here.
+    /// The rate the estimate starts from: the given one, else the slowest run finished here.
     fn rate(&self, out: &Path, rows: &[Row]) -> Result<f64, CampaignError> {
         let slowest = rows
             .iter()
@@ -430,8 +432,9 @@ impl Open {
 
     /// Runs row `k` from `dir` (resuming it), or defers it if it cannot end by the
     /// deadline; the manifest follows every change, results.csv every finished run.
-    /// Errors writing them go to `error` and the run goes on.
-    fn run_row(&self, k: usize, dir: &Path, cost: f64, error: &dyn Fn(CampaignError)) {
+    /// Errors writing them go to `shared` and the run goes on.
+    fn run_row(&self, k: usize, dir: &Path, cost: f64, shared: &Shared) {
+        let error = |e| shared.errors.lock().expect("error list").push(e);
         let record = |f: &dyn Fn(&mut Row)| {
             let mut rows = self.rows();
             f(&mut rows[k]);
@@ -439,8 +442,11 @@ impl Open {
                 error(e);
             }
         };
-        if self.deadline.is_some_and(|(d, rate)| !d.fits(cost, rate)) {
-            return record(&|r| r.status = Status::Deferred);
+        if let Some((d, rate)) = self.deadline {
+            let rate = shared.measured.lock().expect("speed").unwrap_or(rate);
+            if !d.fits(cost, rate) {
+                return record(&|r| r.status = Status::Deferred);
+            }
         }
         record(&|r| r.status = Status::Running);
         let result = std::panic::catch_unwind(|| run_one(dir))
@@ -448,6 +454,10 @@ impl Open {
         match result {
             Ok(summary) => {
                 record(&|r| finished(r, &summary));
+                if let Some(r) = self.rows()[k].particle_steps_per_s.filter(|r| *r > 0.0) {
+                    let mut slowest = shared.measured.lock().expect("speed");
+                    *slowest = Some(slowest.map_or(r, |s| s.min(r)));
+                }
                 // results.csv is pooled again whenever a run finishes.
                 if let Err(e) = write_results(&self.out, &self.axes, &self.rows()) {
                     error(e);
@@ -494,6 +504,14 @@ fn open_all(
         .collect()
 }
 
+/// What the runs of one `run_all` share: the errors met, and the speed of the slowest run
+/// finished there (particle-steps/s), the deadline's rate once there is one.
+#[derive(Default)]
+struct Shared {
+    errors: Mutex<Vec<CampaignError>>,
+    measured: Mutex<Option<f64>>,
+}
+
 /// Runs the pending runs of every campaign, campaign by campaign and in each in campaign
 /// order, `jobs` at a time from one pool, so that no more than `jobs` run at once.
 fn run_all(campaigns: &[Open], jobs: usize, quiet: bool) -> Result<(), CampaignError> {
@@ -501,17 +519,15 @@ fn run_all(campaigns: &[Open], jobs: usize, quiet: bool) -> Result<(), CampaignE
         .num_threads(jobs.max(1))
         .build()
         .map_err(|e| io_error(&campaigns[0].out, e))?;
-    let errors = Mutex::new(Vec::new());
+    let shared = Shared::default();
     let total = campaigns.iter().map(|c| c.rows().len()).sum::<usize>();
     let bar = crate::progress::bar(total as u64, quiet, "{bar:40} {pos}/{len} runs  ETA {msg}");
     pool.scope_fifo(|s| {
         for c in campaigns {
             for (k, dir, cost) in c.pending() {
-                let (errors, bar) = (&errors, &bar);
+                let (shared, bar) = (&shared, &bar);
                 s.spawn_fifo(move |_| {
-                    c.run_row(k, &dir, cost, &|e| {
-                        errors.lock().expect("error list").push(e)
-                    });
+                    c.run_row(k, &dir, cost, shared);
                     if !quiet {
                         progress(campaigns, jobs, bar);
                     }
@@ -520,7 +536,13 @@ fn run_all(campaigns: &[Open], jobs: usize, quiet: bool) -> Result<(), CampaignE
         }
     });
     bar.finish_and_clear();
-    match errors.into_inner().expect("error list").into_iter().next() {
+    match shared
+        .errors
+        .into_inner()
+        .expect("error list")
+        .into_iter()
+        .next()
+    {
         Some(e) => Err(e),
         None => Ok(()),
     }

@@ -65,8 +65,9 @@ pub struct Args {
     /// 2026-12-22T13:00:00Z), from its particle-steps at --rate; the others are left for a later campaign.
     #[arg(long, value_name = "TIME", conflicts_with_all = ["emit", "collect", "summarise"])]
     pub deadline: Option<String>,
-    /// Particle-steps per second a run makes, for --deadline (default: the slowest run
-    /// of the folder that has finished).
+    /// Particle-steps per second a run makes, for --deadline, until a run of this campaign
+    /// has finished and the slowest of those gives it (default: the slowest run of the
+    /// folder that has finished).
     #[arg(long, requires = "deadline", value_name = "PARTICLE_STEPS_PER_S")]
     pub rate: Option<f64>,
     /// No progress lines.
