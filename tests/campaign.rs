@@ -957,3 +957,59 @@ fn a_deadline_takes_the_speed_of_the_runs_the_campaign_finished() {
     );
     assert!(dir.join("out/runs/duration_s=0.002/summary.json").exists());
 }
+
+/// `reuse = [DIR]` (spec/campaign.md, "Shared runs"): a run whose scene is that of a
+/// finished run of DIR is copied, not run, though its scene text differs (its base path
+/// spelled through `..`, an explicit default `domain.beta_deg = 0.0`); the copy's hash is
+/// that of running its own scene afresh, and a run of another duration is made, not
+/// copied. A reuse folder that is not a campaign folder is refused before any run.
+#[test]
+fn a_campaign_copies_the_finished_run_of_the_same_scene_from_a_reuse_folder() {
+    let dir = scratch("campaign_reuse");
+    write_campaign(&dir, "\"run.duration_s\" = [0.002, 0.003]\n", "");
+    ok(&dir, &words("campaign c.toml --out out-a --quiet"));
+    std::fs::create_dir(dir.join("b")).unwrap();
+    let campaign_b = |reuse: &str| {
+        let text = format!(
+            "base = \"{ROOT}/scenes/../scenes/quickstart.toml\"\nreuse = [\"{reuse}\"]\n[sweep]\n\
+             \"run.duration_s\" = [0.003, 0.004]\n\"domain.beta_deg\" = [0.0]\n"
+        );
+        std::fs::write(dir.join("b/b.toml"), text).unwrap();
+    };
+    campaign_b("../nowhere");
+    let e = error(&dir, &words("campaign b/b.toml --out out-b --quiet"));
+    assert!(
+        e.contains("reuse") && e.contains("not a campaign folder"),
+        "{e}"
+    );
+    assert!(!dir
+        .join("out-b/runs/beta_deg=0,duration_s=0.003/flux.csv")
+        .exists());
+    campaign_b("../out-a");
+    let v = ok(&dir, &words("campaign b/b.toml --out out-b --quiet"));
+    assert_eq!(
+        (v["done"].as_u64(), v["reused"].as_u64()),
+        (Some(2), Some(1)),
+        "{v}"
+    );
+    let (a, b) = (
+        dir.join("out-a/runs/duration_s=0.003"),
+        dir.join("out-b/runs/beta_deg=0,duration_s=0.003"),
+    );
+    assert_ne!(read(&a.join("scene.toml")), read(&b.join("scene.toml")));
+    assert_same_files(&a, &b, &["flux.csv", "summary.json"]);
+    let hash = |s: &serde_json::Value| s["final_state_hash"].as_str().unwrap().to_string();
+    let scene = b.join("scene.toml");
+    let fresh = ok(
+        &dir,
+        &["run", scene.to_str().unwrap(), "--out", "fresh", "--quiet"],
+    );
+    let copied: serde_json::Value = serde_json::from_str(&read(&b.join("summary.json"))).unwrap();
+    assert_eq!(hash(&fresh), hash(&copied));
+    let made = dir.join("out-b/runs/beta_deg=0,duration_s=0.004/summary.json");
+    let made: serde_json::Value = serde_json::from_str(&read(&made)).unwrap();
+    assert_eq!(
+        made["simulated_time_s"].as_f64().map(|t| (t * 1e3).round()),
+        Some(4.0)
+    );
+}

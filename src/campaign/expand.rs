@@ -8,6 +8,9 @@
 //! "material.k1_n_m" = [1e4]
 //! ```
 //!
+//! and optionally, before `[sweep]`, `reuse = ["../other/out"]`: campaign folders whose
+//! finished runs of the same scene are copied in instead of run (reuse.rs).
+//!
 //! The product of the axes (keys in sorted order, the first varying slowest) is taken
 //! once per seed, seeds outermost: every point's first seed comes before any second seed,
 //! so a campaign stopped early has the widest coverage. Each run is the base scene with
@@ -25,6 +28,9 @@ struct CampaignFile {
     seeds: Option<Vec<u64>>,
     #[serde(default)]
     sweep: toml::Table,
+    /// Campaign folders whose finished runs stand in for this campaign's (reuse.rs).
+    #[serde(default)]
+    reuse: Vec<String>,
 }
 
 /// One expanded run.
@@ -45,6 +51,9 @@ pub struct RunSpec {
 pub struct Campaign {
     pub axes: Vec<String>,
     pub runs: Vec<RunSpec>,
+    /// The `reuse` folders, absolute.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub reuse: Vec<PathBuf>,
 }
 
 /// Bad campaign input: names the file and the field.
@@ -218,5 +227,6 @@ pub fn expand(path: &Path) -> Result<Campaign, CampaignError> {
             });
         }
     }
-    Ok(Campaign { axes, runs })
+    let reuse = file.reuse.iter().map(|r| dir.join(r)).collect();
+    Ok(Campaign { axes, runs, reuse })
 }

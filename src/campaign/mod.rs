@@ -10,6 +10,7 @@
 pub mod expand;
 pub mod lock;
 pub mod queue;
+pub mod reuse;
 pub mod summarise;
 
 use crate::run::{self, RunOptions};
@@ -52,6 +53,8 @@ pub struct Row {
     pub final_state_hash: Option<String>,
     /// Mobile grains × steps of the run (its cost).
     pub particle_steps: f64,
+    /// Copied from a `reuse` folder by this campaign process, not run.
+    pub reused: bool,
 }
 
 fn io_error(path: &Path, e: impl std::fmt::Display) -> CampaignError {
@@ -199,6 +202,7 @@ fn prepare(out: &Path, campaign: &Campaign) -> Result<Vec<Row>, CampaignError> {
             particle_steps_per_s: None,
             final_state_hash: None,
             particle_steps: mobile as f64 * steps,
+            reused: false,
         };
         if let Ok(text) = std::fs::read_to_string(dir.join("summary.json")) {
             let s: serde_json::Value =
@@ -273,6 +277,7 @@ pub fn collect(out: &Path) -> Result<serde_json::Value, CampaignError> {
             particle_steps_per_s: None,
             final_state_hash: None,
             particle_steps: 0.0,
+            reused: false,
         };
         let summary = out.join("runs").join(&row.spec.name).join("summary.json");
         if let Ok(text) = std::fs::read_to_string(&summary) {
@@ -382,6 +387,8 @@ struct Open {
     path: PathBuf,
     out: PathBuf,
     axes: Vec<String>,
+    /// Folders whose finished runs of the same scene are copied in (reuse.rs).
+    reuse: Vec<PathBuf>,
     state: Mutex<Vec<Row>>,
     /// `--deadline` and the rate its estimate uses for this folder.
     deadline: Option<(Deadline, f64)>,
@@ -406,6 +413,7 @@ impl Open {
             path: path.clone(),
             out: out.clone(),
             axes: campaign.axes,
+            reuse: campaign.reuse,
             state: Mutex::new(rows),
             deadline,
             _lock: lock,
@@ -442,6 +450,19 @@ impl Open {
                 error(e);
             }
         };
+        match reuse::find(&self.reuse, &dir.join("scene.toml")) {
+            Ok(Some(src)) => match reuse::copy(&src, dir).and_then(|_| summary_of(dir)) {
+                Ok(summary) => {
+                    return record(&|r| {
+                        finished(r, &summary);
+                        r.reused = true;
+                    })
+                }
+                Err(e) => return error(e),
+            },
+            Ok(None) => {}
+            Err(e) => return error(e),
+        }
         if let Some((d, rate)) = self.deadline {
             let rate = shared.measured.lock().expect("speed").unwrap_or(rate);
             if !d.fits(cost, rate) {
@@ -479,8 +500,16 @@ impl Open {
             "done": count(&|s| *s == Status::Done),
             "failed": count(&|s| matches!(s, Status::Failed(_))),
             "deferred": count(&|s| *s == Status::Deferred),
+            "reused": rows.iter().filter(|r| r.reused).count(),
         }))
     }
+}
+
+/// A run folder's summary.json.
+fn summary_of(dir: &Path) -> Result<serde_json::Value, CampaignError> {
+    let path = dir.join("summary.json");
+    let text = std::fs::read_to_string(&path).map_err(|e| io_error(&path, e))?;
+    serde_json::from_str(&text).map_err(|e| io_error(&path, e))
 }
 
 /// Opens the campaigns `(file, out)`: every file is expanded (validated) and every folder
@@ -497,11 +526,15 @@ fn open_all(
         .iter()
         .map(|(_, out)| lock::FolderLock::acquire(out))
         .collect::<Result<Vec<_>, _>>()?;
-    campaigns
+    let open = campaigns
         .iter()
         .zip(expanded.into_iter().zip(locks))
         .map(|(files, (c, lock))| Open::new(files, c, lock, deadline))
-        .collect()
+        .collect::<Result<Vec<_>, _>>()?;
+    for c in &open {
+        reuse::check(&c.path, &c.reuse)?;
+    }
+    Ok(open)
 }
 
 /// What the runs of one `run_all` share: the errors met, and the speed of the slowest run
