@@ -1013,3 +1013,25 @@ fn a_campaign_copies_the_finished_run_of_the_same_scene_from_a_reuse_folder() {
         Some(4.0)
     );
 }
+
+/// The bundled queue (campaign/transport/queue.list): every line names a campaign file
+/// that expands, with a run or more, into its own folder, and each `reuse` folder it
+/// names is a committed campaign folder of the repository.
+#[test]
+fn the_bundled_queue_names_campaigns_that_expand() {
+    let list = Path::new(ROOT).join("campaign/transport/queue.list");
+    let entries = surfdem::campaign::queue::read_list(&list).unwrap();
+    assert!(entries.len() >= 10, "{entries:?}");
+    for (file, _) in &entries {
+        let c = expand(file).unwrap_or_else(|e| panic!("{e}"));
+        assert!(!c.runs.is_empty(), "{}", file.display());
+        for r in &c.reuse {
+            assert!(
+                r.join("campaign.json").exists(),
+                "{}: {}",
+                file.display(),
+                r.display()
+            );
+        }
+    }
+}
