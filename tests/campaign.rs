@@ -1035,3 +1035,107 @@ fn the_bundled_queue_names_campaigns_that_expand() {
         }
     }
 }
+
+/// `--plan` (spec/campaign.md, "Plans"): the pool simulated without running or writing.
+/// Over a queue of runs of 0.002 and 0.004 s (campaign a) and 0.006 s (b), at a rate that
+/// gives the first 60 s, two cores run a's two from 0 (to 60 and 120 s) and b's on the core
+/// free first (60 to 240 s), 0.1 core-hours; a deadline 200 s away defers b's. A run that a
+/// live process is making (lock, `running`, its flux.csv.part half way) holds its core for
+/// the half left. Without a speed, the plan asks for --rate.
+#[test]
+fn a_plan_schedules_the_pending_runs_on_the_cores_without_running_them() {
+    let dir = scratch("campaign_plan");
+    for (name, durations) in [("a", "[0.002, 0.004]"), ("b", "[0.006]")] {
+        let text = format!(
+            "base = \"{ROOT}/scenes/quickstart.toml\"\n[sweep]\n\"run.duration_s\" = {durations}\n"
+        );
+        std::fs::write(dir.join(format!("{name}.toml")), text).unwrap();
+    }
+    std::fs::write(dir.join("q.list"), "a.toml out-a\nb.toml out-b\n").unwrap();
+    let e = error(&dir, &words("campaign --queue q.list --plan"));
+    assert!(
+        e.contains("--plan needs a speed") && e.contains("--rate"),
+        "{e}"
+    );
+    // The 0.002 s run's particle-steps, from `surfdem check` on its scene in another folder.
+    ok(&dir, &words("campaign a.toml --out probe --emit slurm"));
+    let short = dir.join("probe/runs/duration_s=0.002/scene.toml");
+    let check = ok(&dir, &["check", short.to_str().unwrap()]);
+    let rate = check["cost"]["particle_steps"].as_f64().unwrap() / 60.0;
+    let plan = |extra: &str| {
+        ok(
+            &dir,
+            &words(&format!(
+                "campaign --queue q.list --plan --jobs 2 --rate {rate}{extra}"
+            )),
+        )
+    };
+    let spans = |v: &serde_json::Value| -> Vec<(String, f64, f64)> {
+        v["runs"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|r| {
+                let (s, e) = (r["start_s"].as_f64().unwrap(), r["end_s"].as_f64().unwrap());
+                (r["run"].as_str().unwrap().to_string(), s, e)
+            })
+            .collect()
+    };
+    // Each duration rounds to whole steps: 1e-3 of a span, as in the deadline test.
+    let near = |a: f64, b: f64| (a - b).abs() <= 1e-3 * b.max(1.0);
+    let v = plan("");
+    let s = spans(&v);
+    let want = [
+        ("duration_s=0.002", 0.0, 60.0),
+        ("duration_s=0.004", 0.0, 120.0),
+        ("duration_s=0.006", 60.0, 240.0),
+    ];
+    assert_eq!(s.len(), 3, "{v}");
+    for ((name, start, end), (n, a, b)) in s.iter().zip(want) {
+        assert!(name == n && near(*start, a) && near(*end, b), "{v}");
+    }
+    assert!(
+        near(v["core_hours"].as_f64().unwrap() * 3600.0, 360.0),
+        "{v}"
+    );
+    assert!(
+        !dir.join("out-a").exists() && !dir.join("out-b").exists(),
+        "nothing written"
+    );
+    let soon = humantime::format_rfc3339_seconds(
+        std::time::SystemTime::now() + std::time::Duration::from_secs(200),
+    );
+    let v = plan(&format!(" --deadline {soon}"));
+    assert_eq!(spans(&v).len(), 2, "{v}");
+    assert_eq!(v["deferred"][0]["run"], "duration_s=0.006", "{v}");
+    // a's 0.004 s run in flight, half made, under this (live) test process's lock.
+    ok(&dir, &words("campaign a.toml --out out-a --emit slurm"));
+    let manifest = dir.join("out-a/manifest.csv");
+    let text = read(&manifest).replace(
+        "duration_s=0.004,0.004,1,pending",
+        "duration_s=0.004,0.004,1,running",
+    );
+    assert!(text.contains(",running,"), "{text}");
+    std::fs::write(&manifest, text).unwrap();
+    std::fs::write(
+        dir.join("out-a/campaign.lock"),
+        std::process::id().to_string(),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("out-a/runs/duration_s=0.004/flux.csv.part"),
+        "t_s,q\n0,0\n0.002,0\n",
+    )
+    .unwrap();
+    let v = plan("");
+    let s = spans(&v);
+    assert_eq!(v["runs"][0]["running"], true, "{v}");
+    let want = [
+        ("duration_s=0.004", 0.0, 60.0),
+        ("duration_s=0.002", 0.0, 60.0),
+        ("duration_s=0.006", 60.0, 240.0),
+    ];
+    for ((name, start, end), (n, a, b)) in s.iter().zip(want) {
+        assert!(name == n && near(*start, a) && near(*end, b), "{v}");
+    }
+}

@@ -26,6 +26,14 @@ fn is_running(pid: u32) -> bool {
     Path::new(&format!("/proc/{pid}")).exists()
 }
 
+/// Whether a live campaign process holds `out`'s lock.
+pub fn held(out: &Path) -> bool {
+    std::fs::read_to_string(out.join(LOCK_FILE))
+        .ok()
+        .and_then(|s| s.trim().parse::<u32>().ok())
+        .is_some_and(is_running)
+}
+
 impl FolderLock {
     /// Creates `out` if needed and takes its lock.
     pub fn acquire(out: &Path) -> Result<FolderLock, CampaignError> {

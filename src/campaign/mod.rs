@@ -9,6 +9,7 @@
 
 pub mod expand;
 pub mod lock;
+pub mod plan;
 pub mod queue;
 pub mod reuse;
 pub mod summarise;
@@ -171,14 +172,16 @@ pub fn write_results(out: &Path, axes: &[String], rows: &[Row]) -> Result<(), Ca
     )
 }
 
-/// Writes each run's scene file (refusing a folder that holds another campaign's run
-/// of the same name) and validates it with the scene loader; returns the manifest rows
-/// with the status found on disk.
-fn prepare(out: &Path, campaign: &Campaign) -> Result<Vec<Row>, CampaignError> {
+/// Writes each run's scene file when `write` (refusing a folder that holds another
+/// campaign's run of the same name) and validates it with the scene loader; returns the
+/// manifest rows with the status found on disk.
+fn prepare(out: &Path, campaign: &Campaign, write: bool) -> Result<Vec<Row>, CampaignError> {
     let mut rows = Vec::new();
     for spec in &campaign.runs {
         let dir = out.join("runs").join(&spec.name);
-        std::fs::create_dir_all(&dir).map_err(|e| io_error(&dir, e))?;
+        if write {
+            std::fs::create_dir_all(&dir).map_err(|e| io_error(&dir, e))?;
+        }
         let path = dir.join("scene.toml");
         match std::fs::read_to_string(&path) {
             Ok(old) if old != spec.scene => {
@@ -188,9 +191,10 @@ fn prepare(out: &Path, campaign: &Campaign) -> Result<Vec<Row>, CampaignError> {
                 ))
             }
             Ok(_) => {}
-            Err(_) => write_atomic(&path, spec.scene.as_bytes())?,
+            Err(_) if write => write_atomic(&path, spec.scene.as_bytes())?,
+            Err(_) => {}
         }
-        let scene = load(&path)?;
+        let scene = load(&path, spec.scene.clone())?;
         let (mobile, _) = crate::sim::Model::new(&scene)
             .map_err(|e| io_error(&path, e))?
             .grain_counts();
@@ -214,8 +218,9 @@ fn prepare(out: &Path, campaign: &Campaign) -> Result<Vec<Row>, CampaignError> {
     Ok(rows)
 }
 
-fn load(path: &Path) -> Result<Scene, CampaignError> {
-    let loaded = scene::load(path).map_err(|e| io_error(path, e).message_only())?;
+/// The run scene `text`, whose file is (or would be) `path`.
+fn load(path: &Path, text: String) -> Result<Scene, CampaignError> {
+    let loaded = scene::load::parse(path, text).map_err(|e| io_error(path, e).message_only())?;
     Scene::new(loaded).map_err(|e| io_error(path, e).message_only())
 }
 
@@ -246,7 +251,7 @@ fn finished(row: &mut Row, summary: &serde_json::Value) {
 /// Writes the expanded (and validated) campaign into `out` (run folders,
 /// `campaign.json`, `manifest.csv`); returns it with the rows as found on disk.
 fn setup(campaign: Campaign, out: &Path) -> Result<(Campaign, Vec<Row>), CampaignError> {
-    let rows = prepare(out, &campaign)?;
+    let rows = prepare(out, &campaign, true)?;
     let json = serde_json::to_vec_pretty(&campaign).expect("a campaign serialises");
     write_atomic(&out.join(CAMPAIGN_FILE), &json)?;
     write_manifest(out, &campaign.axes, &rows)?;
@@ -343,10 +348,36 @@ fn run_one(dir: &Path) -> Result<serde_json::Value, String> {
     let result = if dir.join(run::checkpoint::FILE).exists() {
         run::resume(dir, options)
     } else {
-        let scene = load(&dir.join("scene.toml")).map_err(|e| e.to_string())?;
+        let path = dir.join("scene.toml");
+        let text =
+            std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let scene = load(&path, text).map_err(|e| e.to_string())?;
         run::run(&scene, dir, options)
     };
     result.map_err(|e| e.to_string())
+}
+
+/// The speed `flag` assumes for the runs of folder `out`: `given` (--rate), else the
+/// slowest of its finished runs.
+fn folder_rate(
+    given: Option<f64>,
+    out: &Path,
+    rows: &[Row],
+    flag: &str,
+) -> Result<f64, CampaignError> {
+    let slowest = rows
+        .iter()
+        .filter_map(|r| r.particle_steps_per_s)
+        .reduce(f64::min);
+    given.or(slowest).ok_or_else(|| {
+        io_error(
+            out,
+            format!(
+                "{flag} needs a speed, and no run of this folder has finished: \
+                 give --rate PARTICLE_STEPS_PER_S (e.g. from `surfdem check` on a run's scene)"
+            ),
+        )
+    })
 }
 
 /// `--deadline`: a run starts only if, at the speed of the slowest run this campaign (or
@@ -362,17 +393,7 @@ pub struct Deadline {
 impl Deadline {
     /// The rate the estimate starts from: the given one, else the slowest run finished here.
     fn rate(&self, out: &Path, rows: &[Row]) -> Result<f64, CampaignError> {
-        let slowest = rows
-            .iter()
-            .filter_map(|r| r.particle_steps_per_s)
-            .reduce(f64::min);
-        self.rate.or(slowest).ok_or_else(|| {
-            io_error(
-                out,
-                "--deadline needs a speed, and no run of this folder has finished: \
-                 give --rate PARTICLE_STEPS_PER_S (e.g. from `surfdem check` on a run's scene)",
-            )
-        })
+        folder_rate(self.rate, out, rows, "--deadline")
     }
 
     /// Whether a run of `particle_steps`, started now at `rate`, ends by the deadline.

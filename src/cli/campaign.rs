@@ -19,6 +19,11 @@ pub struct Args {
     /// its order, --jobs runs at a time over all of them.
     #[arg(long, value_name = "LIST", conflicts_with_all = ["campaign", "out", "emit", "collect", "summarise"])]
     pub queue: Option<PathBuf>,
+    /// Print when each pending run of the campaign (or --queue) would start and end,
+    /// --jobs at a time at --rate (default: each folder's slowest finished run), and which
+    /// --deadline would defer, without running or writing anything.
+    #[arg(long, conflicts_with_all = ["emit", "collect", "summarise"])]
+    pub plan: bool,
     /// Rebuild manifest.csv and results.csv of this campaign folder from its runs.
     #[arg(long, conflicts_with_all = ["campaign", "out", "emit", "summarise"])]
     pub collect: Option<PathBuf>,
@@ -68,7 +73,7 @@ pub struct Args {
     /// Particle-steps per second a run makes, for --deadline, until a run of this campaign
     /// has finished and the slowest of those gives it (default: the slowest run of the
     /// folder that has finished).
-    #[arg(long, requires = "deadline", value_name = "PARTICLE_STEPS_PER_S")]
+    #[arg(long, value_name = "PARTICLE_STEPS_PER_S", conflicts_with_all = ["emit", "collect", "summarise"])]
     pub rate: Option<f64>,
     /// No progress lines.
     #[arg(long)]
@@ -118,11 +123,36 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
         }
         return Ok(out);
     }
+    if let Some(r) = args.rate.filter(|r| !(r.is_finite() && *r > 0.0)) {
+        return Err(CliError::flag_out_of_range(
+            "rate",
+            r,
+            "a finite number > 0",
+        ));
+    }
+    if args.rate.is_some() && args.deadline.is_none() && !args.plan {
+        return Err(CliError(
+            "--rate is the speed of --deadline or --plan: give one of them".into(),
+        ));
+    }
     let deadline = args
         .deadline
         .as_deref()
         .map(|t| deadline(t, args.rate))
         .transpose()?;
+    if args.plan {
+        let campaigns = match (&args.queue, &args.campaign, &args.out) {
+            (Some(list), _, _) => campaign::queue::read_list(list).map_err(err)?,
+            (None, Some(file), Some(out)) => vec![(file.clone(), out.clone())],
+            _ => {
+                return Err(CliError(
+                    "--plan: give CAMPAIGN.toml --out DIR, or --queue LIST".into(),
+                ))
+            }
+        };
+        let at = deadline.map(|d| d.at);
+        return campaign::plan::plan(&campaigns, jobs, at, args.rate).map_err(err);
+    }
     if let Some(list) = &args.queue {
         return campaign::queue::run_queue(list, jobs, args.quiet, deadline).map_err(err);
     }
@@ -138,20 +168,13 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
     }
 }
 
-/// `--deadline TIME [--rate R]`: an RFC 3339 UTC time and a positive finite rate.
+/// `--deadline TIME [--rate R]`: an RFC 3339 UTC time (the rate is checked by the caller).
 fn deadline(text: &str, rate: Option<f64>) -> Result<campaign::Deadline, CliError> {
     let at = humantime::parse_rfc3339_weak(text).map_err(|e| {
         CliError(format!(
             "--deadline {text:?}: {e}; give a UTC time such as 2026-12-22T13:00:00Z"
         ))
     })?;
-    if let Some(r) = rate.filter(|r| !(r.is_finite() && *r > 0.0)) {
-        return Err(CliError::flag_out_of_range(
-            "rate",
-            r,
-            "a finite number > 0",
-        ));
-    }
     Ok(campaign::Deadline { at, rate })
 }
 
