@@ -1057,6 +1057,11 @@ fn a_plan_schedules_the_pending_runs_on_the_cores_without_running_them() {
         e.contains("--plan needs a speed") && e.contains("--rate"),
         "{e}"
     );
+    let e = error(&dir, &words("campaign a.toml --out out-a --rate 5"));
+    assert!(
+        e.contains("--rate is the speed of --deadline or --plan"),
+        "{e}"
+    );
     // The 0.002 s run's particle-steps, from `surfdem check` on its scene in another folder.
     ok(&dir, &words("campaign a.toml --out probe --emit slurm"));
     let short = dir.join("probe/runs/duration_s=0.002/scene.toml");
