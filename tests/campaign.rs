@@ -7,10 +7,15 @@ use scene_support::*;
 use std::path::Path;
 use surfdem::campaign::expand::expand;
 
-/// A campaign over the quick-start scene, shortened by the sweep itself.
+/// A campaign `c.toml` over the quick-start scene, shortened by the sweep itself.
 fn write_campaign(dir: &Path, sweep: &str, seeds: &str) -> std::path::PathBuf {
+    write_named_campaign(dir, "c.toml", sweep, seeds)
+}
+
+/// The campaign of `write_campaign` in the file `name`.
+fn write_named_campaign(dir: &Path, name: &str, sweep: &str, seeds: &str) -> std::path::PathBuf {
     let text = format!("base = \"{ROOT}/scenes/quickstart.toml\"\n{seeds}\n[sweep]\n{sweep}");
-    let path = dir.join("c.toml");
+    let path = dir.join(name);
     std::fs::write(&path, text).unwrap();
     path
 }
@@ -843,10 +848,8 @@ fn a_deadline_starts_only_the_runs_that_can_end_by_it() {
 fn a_queue_runs_its_campaigns_from_one_pool_in_list_order() {
     let dir = scratch("campaign_queue");
     for (name, durations) in [("a", "[0.004, 0.002]"), ("b", "[0.003]")] {
-        let text = format!(
-            "base = \"{ROOT}/scenes/quickstart.toml\"\n[sweep]\n\"run.duration_s\" = {durations}\n"
-        );
-        std::fs::write(dir.join(format!("{name}.toml")), text).unwrap();
+        let sweep = format!("\"run.duration_s\" = {durations}\n");
+        write_named_campaign(&dir, &format!("{name}.toml"), &sweep, "");
         ok(
             &dir,
             &words(&format!("campaign {name}.toml --out alone-{name} --quiet")),
@@ -1046,10 +1049,8 @@ fn the_bundled_queue_names_campaigns_that_expand() {
 fn a_plan_schedules_the_pending_runs_on_the_cores_without_running_them() {
     let dir = scratch("campaign_plan");
     for (name, durations) in [("a", "[0.002, 0.004]"), ("b", "[0.006]")] {
-        let text = format!(
-            "base = \"{ROOT}/scenes/quickstart.toml\"\n[sweep]\n\"run.duration_s\" = {durations}\n"
-        );
-        std::fs::write(dir.join(format!("{name}.toml")), text).unwrap();
+        let sweep = format!("\"run.duration_s\" = {durations}\n");
+        write_named_campaign(&dir, &format!("{name}.toml"), &sweep, "");
     }
     std::fs::write(dir.join("q.list"), "a.toml out-a\nb.toml out-b\n").unwrap();
     let e = error(&dir, &words("campaign --queue q.list --plan"));

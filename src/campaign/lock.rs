@@ -26,12 +26,14 @@ fn is_running(pid: u32) -> bool {
     Path::new(&format!("/proc/{pid}")).exists()
 }
 
+/// The process id the lock file `path` names, if it names one.
+fn holder(path: &Path) -> Option<u32> {
+    std::fs::read_to_string(path).ok()?.trim().parse().ok()
+}
+
 /// Whether a live campaign process holds `out`'s lock.
 pub fn held(out: &Path) -> bool {
-    std::fs::read_to_string(out.join(LOCK_FILE))
-        .ok()
-        .and_then(|s| s.trim().parse::<u32>().ok())
-        .is_some_and(is_running)
+    holder(&out.join(LOCK_FILE)).is_some_and(is_running)
 }
 
 impl FolderLock {
@@ -50,10 +52,7 @@ impl FolderLock {
                     return Ok(FolderLock { path });
                 }
                 Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => {
-                    let holder = std::fs::read_to_string(&path)
-                        .ok()
-                        .and_then(|s| s.trim().parse::<u32>().ok());
-                    match holder {
+                    match holder(&path) {
                         Some(pid) if is_running(pid) => {
                             return Err(error(&path, format!(
                                 "another surfdem campaign (process {pid}) is running in this folder: wait for it or stop it (two would run the same scenes into the same files)")));

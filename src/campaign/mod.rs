@@ -582,7 +582,9 @@ fn run_all(campaigns: &[Open], jobs: usize, quiet: bool) -> Result<(), CampaignE
                 let (shared, bar) = (&shared, &bar);
                 s.spawn_fifo(move |_| {
                     c.run_row(k, &dir, cost, shared);
-                    if !quiet {
+                    // A line a run that ended (made, copied or failed), none a deferred one.
+                    let ended = matches!(c.rows()[k].status, Status::Done | Status::Failed(_));
+                    if !quiet && ended {
                         progress(campaigns, jobs, bar);
                     }
                 });
