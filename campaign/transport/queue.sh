@@ -5,7 +5,9 @@
 # same command goes on where the last session stopped. Commit the out folders as runs
 # finish (git add campaign/transport/*/out*).
 #   setsid nohup bash campaign/transport/queue.sh BINARY [LIST] > LOG 2>&1 < /dev/null &
-# BINARY: a copied release binary (never target/release itself); LIST: lines
+# BINARY: a copied campaign build (never target/ itself; spec/golden.md, "The campaign
+# build"): RUSTFLAGS="-C target-cpu=x86-64-v3" cargo build --profile campaign, then copy
+# target/campaign/surfdem (a release binary gives the same bytes, slower); LIST: lines
 # CAMPAIGN.toml OUT_DIR relative to it (default queue.list beside this script). With
 # DEADLINE=TIME (UTC, e.g. 2026-12-22T13:10:00Z) in the environment, only the runs that can
 # end by then start (`campaign --deadline`, at the speed of each folder's slowest finished
