@@ -166,6 +166,51 @@ fn campaign_reference_law_comes_from_the_formula_registry_and_csv_points_are_dra
     );
     check_png(&svg_path, "Wilson check", 2);
 
+    // A second law is dashed: Ribberink's 11 (θ − 0.05)^1.65 lies under Wilson's 12 θ^1.5
+    // over θ = 0.2 … 0.8, so every dash vertex sits at or below (screen y ≥) the solid curve.
+    plot(&[
+        "--reference",
+        "wilson --theta {x}",
+        "--reference-field",
+        "mass_flux",
+        "--reference",
+        "ribberink --theta {x} --theta-c 0.05",
+        "--reference-field",
+        "mass_flux",
+    ]);
+    let svg = std::fs::read_to_string(&svg_path).unwrap();
+    let wilson = polylines_with(&svg, "#000000", 101);
+    assert_eq!(wilson.len(), 1, "the first law stays one solid curve");
+    let wilson_y = |x: f64| {
+        let w = wilson[0]
+            .windows(2)
+            .find(|w| w[0].0 <= x && x <= w[1].0)
+            .unwrap();
+        w[0].1 + (w[1].1 - w[0].1) * (x - w[0].0) / (w[1].0 - w[0].0).max(1e-9)
+    };
+    let (lo, hi) = (wilson[0][0].0, wilson[0][100].0);
+    // The dashes: black 2 px polylines of a few vertices inside the curve's x range, not
+    // level (the legend's samples are level; Ribberink rises by about 3 px a dash here).
+    let dashes: Vec<_> = elements(&svg, "polyline")
+        .into_iter()
+        .filter(|e| attr(e, "stroke") == Some("#000000") && attr(e, "stroke-width") == Some("2"))
+        .map(vertices)
+        .filter(|v| v.len() < 101 && v.iter().all(|p| lo <= p.0 && p.0 <= hi))
+        .filter(|v| v.iter().any(|p| p.1 != v[0].1))
+        .collect();
+    assert!(
+        dashes.len() > 20,
+        "the second law is drawn in dashes: {}",
+        dashes.len()
+    );
+    // One pixel of slack for rounding to the SVG's integer coordinates.
+    assert!(dashes.iter().flatten().all(|p| p.1 >= wilson_y(p.0) - 1.0));
+    let t = texts(&svg);
+    assert!(
+        t.iter().any(|s| s == "Wilson 1987") && t.iter().any(|s| s == "Ribberink 1998"),
+        "{t:?}"
+    );
+
     std::fs::write(dir.join("seed.csv"), "x,y\n0.3,0.5\n0.5,0.9\n0.7,1.2\n").unwrap();
     plot(&[
         "--reference-csv",
@@ -419,7 +464,18 @@ fn bad_input_gives_one_line_naming_the_file_and_the_field() {
     let dir = scratch("plot_errors");
     campaign(&dir);
     // Each case: the options after `plot . --x domain.beta_deg --y`, and what the line names.
-    let cases: [(&[&str], &[&str]); 5] = [
+    let mut four_laws = vec!["net_flux_kg_m_s"];
+    four_laws.extend(
+        [
+            "--reference",
+            "wilson --theta {x}",
+            "--reference-field",
+            "mass_flux",
+        ]
+        .repeat(4),
+    );
+    let cases: [(&[&str], &[&str]); 9] = [
+        (&four_laws, &["4 --reference", "at most 3"]),
         (&["flux"], &["results.csv", "no column \"flux\""]),
         (
             &["net_flux_kg_m_s", "--group", "phi"],
@@ -438,6 +494,48 @@ fn bad_input_gives_one_line_naming_the_file_and_the_field() {
                 "phi_x",
             ],
             &["phi_x", "mass_flux"],
+        ),
+        (
+            &[
+                "net_flux_kg_m_s",
+                "--reference",
+                "wilson --theta {x}",
+                "--reference",
+                "wilson --theta {x}",
+                "--reference-field",
+                "mass_flux",
+            ],
+            &["2 --reference, 1 --reference-field"],
+        ),
+        (
+            &[
+                "net_flux_kg_m_s",
+                "--reference",
+                "wilson --theta {x}",
+                "--reference-field",
+                "mass_flux",
+                "--reference-hline",
+                "1",
+                "--reference-label",
+                "x",
+            ],
+            &["--reference and --reference-hline", "one kind"],
+        ),
+        (
+            &[
+                "net_flux_kg_m_s",
+                "--reference",
+                "wilson --theta {x}",
+                "--reference",
+                "wilson --theta {x}",
+                "--reference-field",
+                "mass_flux",
+                "--reference-field",
+                "mass_flux",
+                "--reference-label",
+                "x",
+            ],
+            &["1 --reference-label for 2 --reference"],
         ),
         (
             &[

@@ -2,7 +2,8 @@
 # Seed Fig. 3.3 / 4.2 (top) from its campaigns: summary.csv (κ_l = 0.41, the default) and
 # summary-kappa-1.csv (κ_l = 1), reference.csv (the quasi-steady King stand-ins and the
 # ratio simulated / Ribberink per U_max: spec/transport-laws.md) and the figure
-# fig-3.3.{svg,png}: every run, the mean with its 95 % CI per reading, and Ribberink (1998);
+# fig-3.3.{svg,png}: every run, the mean with its 95 % CI per reading, Ribberink (1998) and
+# Wilson (1987);
 # series.{svg,png}: the pulses of seed 1, u∞ and q_x against time, one line a U_max.
 #   bash campaign/transport/fig-3.3/figure.sh BINARY OUT [OUT_KAPPA_1]
 # OUT, OUT_KAPPA_1: the --out folders of campaign.toml and kappa-1.toml (running or
@@ -35,6 +36,8 @@ mean_at() { awk -F, -v u="$2" 'NR > 1 && $1 == u { print $2 }' "$1"; }
 draw "$bin" "$out" "$here" fig-3.3 ${k1:+--pool "$k1"} --x $x --y $y --period 0 --group fluid.mixing_length_constant \
   --reference "half-sine-transport --u-max {x}" --reference-field transport_kg_m \
   --reference-label "Ribberink (1998) with Swart f_w, k_s = 2.5 D" \
+  --reference "half-sine-transport --u-max {x} --law wilson" --reference-field transport_kg_m \
+  --reference-label "Wilson (1987) with Swart f_w, k_s = 2.5 D" \
   --title "King half-sine pulse from rest (T = 5 s, seed Fig. 3.3)" \
   --x-label "U_max (m/s)" --y-label "onshore transport of the pulse (kg/m)"
 # The pulses themselves: u∞ and q_x of seed 1 against time, one line a U_max (κ_l = 0.41).

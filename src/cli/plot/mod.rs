@@ -66,12 +66,14 @@ pub struct Args {
     pub normalise_by: Option<f64>,
     /// Campaign folder: a law of `surfdem formula` drawn over the x range, written as its
     /// command line with {x} for the plotted x, e.g. "ribberink --theta {x}" (with
-    /// --reference-field; the legend names the law's source).
+    /// --reference-field; the legend names the law's source); up to three, each given
+    /// with its own --reference-field, drawn solid, dashed and dotted in that order.
     #[arg(long)]
-    pub reference: Option<String>,
-    /// The output of the --reference formula to draw, e.g. mass_flux.
+    pub reference: Vec<String>,
+    /// The output of the --reference formula to draw, e.g. mass_flux (once per
+    /// --reference, in the same order).
     #[arg(long)]
-    pub reference_field: Option<String>,
+    pub reference_field: Vec<String>,
     /// Campaign folder: reference points from a CSV file with columns x,y (with
     /// --reference-label).
     #[arg(long)]
@@ -82,9 +84,10 @@ pub struct Args {
     /// Campaign folder: a stated value of the swept key, drawn as a vertical line.
     #[arg(long, allow_negative_numbers = true)]
     pub reference_vline: Option<f64>,
-    /// The legend entry of the reference: its source, e.g. "seed Fig. 2.3".
+    /// The legend entry of the reference: its source, e.g. "seed Fig. 2.3" (once per
+    /// --reference, in the same order, or not at all for them).
     #[arg(long)]
-    pub reference_label: Option<String>,
+    pub reference_label: Vec<String>,
     /// Campaign folder: the figure's title (default: "COLUMN against KEY").
     #[arg(long)]
     pub title: Option<String>,
@@ -121,12 +124,12 @@ fn campaign_flags(args: &Args) -> [(&'static str, bool, bool); 13] {
         ("--pool", !args.pool.is_empty(), false),
         ("--period", args.period.is_some(), true),
         ("--normalise-by", args.normalise_by.is_some(), false),
-        ("--reference", args.reference.is_some(), false),
-        ("--reference-field", args.reference_field.is_some(), false),
+        ("--reference", !args.reference.is_empty(), false),
+        ("--reference-field", !args.reference_field.is_empty(), false),
         ("--reference-csv", args.reference_csv.is_some(), false),
         ("--reference-hline", args.reference_hline.is_some(), false),
         ("--reference-vline", args.reference_vline.is_some(), false),
-        ("--reference-label", args.reference_label.is_some(), false),
+        ("--reference-label", !args.reference_label.is_empty(), false),
         ("--title", args.title.is_some(), true),
         ("--x-label", args.x_label.is_some(), false),
         ("--y-label", args.y_label.is_some(), false),

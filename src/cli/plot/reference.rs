@@ -1,21 +1,25 @@
-//! The reference drawn beside a campaign's points (spec/plots.md): a law of the formula
+//! The references drawn beside a campaign's points (spec/plots.md): laws of the formula
 //! registry sampled over the x range (`--reference "ribberink --theta {x}"
-//! --reference-field mass_flux`), stated points from a CSV with columns x,y, or a stated
-//! value as a horizontal or vertical line; each with its source as legend entry.
+//! --reference-field mass_flux`, up to three), stated points from a CSV with columns x,y,
+//! or a stated value as a horizontal or vertical line; each with its source as legend entry.
 
 use super::super::formula;
 use super::super::CliError;
-use super::xy::{sample, Reference};
+use super::xy::{sample, Reference, Xy};
 use super::{data, Args};
 use std::ops::Range;
 
 /// Samples of a formula curve across the x range.
 const SAMPLES: usize = 101;
 
+/// The line of each --reference law in turn: solid, then dashed, then dotted (dash and
+/// gap in px), so that the laws stay apart in a black-and-white print.
+const LAW_DASHES: [Option<(u32, u32)>; 3] = [None, Some((10, 6)), Some((2, 4))];
+
 /// Refuses incomplete or conflicting reference options, in one line.
 pub fn check(args: &Args) -> Result<(), CliError> {
     let given: Vec<&str> = [
-        ("--reference", args.reference.is_some()),
+        ("--reference", !args.reference.is_empty()),
         ("--reference-csv", args.reference_csv.is_some()),
         ("--reference-hline", args.reference_hline.is_some()),
         ("--reference-vline", args.reference_vline.is_some()),
@@ -25,25 +29,35 @@ pub fn check(args: &Args) -> Result<(), CliError> {
     .collect();
     if given.len() > 1 {
         return Err(CliError(format!(
-            "{} draw one reference each: give only one of them",
+            "{} are different kinds of reference: give one kind (only --reference may repeat)",
             given.join(" and ")
         )));
     }
-    if args.reference.is_some() != args.reference_field.is_some() {
-        return Err(CliError(
-            "--reference FORMULA needs --reference-field FIELD (the formula output to draw), and only it".into(),
-        ));
-    }
-    let named_by_user = args.reference_csv.is_some()
-        || args.reference_hline.is_some()
-        || args.reference_vline.is_some();
-    if named_by_user && args.reference_label.is_none() {
+    let (laws, labels) = (args.reference.len(), args.reference_label.len());
+    if laws > LAW_DASHES.len() {
         return Err(CliError(format!(
-            "{} needs --reference-label TEXT naming its source (e.g. \"seed Fig. 2.3\")",
+            "{laws} --reference: at most {} laws a figure, one line style each",
+            LAW_DASHES.len()
+        )));
+    }
+    if laws != args.reference_field.len() {
+        return Err(CliError(format!(
+            "each --reference FORMULA needs its --reference-field FIELD (the formula output to draw): {laws} --reference, {} --reference-field",
+            args.reference_field.len()
+        )));
+    }
+    if laws > 0 && labels != 0 && labels != laws {
+        return Err(CliError(format!(
+            "{labels} --reference-label for {laws} --reference: give one per law, in the same order, or none"
+        )));
+    }
+    if laws == 0 && !given.is_empty() && labels != 1 {
+        return Err(CliError(format!(
+            "{} needs one --reference-label TEXT naming its source (e.g. \"seed Fig. 2.3\")",
             given[0]
         )));
     }
-    if given.is_empty() && args.reference_label.is_some() {
+    if given.is_empty() && labels > 0 {
         return Err(CliError(
             "--reference-label labels a reference: give --reference, --reference-csv, --reference-hline or --reference-vline".into(),
         ));
@@ -51,61 +65,25 @@ pub fn check(args: &Args) -> Result<(), CliError> {
     Ok(())
 }
 
-/// The reference the options ask for, a formula curve sampled over `x_range`.
-pub fn build(args: &Args, x_range: Range<f64>) -> Result<Option<Reference>, CliError> {
-    let label = args.reference_label.clone();
-    if let (Some(template), Some(field)) = (&args.reference, &args.reference_field) {
-        let words: Vec<&str> = template.split_whitespace().collect();
-        let Some((name, params)) = words.split_first() else {
-            return Err(CliError(
-                "--reference \"\": name a formula, e.g. \"ribberink --theta {x}\"".into(),
-            ));
-        };
-        if !params.iter().any(|p| p.contains("{x}")) {
-            return Err(CliError(format!(
-                "--reference \"{template}\": put {{x}} where the plotted x goes, e.g. \"{name} --theta {{x}}\""
-            )));
-        }
-        let mut source = "";
-        let mut failure = None;
-        let points = sample(x_range, SAMPLES, |x| {
-            let typed: Vec<String> = params
-                .iter()
-                .map(|p| p.replace("{x}", &format!("{x}")))
-                .collect();
-            match formula::evaluate(name, &typed) {
-                Ok((out, s)) => {
-                    source = s;
-                    match out[field.as_str()].as_f64() {
-                        Some(y) => y,
-                        None => {
-                            let fields: Vec<String> = out
-                                .as_object()
-                                .map(|m| m.keys().cloned().collect())
-                                .unwrap_or_default();
-                            failure.get_or_insert(format!(
-                                "--reference-field {field}: formula `{name}` gives no number {field}; it gives {}",
-                                fields.join(", ")
-                            ));
-                            f64::NAN
-                        }
-                    }
-                }
-                Err(e) => {
-                    failure.get_or_insert(format!("--reference \"{template}\" at x = {x}: {e}"));
-                    f64::NAN
-                }
-            }
-        });
-        if let Some(f) = failure {
-            return Err(CliError(f));
-        }
-        return Ok(Some(Reference::Curve {
-            label: label.unwrap_or_else(|| source.to_string()),
+/// The references the options ask for, formula curves sampled over `x_range`.
+pub fn build(args: &Args, x_range: Range<f64>) -> Result<Vec<Reference>, CliError> {
+    let mut laws = Vec::new();
+    for (k, (template, field)) in args.reference.iter().zip(&args.reference_field).enumerate() {
+        let (source, points) = law(template, field, x_range.clone())?;
+        laws.push(Reference::Curve {
+            label: args
+                .reference_label
+                .get(k)
+                .cloned()
+                .unwrap_or_else(|| source.to_string()),
             points,
-        }));
+            dash: LAW_DASHES[k],
+        });
     }
-    let label = label.unwrap_or_default();
+    if !laws.is_empty() {
+        return Ok(laws);
+    }
+    let label = args.reference_label.first().cloned().unwrap_or_default();
     if let Some(path) = &args.reference_csv {
         let c = data::read_columns(path, &["x", "y"])?;
         let points = c[0]
@@ -114,13 +92,67 @@ pub fn build(args: &Args, x_range: Range<f64>) -> Result<Option<Reference>, CliE
             .filter(|(x, y)| x.is_finite() && y.is_finite())
             .map(|(&x, &y)| (x, y))
             .collect();
-        return Ok(Some(Reference::Points { label, points }));
+        return Ok(vec![Reference::Points { label, points }]);
     }
     if let Some(y) = args.reference_hline {
-        return Ok(Some(Reference::Horizontal { label, y }));
+        return Ok(vec![Reference::Horizontal { label, y }]);
     }
     if let Some(x) = args.reference_vline {
-        return Ok(Some(Reference::Vertical { label, x }));
+        return Ok(vec![Reference::Vertical { label, x }]);
     }
-    Ok(None)
+    Ok(Vec::new())
+}
+
+/// One --reference law: its source and FIELD of its output at each sample of `x_range`.
+fn law(
+    template: &str,
+    field: &str,
+    x_range: Range<f64>,
+) -> Result<(&'static str, Vec<Xy>), CliError> {
+    let words: Vec<&str> = template.split_whitespace().collect();
+    let Some((name, params)) = words.split_first() else {
+        return Err(CliError(
+            "--reference \"\": name a formula, e.g. \"ribberink --theta {x}\"".into(),
+        ));
+    };
+    if !params.iter().any(|p| p.contains("{x}")) {
+        return Err(CliError(format!(
+            "--reference \"{template}\": put {{x}} where the plotted x goes, e.g. \"{name} --theta {{x}}\""
+        )));
+    }
+    let mut source = "";
+    let mut failure = None;
+    let points = sample(x_range, SAMPLES, |x| {
+        let typed: Vec<String> = params
+            .iter()
+            .map(|p| p.replace("{x}", &format!("{x}")))
+            .collect();
+        match formula::evaluate(name, &typed) {
+            Ok((out, s)) => {
+                source = s;
+                match out[field].as_f64() {
+                    Some(y) => y,
+                    None => {
+                        let fields: Vec<String> = out
+                            .as_object()
+                            .map(|m| m.keys().cloned().collect())
+                            .unwrap_or_default();
+                        failure.get_or_insert(format!(
+                            "--reference-field {field}: formula `{name}` gives no number {field}; it gives {}",
+                            fields.join(", ")
+                        ));
+                        f64::NAN
+                    }
+                }
+            }
+            Err(e) => {
+                failure.get_or_insert(format!("--reference \"{template}\" at x = {x}: {e}"));
+                f64::NAN
+            }
+        }
+    });
+    match failure {
+        Some(f) => Err(CliError(f)),
+        None => Ok((source, points)),
+    }
 }

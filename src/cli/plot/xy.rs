@@ -6,6 +6,7 @@
 
 use super::style;
 use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
 use plotters::prelude::*;
 use std::ops::Range;
 
@@ -32,8 +33,13 @@ pub struct Series {
 
 /// Something drawn beside the simulation, in black, with its source as legend entry.
 pub enum Reference {
-    /// A closed-form law sampled over the x range: a solid curve.
-    Curve { label: String, points: Vec<Xy> },
+    /// A closed-form law sampled over the x range: a curve, solid or of dashes and gaps
+    /// of the given lengths (px).
+    Curve {
+        label: String,
+        points: Vec<Xy>,
+        dash: Option<(u32, u32)>,
+    },
     /// Stated values (a paper's table or figure): open triangles.
     Points { label: String, points: Vec<Xy> },
     /// A stated value of y: a dashed horizontal line.
@@ -333,8 +339,22 @@ pub fn draw<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, c: &Chart) -> Res
     for r in &c.references {
         let black = style::REFERENCE;
         let drawn = match r {
-            Reference::Curve { points, .. } => chart
+            Reference::Curve {
+                points, dash: None, ..
+            } => chart
                 .draw_series(LineSeries::new(points.clone(), black.stroke_width(2)))
+                .map_err(msg)?,
+            Reference::Curve {
+                points,
+                dash: Some((dash, gap)),
+                ..
+            } => chart
+                .draw_series(DashedLineSeries::new(
+                    points.clone(),
+                    *dash,
+                    *gap,
+                    black.stroke_width(2),
+                ))
                 .map_err(msg)?,
             Reference::Points { points, .. } => chart
                 .draw_series(
@@ -364,9 +384,23 @@ pub fn draw<DB: DrawingBackend>(area: &DrawingArea<DB, Shift>, c: &Chart) -> Res
         match r {
             Reference::Points { .. } => legend
                 .legend(move |(x, y)| TriangleMarker::new((x + 12, y), 8, black.stroke_width(2))),
-            Reference::Curve { .. } => legend.legend(move |(x, y)| {
+            Reference::Curve { dash: None, .. } => legend.legend(move |(x, y)| {
                 PathElement::new(vec![(x, y), (x + 24, y)], black.stroke_width(2))
             }),
+            Reference::Curve {
+                dash: Some((dash, gap)),
+                ..
+            } => {
+                let (dash, gap) = (*dash, *gap);
+                legend.legend(move |(x, y)| {
+                    DashedPathElement::new(
+                        vec![(x, y), (x + 24, y)],
+                        dash,
+                        gap,
+                        black.stroke_width(2),
+                    )
+                })
+            }
             // A stated value's sample is dashed like its line: two 9 px dashes.
             Reference::Horizontal { .. } | Reference::Vertical { .. } => {
                 legend.legend(move |(x, y)| {
