@@ -223,6 +223,28 @@ fn resume_after_kill_9_equals_an_uninterrupted_campaign() {
     assert_eq!((v["runs"].as_u64(), v["done"].as_u64()), (Some(2), Some(2)));
 }
 
+/// Without --quiet and without a terminal (a log), each run that ends gives one line:
+/// runs done / total, the ETA, and the run's folder and status (spec/campaign.md, "Running").
+#[test]
+fn the_log_names_each_run_that_ended() {
+    let dir = scratch("campaign_log");
+    write_campaign(&dir, SWEEP, "");
+    let out = surfdem(&dir, &words("campaign c.toml --out log --jobs 1"));
+    assert!(out.status.success());
+    let err = String::from_utf8_lossy(&out.stderr);
+    let lines: Vec<&str> = err
+        .lines()
+        .filter(|l| l.starts_with("surfdem campaign:"))
+        .collect();
+    assert_eq!(lines.len(), 2, "{err}");
+    // One job: the runs end in campaign order.
+    for (line, (count, beta)) in lines.iter().zip([("1/2", "0"), ("2/2", "5")]) {
+        let run = format!("log/runs/beta_deg={beta},checkpoint_interval_s=0.001,duration_s=0.006");
+        assert!(line.contains(&format!(": {count} done, ETA ")), "{line}");
+        assert!(line.ends_with(&format!("; ended: {run} (done)")), "{line}");
+    }
+}
+
 /// results.csv is pooled whenever a run finishes: while the second of two runs is
 /// running, it already holds the first run's periods, and only those.
 #[test]

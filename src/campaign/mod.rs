@@ -585,7 +585,7 @@ fn run_all(campaigns: &[Open], jobs: usize, quiet: bool) -> Result<(), CampaignE
                     // A line a run that ended (made, copied or failed), none a deferred one.
                     let ended = matches!(c.rows()[k].status, Status::Done | Status::Failed(_));
                     if !quiet && ended {
-                        progress(campaigns, jobs, bar);
+                        progress(campaigns, jobs, bar, (c, k));
                     }
                 });
             }
@@ -621,8 +621,9 @@ pub fn run_campaign(
 
 /// Runs done / total over `campaigns`, and the ETA of the rest from the particle-steps
 /// per second the finished runs measured, `jobs` at a time: on the bar, or as one stderr
-/// line where there is none (a log).
-fn progress(campaigns: &[Open], jobs: usize, bar: &indicatif::ProgressBar) {
+/// line where there is none (a log), which also names the run that `ended` (campaign,
+/// row) and its status.
+fn progress(campaigns: &[Open], jobs: usize, bar: &indicatif::ProgressBar, ended: (&Open, usize)) {
     let (mut done, mut total, mut left, mut rates) = (0, 0, 0.0, Vec::new());
     for c in campaigns {
         let rows = c.rows();
@@ -645,7 +646,13 @@ fn progress(campaigns: &[Open], jobs: usize, bar: &indicatif::ProgressBar) {
         "unknown".into()
     };
     if bar.is_hidden() {
-        eprintln!("surfdem campaign: {done}/{total} done, ETA {eta}");
+        let (c, k) = ended;
+        let row = &c.rows()[k];
+        eprintln!(
+            "surfdem campaign: {done}/{total} done, ETA {eta}; ended: {} ({})",
+            c.out.join("runs").join(&row.spec.name).display(),
+            row.status
+        );
     } else {
         bar.set_position(done as u64);
         bar.set_message(eta);
