@@ -8,7 +8,8 @@
 # crossing interpolated between the two slopes whose means change sign. fit-within-7.json:
 # the same fit over the runs with |β| ≤ 7° only (`--fit-x-range`), where the seed calls the
 # response close to linear (its line extrapolates where no run on that range changes sign).
-# table.md: both as Markdown, for VALIDATION.md.
+# table.md: both as Markdown, for VALIDATION.md. The y label names the runs' κ_l (eq 3.11's
+# mixing_length_constant: 0.41 unless the scenes set it; spec/fluid.md).
 #   bash campaign/transport/fig-2.3/figure.sh BINARY OUT [DEST]
 # OUT: the --out folder of campaign.toml, or of a sweep of the same keys such as
 # fig-4.6/sawtooth-1.25.toml (running or finished; a β = 0 point must have finished: φ = 0's,
@@ -59,8 +60,11 @@ flat=$(awk -F, 'NR > 1 && $2 == 0 { print $1, $4 }' "$dest/summary.csv" | sort -
 read -r phi0 q0 <<< "$flat"
 first=$(ls -d "$out"/runs/*/ | head -n 1)
 umax=$(sed -n 's/^u_max_m_s = //p' "$first/scene.toml")
+# The mixing-length reading of eq 3.11 (spec/fluid.md): 0.41 unless the scene sets it.
+kappa=$(sed -n 's/^mixing_length_constant = //p' "$first/scene.toml")
+kappa=${kappa:-0.41}
 draw "$bin" "$out" "$dest" fig-2.3 --x $x --y $y --group $group --normalise-by "$q0" \
   --reference-vline 7 --reference-label "seed: sawtooth equilibrium slope ≈ 7°" \
   --title "Net flux against bed slope (eq 2.1, T = 6 s, U_max = $umax m/s; seed Fig. 2.3)" \
   --x-label "bed slope β (°; positive: onshore flow runs uphill)" \
-  --y-label "net flux / flat-bed net flux of φ = $phi0°"
+  --y-label "net flux / flat-bed net flux of φ = $phi0° (κ_l = $kappa)"
