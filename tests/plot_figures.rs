@@ -463,17 +463,21 @@ fn snapshot_draws_every_grain_to_scale_shades_the_wide_ones_and_one_arrow_per_sl
 fn bad_input_gives_one_line_naming_the_file_and_the_field() {
     let dir = scratch("plot_errors");
     campaign(&dir);
+    // Reference options around one law: the --y column first, then the parts.
+    let law = [
+        "--reference",
+        "wilson --theta {x}",
+        "--reference-field",
+        "mass_flux",
+    ];
+    fn with_y<'a>(parts: &[&[&'a str]]) -> Vec<&'a str> {
+        [&["net_flux_kg_m_s"][..], &parts.concat()].concat()
+    }
+    let four_laws = with_y(&[&law.repeat(4)]);
+    let two_laws_one_field = with_y(&[&law[..2], &law]);
+    let law_and_hline = with_y(&[&law, &["--reference-hline", "1", "--reference-label", "x"]]);
+    let two_laws_one_label = with_y(&[&law, &law, &["--reference-label", "x"]]);
     // Each case: the options after `plot . --x domain.beta_deg --y`, and what the line names.
-    let mut four_laws = vec!["net_flux_kg_m_s"];
-    four_laws.extend(
-        [
-            "--reference",
-            "wilson --theta {x}",
-            "--reference-field",
-            "mass_flux",
-        ]
-        .repeat(4),
-    );
     let cases: [(&[&str], &[&str]); 9] = [
         (&four_laws, &["4 --reference", "at most 3"]),
         (&["flux"], &["results.csv", "no column \"flux\""]),
@@ -495,46 +499,13 @@ fn bad_input_gives_one_line_naming_the_file_and_the_field() {
             ],
             &["phi_x", "mass_flux"],
         ),
+        (&two_laws_one_field, &["2 --reference, 1 --reference-field"]),
         (
-            &[
-                "net_flux_kg_m_s",
-                "--reference",
-                "wilson --theta {x}",
-                "--reference",
-                "wilson --theta {x}",
-                "--reference-field",
-                "mass_flux",
-            ],
-            &["2 --reference, 1 --reference-field"],
-        ),
-        (
-            &[
-                "net_flux_kg_m_s",
-                "--reference",
-                "wilson --theta {x}",
-                "--reference-field",
-                "mass_flux",
-                "--reference-hline",
-                "1",
-                "--reference-label",
-                "x",
-            ],
+            &law_and_hline,
             &["--reference and --reference-hline", "one kind"],
         ),
         (
-            &[
-                "net_flux_kg_m_s",
-                "--reference",
-                "wilson --theta {x}",
-                "--reference",
-                "wilson --theta {x}",
-                "--reference-field",
-                "mass_flux",
-                "--reference-field",
-                "mass_flux",
-                "--reference-label",
-                "x",
-            ],
+            &two_laws_one_label,
             &["1 --reference-label for 2 --reference"],
         ),
         (
