@@ -691,6 +691,29 @@ fn campaign_plots_normalise_the_simulated_values_only() {
     );
 }
 
+/// `--y-from-zero` stretches the y axis down to 0: one seed moving 1 and 2.5 (no interval)
+/// gets no tick at 0 (its padded axis starts near 0.9), and with the option it does; the
+/// option without --x/--y is refused.
+#[test]
+fn campaign_plots_can_start_the_y_axis_at_zero() {
+    let dir = scratch("plot_campaign_from_zero");
+    let rows = "name,k,seed,period,transient,q_kg_m\nk1,1,1,1,false,1\nk2,2,1,1,false,2.5\n";
+    std::fs::write(dir.join("results.csv"), rows).unwrap();
+    let args = ["plot", ".", "--x", "k", "--y", "q_kg_m"];
+    let ticks = |extra: &[&str]| {
+        ok(&dir, &[&args[..], extra].concat());
+        numbers(&std::fs::read_to_string(dir.join("q_kg_m-vs-k.svg")).unwrap())
+    };
+    let zoomed = ticks(&[]);
+    assert!(zoomed.iter().all(|&v| v > 0.5), "{zoomed:?}");
+    let from_zero = ticks(&["--y-from-zero"]);
+    assert!(from_zero.contains(&0.0), "{from_zero:?}");
+    // The x ticks (k = 1 … 2) are the same with and without it; only y reaches 0.
+    assert!(from_zero.iter().all(|&v| v >= 0.0), "{from_zero:?}");
+    let e = error(&dir, &["plot", ".", "--y-from-zero"]);
+    assert!(e.contains("--y-from-zero") && e.contains("--x KEY"), "{e}");
+}
+
 /// `plot DIR --series KEY --select KEY2=VALUE [--seed S] [--period N]` (seed Fig. 4.6): a
 /// hand-made campaign of β = 10, −10, 0 × φ = 0, 90 × seeds 1, 2, each run one
 /// `run_folder` (T = 1 s, output every 0.01 s, 2.5 s), the φ = 90, β = 0, seed 1 run still

@@ -45,5 +45,5 @@ for case in king sawtooth; do
   draw "$bin" "$out" "$here" fig-3.4-$case --x $x --y $y "${period[@]}" "${line[@]}" \
     --title "Rate against N_z, $what, T = 6 s, U_max = 1 m/s (seed Fig. 3.4)" \
     --x-label "N_z, the solids fraction at the mixing length's origin (eq 3.11)" \
-    --y-label "time-averaged transport rate (kg m⁻¹ s⁻¹)"
+    --y-label "time-averaged transport rate (kg m⁻¹ s⁻¹)" --y-from-zero
 done

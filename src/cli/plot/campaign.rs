@@ -61,6 +61,7 @@ pub fn figure(args: &Args, x: &str, y: &str) -> Result<Vec<PathBuf>, CliError> {
             None => style::label_from_key(y),
         }),
     );
+    chart.y_from_zero = args.y_from_zero;
     let scaled = |v: f64| divisor.map_or(v, |d| v / d);
     let mut all_x = Vec::new();
     for (k, (g, points)) in groups.iter().enumerate() {

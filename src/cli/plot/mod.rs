@@ -97,6 +97,10 @@ pub struct Args {
     /// Campaign folder: the y axis label (default: from the column's name and unit suffix).
     #[arg(long)]
     pub y_label: Option<String>,
+    /// Campaign folder: the y axis reaches y = 0 (so that a spread is seen beside the
+    /// values' size, e.g. seed Fig. 3.4's "insensitive").
+    #[arg(long)]
+    pub y_from_zero: bool,
     /// Run folder: draw snapshot.svg from the VTK frames (`surfdem run --vtk`); drawn
     /// without asking when the folder has grains.pvd.
     #[arg(long)]
@@ -118,7 +122,7 @@ fn folder_name(dir: &Path) -> String {
 }
 
 /// The campaign-figure options: (flag, given, also used by --series).
-fn campaign_flags(args: &Args) -> [(&'static str, bool, bool); 13] {
+fn campaign_flags(args: &Args) -> [(&'static str, bool, bool); 14] {
     [
         ("--group", args.group.is_some(), false),
         ("--pool", !args.pool.is_empty(), false),
@@ -133,6 +137,7 @@ fn campaign_flags(args: &Args) -> [(&'static str, bool, bool); 13] {
         ("--title", args.title.is_some(), true),
         ("--x-label", args.x_label.is_some(), false),
         ("--y-label", args.y_label.is_some(), false),
+        ("--y-from-zero", args.y_from_zero, false),
     ]
 }
 

@@ -77,6 +77,8 @@ pub struct Chart {
     /// Fixed axis ranges; `None`: padded to the data.
     pub x_range: Option<Range<f64>>,
     pub y_range: Option<Range<f64>>,
+    /// The padded y range also holds y = 0 (a rate's size beside its spread).
+    pub y_from_zero: bool,
 }
 
 impl Chart {
@@ -90,6 +92,7 @@ impl Chart {
             legend: Legend::Best,
             x_range: None,
             y_range: None,
+            y_from_zero: false,
         }
     }
 
@@ -116,6 +119,9 @@ impl Chart {
                 Reference::Horizontal { y, .. } => ys.push(*y),
                 Reference::Vertical { x, .. } => xs.push(*x),
             }
+        }
+        if self.y_from_zero {
+            ys.push(0.0);
         }
         (xs, ys)
     }
