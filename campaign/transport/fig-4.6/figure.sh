@@ -7,7 +7,10 @@
 # 95 % CI and n over seeds; beside them eq 4.13's onset, the flat bed's measured onset times
 # u_c/u_c0 = √(θc/θc0) (`surfdem formula critical-shields`, Φ = 26° as the seed), the
 # seed's onsets (0.80 m/s flat, 0.64 at β = +10°, 0.96 at −10°; sawtooth), the peak over
-# the flat bed's, and the seed's (+50 % at −10°, −25 % at +10°). Writes summary.csv,
+# the flat bed's, and the seed's (+50 % at −10°, −25 % at +10°). The onset and the peak
+# over the flat bed are also taken per seed (each run over the flat-bed run of its φ and
+# seed, whose bed it shares), with their mean and 95 % CI over seeds: the pairing removes
+# the bed-to-bed scatter that the ratio of two means carries. Writes summary.csv,
 # table.md (the same as Markdown) and the figures fig-4.6-sawtooth.{svg,png} (top) and
 # fig-4.6-skewed.{svg,png} (bottom, φ = 0): u∞ and q_x over the second period, one line a
 # slope (seed 1).
@@ -22,12 +25,54 @@ dest=${3:-$here}
 source "$here/../figure-helpers.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+# Per run (seed) over its flat bed of the same φ and seed: $tmp/paired/results.csv holds one
+# row a run, its onset and peak (means over its non-transient periods) over the flat bed's,
+# so that `campaign --summarise` gives each ratio's mean and 95 % CI over seeds.
+mkdir "$tmp/paired"
+awk -F, '
+  # The run name, first, is quoted and holds commas: it is not needed, so it is dropped.
+  { sub(/^"[^"]*",/, "-,") }
+  NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+  $c["transient"] != "true" {
+    k = $c["forcing.eq_2_1.phi_deg"] SUBSEP $c["domain.beta_deg"] SUBSEP $c["seed"]
+    for (j = 1; j <= 2; j++) {
+      col = j == 1 ? "onset_offshore_u_m_s" : "peak_onshore_flux_kg_m_s"
+      if ($c[col] != "") { sum[k, j] += $c[col]; cnt[k, j]++ }
+    }
+    runs[k] = 1
+  }
+  END {
+    print "name,forcing.eq_2_1.phi_deg,domain.beta_deg,seed,period,transient,onset_over_flat,peak_over_flat"
+    for (k in runs) {
+      split(k, f, SUBSEP)
+      flat = f[1] SUBSEP 0 SUBSEP f[3]
+      line = "phi=" f[1] ";beta=" f[2] ";seed=" f[3] "," f[1] "," f[2] "," f[3] ",1,false"
+      for (j = 1; j <= 2; j++) {
+        r = ""
+        if (cnt[k, j] && cnt[flat, j] && sum[flat, j] != 0)
+          r = (sum[k, j] / cnt[k, j]) / (sum[flat, j] / cnt[flat, j])
+        line = line "," r
+      }
+      print line
+    }
+  }
+' "$out/results.csv" > "$tmp/paired/results.csv"
 for y in onset_offshore_u_m_s peak_onshore_flux_kg_m_s; do
   "$bin" campaign --summarise "$out" --x domain.beta_deg --group forcing.eq_2_1.phi_deg --y $y \
     --table "$tmp/$y.csv" --columns phi_deg,beta_deg,tan_beta,mean,ci95,n >/dev/null
 done
+for y in onset_over_flat peak_over_flat; do
+  if awk -F, -v y=$y 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == y) c = i; next }
+      $c != "" { found = 1 } END { exit !found }' "$tmp/paired/results.csv"; then
+    "$bin" campaign --summarise "$tmp/paired" --x domain.beta_deg \
+      --group forcing.eq_2_1.phi_deg --y $y --table "$tmp/$y.csv" \
+      --columns phi_deg,beta_deg,tan_beta,mean,ci95,n >/dev/null
+  else
+    : > "$tmp/$y.csv"
+  fi
+done
 {
-  echo "phi_deg,beta_deg,onset_offshore_mean_m_s,onset_offshore_ci95_m_s,onset_n,onset_eq_4_13_m_s,seed_onset_m_s,peak_onshore_flux_mean_kg_m_s,peak_onshore_flux_ci95_kg_m_s,peak_n,peak_over_flat,seed_peak_over_flat"
+  echo "phi_deg,beta_deg,onset_offshore_mean_m_s,onset_offshore_ci95_m_s,onset_n,onset_eq_4_13_m_s,seed_onset_m_s,onset_over_flat_mean,onset_over_flat_ci95,peak_onshore_flux_mean_kg_m_s,peak_onshore_flux_ci95_kg_m_s,peak_n,peak_over_flat,peak_over_flat_mean,peak_over_flat_ci95,seed_peak_over_flat"
   tail -n +2 "$tmp/peak_onshore_flux_kg_m_s.csv" | while IFS=, read -r phi beta _ peak peak_ci peak_n; do
     row() { awk -F, -v p="$1" -v b="$2" '$1 == p && $2 == b' "$3"; }
     onset=$(row "$phi" "$beta" "$tmp/onset_offshore_u_m_s.csv" | cut -d, -f4-6)
@@ -43,7 +88,10 @@ done
     fi
     case "$beta" in 0) seed_peak=1 ;; 10) seed_peak=0.75 ;; -10) seed_peak=1.5 ;; esac
     [ -n "$onset" ] || onset=",,0"
-    echo "$phi,$beta,$onset,$predicted,$seed_onset,$peak,$peak_ci,$peak_n,$over_flat,$seed_peak"
+    # paired NAME: the mean and 95 % CI over seeds of that per-seed ratio (empty without).
+    paired() { row "$phi" "$beta" "$tmp/$1.csv" | cut -d, -f4,5; }
+    onset_ratio=$(paired onset_over_flat) peak_ratio=$(paired peak_over_flat)
+    echo "$phi,$beta,$onset,$predicted,$seed_onset,${onset_ratio:-,},$peak,$peak_ci,$peak_n,$over_flat,${peak_ratio:-,},$seed_peak"
   done
 } > "$dest/summary.csv"
 # table.md: the same as Markdown for VALIDATION.md (onsets as |u∞|).
@@ -53,13 +101,18 @@ awk -F, '
     return sprintf("%.3f", m < 0 ? -m : m) (c == "" ? "" : sprintf(" ± %.3f", c)) " (" n ")"
   }
   function plain(v) { return v == "" ? "—" : sprintf("%.3f", v < 0 ? -v : v) }
+  function ratio(m, c) {
+    if (m == "") return "—"
+    return sprintf("%.3f", m) (c == "" ? "" : sprintf(" ± %.3f", c))
+  }
   NR == 1 {
-    print "| φ | β | offshore onset \\|u∞\\| (m/s), mean ± 95 % CI (n) | eq 4.13 from the flat bed | seed | peak onshore flux (kg m⁻¹ s⁻¹) | peak over the flat bed | seed |"
-    print "|---|---|---|---|---|---|---|---|"
+    print "| φ | β | offshore onset \\|u∞\\| (m/s), mean ± 95 % CI (n) | eq 4.13 from the flat bed | seed | onset over the flat bed, per seed | peak onshore flux (kg m⁻¹ s⁻¹) | peak over the flat bed: of the means | per seed, mean ± 95 % CI | seed |"
+    print "|---|---|---|---|---|---|---|---|---|---|"
     next
   }
   { print "| " $1 "° | " $2 "° | " cell($3, $4, $5) " | " plain($6) " | " plain($7) " | " \
-      cell($8, $9, $10) " | " ($11 == "" ? "—" : $11) " | " ($12 == "" ? "—" : $12) " |" }
+      ratio($8, $9) " | " cell($10, $11, $12) " | " ($13 == "" ? "—" : $13) " | " \
+      ratio($14, $15) " | " ($16 == "" ? "—" : $16) " |" }
 ' "$dest/summary.csv" > "$dest/table.md"
 first=$(ls -d "$out"/runs/*/ | head -n 1)
 umax=$(sed -n 's/^u_max_m_s = //p' "$first/scene.toml")
