@@ -25,43 +25,14 @@ dest=${3:-$here}
 source "$here/../figure-helpers.sh"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-# Per run (seed) over its flat bed of the same φ and seed: $tmp/paired/results.csv holds one
-# row a run, its onset and peak (means over its non-transient periods) over the flat bed's,
-# so that `campaign --summarise` gives each ratio's mean and 95 % CI over seeds.
-mkdir "$tmp/paired"
-awk -F, '
-  # The run name, first, is quoted and holds commas: it is not needed, so it is dropped.
-  { sub(/^"[^"]*",/, "-,") }
-  NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
-  $c["transient"] != "true" {
-    k = $c["forcing.eq_2_1.phi_deg"] SUBSEP $c["domain.beta_deg"] SUBSEP $c["seed"]
-    for (j = 1; j <= 2; j++) {
-      col = j == 1 ? "onset_offshore_u_m_s" : "peak_onshore_flux_kg_m_s"
-      if ($c[col] != "") { sum[k, j] += $c[col]; cnt[k, j]++ }
-    }
-    runs[k] = 1
-  }
-  END {
-    print "name,forcing.eq_2_1.phi_deg,domain.beta_deg,seed,period,transient,onset_over_flat,peak_over_flat"
-    for (k in runs) {
-      split(k, f, SUBSEP)
-      flat = f[1] SUBSEP 0 SUBSEP f[3]
-      line = "phi=" f[1] ";beta=" f[2] ";seed=" f[3] "," f[1] "," f[2] "," f[3] ",1,false"
-      for (j = 1; j <= 2; j++) {
-        r = ""
-        if (cnt[k, j] && cnt[flat, j] && sum[flat, j] != 0)
-          r = (sum[k, j] / cnt[k, j]) / (sum[flat, j] / cnt[flat, j])
-        line = line "," r
-      }
-      print line
-    }
-  }
-' "$out/results.csv" > "$tmp/paired/results.csv"
+# Per run over the flat-bed run of its φ and seed (figure-helpers.sh, over_flat).
+over_flat "$out/results.csv" "$tmp/paired" domain.beta_deg forcing.eq_2_1.phi_deg "" \
+  onset_offshore_u_m_s peak_onshore_flux_kg_m_s
 for y in onset_offshore_u_m_s peak_onshore_flux_kg_m_s; do
   "$bin" campaign --summarise "$out" --x domain.beta_deg --group forcing.eq_2_1.phi_deg --y $y \
     --table "$tmp/$y.csv" --columns phi_deg,beta_deg,tan_beta,mean,ci95,n >/dev/null
 done
-for y in onset_over_flat peak_over_flat; do
+for y in onset_offshore_u_m_s_over_flat peak_onshore_flux_kg_m_s_over_flat; do
   if awk -F, -v y=$y 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == y) c = i; next }
       $c != "" { found = 1 } END { exit !found }' "$tmp/paired/results.csv"; then
     "$bin" campaign --summarise "$tmp/paired" --x domain.beta_deg \
@@ -90,7 +61,8 @@ done
     [ -n "$onset" ] || onset=",,0"
     # paired NAME: the mean and 95 % CI over seeds of that per-seed ratio (empty without).
     paired() { row "$phi" "$beta" "$tmp/$1.csv" | cut -d, -f4,5; }
-    onset_ratio=$(paired onset_over_flat) peak_ratio=$(paired peak_over_flat)
+    onset_ratio=$(paired onset_offshore_u_m_s_over_flat)
+    peak_ratio=$(paired peak_onshore_flux_kg_m_s_over_flat)
     echo "$phi,$beta,$onset,$predicted,$seed_onset,${onset_ratio:-,},$peak,$peak_ci,$peak_n,$over_flat,${peak_ratio:-,},$seed_peak"
   done
 } > "$dest/summary.csv"
