@@ -40,7 +40,7 @@ over_flat() {
     }
     period == "" ? $c["transient"] != "true" : $c["period"] == period {
       g = group == "" ? "" : $c[group]
-      k = g SUBSEP $c[slope] SUBSEP $c["seed"]
+      k = g SUBSEP ($c[slope] + 0) SUBSEP $c["seed"]  # + 0: "0.0" is the flat bed too
       for (j = 1; j <= n; j++)
         if ($c[col[j]] != "") { sum[k, j] += $c[col[j]]; cnt[k, j]++ }
       runs[k] = 1
