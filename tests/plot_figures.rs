@@ -708,7 +708,8 @@ fn campaign_plots_can_start_the_y_axis_at_zero() {
     assert!(zoomed.iter().all(|&v| v > 0.5), "{zoomed:?}");
     let from_zero = ticks(&["--y-from-zero"]);
     assert!(from_zero.contains(&0.0), "{from_zero:?}");
-    // The x ticks (k = 1 … 2) are the same with and without it; only y reaches 0.
+    // No tick below 0: the axis reaches 0 and its padding, not further (the x ticks are
+    // k = 1 … 2).
     assert!(from_zero.iter().all(|&v| v >= 0.0), "{from_zero:?}");
     let e = error(&dir, &["plot", ".", "--y-from-zero"]);
     assert!(e.contains("--y-from-zero") && e.contains("--x KEY"), "{e}");

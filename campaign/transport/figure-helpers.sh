@@ -64,3 +64,18 @@ over_flat() {
     }
   ' "$results" > "$dir/results.csv"
 }
+
+# over_flat_summary BINARY DIR SLOPE GROUP Y TABLE COLUMNS: the mean and 95 % CI over seeds
+# of over_flat's ratio Y (`BINARY campaign --summarise DIR`, grouped by GROUP unless it is
+# empty) into TABLE, headed COLUMNS; TABLE is left empty when no run has that ratio (no
+# flat-bed run yet, or a value no run reaches, e.g. φ = 0's offshore onset).
+over_flat_summary() {
+  local bin=$1 dir=$2 slope=$3 group=$4 y=$5 table=$6 columns=$7
+  if awk -F, -v y="$y" 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == y) c = i; next }
+      c && $c != "" { found = 1 } END { exit !found }' "$dir/results.csv"; then
+    "$bin" campaign --summarise "$dir" --x "$slope" ${group:+--group "$group"} --y "$y" \
+      --table "$table" --columns "$columns" >/dev/null
+  else
+    : > "$table"
+  fi
+}

@@ -9,8 +9,8 @@
 # raises it. Writes summary.csv (beta_deg,tan_beta,transport_mean_kg_m,transport_ci95_kg_m,n),
 # reference.csv (per β: θc, Ribberink, ours over Ribberink, ours over our flat bed, the
 # same per seed with its 95 % CI (each run over the flat-bed run of its seed and bed:
-# figure-helpers.sh, over_flat) and Ribberink over its flat bed), table.md (the same as Markdown, for VALIDATION.md) and
-# fig-4.2.{svg,png}: every run, the means with their CIs, and the stand-in every degree
+# figure-helpers.sh, over_flat) and Ribberink over its flat bed), table.md (the same as
+# Markdown, for VALIDATION.md) and fig-4.2.{svg,png}: every run, the means with their CIs, and the stand-in every degree
 # (ribberink.csv).
 #   bash campaign/transport/fig-4.2/figure.sh BINARY OUT
 # OUT: the --out folder of campaign.toml (running or finished).
@@ -28,12 +28,7 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 over_flat "$out/results.csv" "$tmp/paired" $x "" 0 $y
 paired=$tmp/paired.csv
-if [ -n "$flat" ]; then
-  "$bin" campaign --summarise "$tmp/paired" --x $x --y ${y}_over_flat --table "$paired" \
-    --columns beta_deg,tan_beta,mean,ci95,n >/dev/null
-else
-  : > "$paired"
-fi
+over_flat_summary "$bin" "$tmp/paired" $x "" ${y}_over_flat "$paired" beta_deg,tan_beta,mean,ci95,n
 flat_ribberink=$(ribberink 0)
 {
   echo "beta_deg,theta_c,ribberink_kg_m,over_ribberink,over_flat,over_flat_per_seed_mean,over_flat_per_seed_ci95,ribberink_over_flat"

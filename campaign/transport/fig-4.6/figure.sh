@@ -33,14 +33,8 @@ for y in onset_offshore_u_m_s peak_onshore_flux_kg_m_s; do
     --table "$tmp/$y.csv" --columns phi_deg,beta_deg,tan_beta,mean,ci95,n >/dev/null
 done
 for y in onset_offshore_u_m_s_over_flat peak_onshore_flux_kg_m_s_over_flat; do
-  if awk -F, -v y=$y 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == y) c = i; next }
-      $c != "" { found = 1 } END { exit !found }' "$tmp/paired/results.csv"; then
-    "$bin" campaign --summarise "$tmp/paired" --x domain.beta_deg \
-      --group forcing.eq_2_1.phi_deg --y $y --table "$tmp/$y.csv" \
-      --columns phi_deg,beta_deg,tan_beta,mean,ci95,n >/dev/null
-  else
-    : > "$tmp/$y.csv"
-  fi
+  over_flat_summary "$bin" "$tmp/paired" domain.beta_deg forcing.eq_2_1.phi_deg $y \
+    "$tmp/$y.csv" phi_deg,beta_deg,tan_beta,mean,ci95,n
 done
 {
   echo "phi_deg,beta_deg,onset_offshore_mean_m_s,onset_offshore_ci95_m_s,onset_n,onset_eq_4_13_m_s,seed_onset_m_s,onset_over_flat_mean,onset_over_flat_ci95,peak_onshore_flux_mean_kg_m_s,peak_onshore_flux_ci95_kg_m_s,peak_n,peak_over_flat,peak_over_flat_mean,peak_over_flat_ci95,seed_peak_over_flat"
