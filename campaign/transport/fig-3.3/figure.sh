@@ -7,7 +7,9 @@
 # series.{svg,png}: the pulses of seed 1, u∞ and q_x against time, one line a U_max.
 #   bash campaign/transport/fig-3.3/figure.sh BINARY OUT [OUT_KAPPA_1]
 # OUT, OUT_KAPPA_1: the --out folders of campaign.toml and kappa-1.toml (running or
-# finished); without OUT_KAPPA_1, or before it has a finished run, κ_l = 1 is left out.
+# finished). Without OUT_KAPPA_1, or before it has a finished run, summary-kappa-1.csv is
+# the first runs' table (first-runs/summary-kappa-1.csv: κ_l = 1, seed 1, folders lost),
+# so reference.csv keeps its ratio, and the figure leaves κ_l = 1 out (it draws run folders).
 set -euo pipefail
 bin=$1 out=$2 k1=${3:-}
 [ -n "$k1" ] && [ -s "$k1/results.csv" ] || k1=""
@@ -19,7 +21,7 @@ columns=u_max_m_s,transport_mean_kg_m,transport_ci95_kg_m,n
 if [ -n "$k1" ]; then
   "$bin" campaign --summarise "$k1" --x $x --y $y --period 0 --table "$here/summary-kappa-1.csv" --columns $columns >/dev/null
 else
-  echo "$columns" > "$here/summary-kappa-1.csv"
+  cp "$here/first-runs/summary-kappa-1.csv" "$here/summary-kappa-1.csv"
 fi
 # Per U_max: Ribberink and Wilson for the same pulse, and each reading's mean / Ribberink.
 mean_at() { awk -F, -v u="$2" 'NR > 1 && $1 == u { print $2 }' "$1"; }
