@@ -1167,3 +1167,52 @@ fn a_plan_schedules_the_pending_runs_on_the_cores_without_running_them() {
         assert!(name == n && near(*start, a) && near(*end, b), "{v}");
     }
 }
+
+/// `--plan` of a queue whose later campaign copies from the folder of an earlier one that
+/// the queue has not made yet (spec/campaign.md, "Plans"): planned as the queue runs it
+/// (that folder made first, empty, so b's run is made, not copied), where the lookup had
+/// failed on the missing `runs` folder; the list may spell the folder otherwise. The same reuse folder outside any queue is refused
+/// as a run refuses it, naming b's file.
+#[test]
+fn a_plan_takes_a_reuse_folder_that_its_queue_makes_first() {
+    let dir = scratch("campaign_plan_reuse");
+    write_named_campaign(&dir, "a.toml", "\"run.duration_s\" = [0.002]\n", "");
+    write_named_campaign(
+        &dir,
+        "b.toml",
+        "\"run.duration_s\" = [0.002]\n",
+        "reuse = [\"out-a\"]",
+    );
+    // b's folder with its scenes (a plan reads them), then a's folder gone again.
+    ok(&dir, &words("campaign a.toml --out out-a --emit slurm"));
+    ok(&dir, &words("campaign b.toml --out out-b --emit slurm"));
+    std::fs::remove_dir_all(dir.join("out-a")).unwrap();
+    // a's folder spelled through `..`: the same folder as b's `reuse` names.
+    let name = dir.file_name().unwrap().to_str().unwrap();
+    let list = format!("a.toml ../{name}/out-a\nb.toml out-b\n");
+    std::fs::write(dir.join("q.list"), list).unwrap();
+    let v = ok(
+        &dir,
+        &words("campaign --queue q.list --plan --jobs 2 --rate 1e6"),
+    );
+    let planned: Vec<&str> = v["runs"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|r| r["campaign"].as_str().unwrap())
+        .collect();
+    assert_eq!(planned.len(), 2, "{v}");
+    assert!(
+        planned[1].ends_with("b.toml") && v["reused"] == serde_json::json!([]),
+        "{v}"
+    );
+    assert!(!dir.join("out-a").exists(), "nothing written");
+    let e = error(
+        &dir,
+        &words("campaign b.toml --out out-b --plan --rate 1e6"),
+    );
+    assert!(
+        e.contains("b.toml") && e.contains("not a campaign folder"),
+        "{e}"
+    );
+}

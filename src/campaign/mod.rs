@@ -553,7 +553,7 @@ fn open_all(
         .map(|(files, (c, lock))| Open::new(files, c, lock, deadline))
         .collect::<Result<Vec<_>, _>>()?;
     for c in &open {
-        reuse::check(&c.path, &c.reuse)?;
+        reuse::check(&c.path, &c.reuse, &[])?;
     }
     Ok(open)
 }

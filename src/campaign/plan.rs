@@ -67,8 +67,10 @@ pub fn plan(
     });
     let mut free = vec![0.0_f64; jobs.max(1)];
     let (mut runs, mut deferred, mut reused, mut core_s) = (vec![], vec![], vec![], 0.0);
+    let outs: Vec<PathBuf> = campaigns.iter().map(|(_, out)| out.clone()).collect();
     for (file, out) in campaigns {
         let campaign = expand::expand(file)?;
+        reuse::check(file, &campaign.reuse, &outs)?;
         let rows = prepare(out, &campaign, false)?;
         let name = |r: &Row| json!({ "campaign": file.display().to_string(), "run": r.spec.name });
         let in_flight = running(out);

@@ -11,7 +11,7 @@
 use super::expand::CampaignError;
 use super::io_error;
 use crate::scene::file::{ForcingSection, SceneFile};
-use std::path::{Path, PathBuf};
+use std::path::{Component, Path, PathBuf};
 
 /// The files of a finished run that are copied, `summary.json` last (a run is finished
 /// once it exists).
@@ -54,10 +54,13 @@ pub fn find(sources: &[PathBuf], scene: &Path) -> Result<Option<PathBuf>, Campai
     let wanted = canonical_scene(scene)?;
     for folder in sources {
         let runs = folder.join("runs");
-        let mut dirs: Vec<PathBuf> = std::fs::read_dir(&runs)
-            .map_err(|e| io_error(&runs, e))?
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .collect();
+        let entries = match std::fs::read_dir(&runs) {
+            Ok(entries) => entries,
+            // A later campaign's folder of the same queue, not made yet (`--plan`).
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => continue,
+            Err(e) => return Err(io_error(&runs, e)),
+        };
+        let mut dirs: Vec<PathBuf> = entries.filter_map(|e| e.ok().map(|e| e.path())).collect();
         dirs.sort();
         for dir in dirs {
             if finished(&dir) && canonical_scene(&dir.join("scene.toml"))? == wanted {
@@ -82,10 +85,36 @@ pub fn copy(src: &Path, dst: &Path) -> Result<(), CampaignError> {
     Ok(())
 }
 
-/// Every folder of `sources` must be a campaign folder (hold campaign.json): a misspelt
-/// one would never give a run.
-pub fn check(campaign: &Path, sources: &[PathBuf]) -> Result<(), CampaignError> {
-    match sources.iter().find(|s| !s.join("campaign.json").exists()) {
+/// `path` made absolute with `.` and `..` taken out by its words, so that a folder not made
+/// yet compares with another spelling of it (a symbolic link is not followed).
+fn lexical(path: &Path) -> PathBuf {
+    let mut out = PathBuf::new();
+    for part in std::path::absolute(path)
+        .unwrap_or_else(|_| path.to_path_buf())
+        .components()
+    {
+        match part {
+            Component::CurDir => {}
+            Component::ParentDir => {
+                out.pop();
+            }
+            part => out.push(part),
+        }
+    }
+    out
+}
+
+/// Every folder of `sources` must be a campaign folder (hold campaign.json), or one of
+/// `queued`, the out folders of the queue it runs in (made before any run starts): a
+/// misspelt one would never give a run.
+pub fn check(
+    campaign: &Path,
+    sources: &[PathBuf],
+    queued: &[PathBuf],
+) -> Result<(), CampaignError> {
+    let queued: Vec<PathBuf> = queued.iter().map(|q| lexical(q)).collect();
+    let missing = |s: &&PathBuf| !s.join("campaign.json").exists() && !queued.contains(&lexical(s));
+    match sources.iter().find(missing) {
         Some(s) => Err(io_error(
             campaign,
             format!(
