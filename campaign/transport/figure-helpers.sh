@@ -12,6 +12,15 @@ draw() {
   done
 }
 
+# scene_value OUT KEY [DEFAULT]: KEY's value (the bare key, e.g. u_max_m_s) in the scene of
+# the first run folder of the campaign folder OUT, DEFAULT when that scene leaves it out.
+scene_value() {
+  local first value
+  first=$(ls -d "$1"/runs/*/ | head -n 1)
+  value=$(sed -n "s/^$2 = //p" "$first/scene.toml")
+  echo "${value:-${3:-}}"
+}
+
 # table_and_fit BINARY OUT DEST X GROUP Y COLUMNS FIT: DEST/summary.csv (one row a point,
 # headed COLUMNS) and DEST/fit.json (`--fit FIT`) of `BINARY campaign --summarise OUT`.
 table_and_fit() {

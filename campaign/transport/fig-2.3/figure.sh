@@ -58,11 +58,9 @@ table_and_fit "$bin" "$out" "$dest" $x $group $y \
 flat=$(awk -F, 'NR > 1 && $2 == 0 { print $1, $4 }' "$dest/summary.csv" | sort -g | head -n 1)
 [ -n "$flat" ] || { echo "figure.sh: no finished beta = 0 run in $out" >&2; exit 2; }
 read -r phi0 q0 <<< "$flat"
-first=$(ls -d "$out"/runs/*/ | head -n 1)
-umax=$(sed -n 's/^u_max_m_s = //p' "$first/scene.toml")
+umax=$(scene_value "$out" u_max_m_s)
 # The mixing-length reading of eq 3.11 (spec/fluid.md): 0.41 unless the scene sets it.
-kappa=$(sed -n 's/^mixing_length_constant = //p' "$first/scene.toml")
-kappa=${kappa:-0.41}
+kappa=$(scene_value "$out" mixing_length_constant 0.41)
 draw "$bin" "$out" "$dest" fig-2.3 --x $x --y $y --group $group --normalise-by "$q0" \
   --reference-vline 7 --reference-label "seed: sawtooth equilibrium slope ≈ 7°" \
   --title "Net flux against bed slope (eq 2.1, T = 6 s, U_max = $umax m/s; seed Fig. 2.3)" \

@@ -12,18 +12,22 @@
 # figure-helpers.sh, over_flat) and Ribberink over its flat bed), table.md (the same as
 # Markdown, for VALIDATION.md) and fig-4.2.{svg,png}: every run, the means with their CIs, and the stand-in every degree
 # (ribberink.csv).
-#   bash campaign/transport/fig-4.2/figure.sh BINARY OUT
-# OUT: the --out folder of campaign.toml (running or finished).
+# The title names the runs' κ_l (eq 3.11's mixing_length_constant: 0.41 unless the scenes
+# set it; spec/fluid.md).
+#   bash campaign/transport/fig-4.2/figure.sh BINARY OUT [DEST]
+# OUT: the --out folder of campaign.toml or kappa-1.toml (running or finished); DEST: where
+# the tables and figure go (default: beside this script).
 set -euo pipefail
 bin=$1 out=$2
 here=$(cd "$(dirname "$0")" && pwd)
+dest=${3:-$here}
 source "$here/../figure-helpers.sh"
 x=domain.beta_deg y=onshore_transport_kg_m u=1.1
-"$bin" campaign --summarise "$out" --x $x --y $y --period 0 --table "$here/summary.csv" \
+"$bin" campaign --summarise "$out" --x $x --y $y --period 0 --table "$dest/summary.csv" \
   --columns beta_deg,tan_beta,transport_mean_kg_m,transport_ci95_kg_m,n >/dev/null
 theta_c() { "$bin" formula critical-shields --beta-deg "$(awk -v b="$1" 'BEGIN { print -b }')" | jq .theta_c; }
 ribberink() { "$bin" formula half-sine-transport --u-max $u --theta-c "$(theta_c "$1")" | jq .transport_kg_m; }
-flat=$(awk -F, 'NR > 1 && $1 == 0 { print $3 }' "$here/summary.csv")
+flat=$(awk -F, 'NR > 1 && $1 == 0 { print $3 }' "$dest/summary.csv")
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 over_flat "$out/results.csv" "$tmp/paired" $x "" 0 $y
@@ -32,13 +36,13 @@ over_flat_summary "$bin" "$tmp/paired" $x "" ${y}_over_flat "$paired" beta_deg,t
 flat_ribberink=$(ribberink 0)
 {
   echo "beta_deg,theta_c,ribberink_kg_m,over_ribberink,over_flat,over_flat_per_seed_mean,over_flat_per_seed_ci95,ribberink_over_flat"
-  tail -n +2 "$here/summary.csv" | while IFS=, read -r beta _ mean _; do
+  tail -n +2 "$dest/summary.csv" | while IFS=, read -r beta _ mean _; do
     r=$(ribberink "$beta")
     p=$(awk -F, -v b="$beta" '$1 == b { printf "%.3f,%s", $3, ($4 == "" ? "" : sprintf("%.3f", $4)) }' "$paired")
     awk -v b="$beta" -v t="$(theta_c "$beta")" -v r="$r" -v m="$mean" -v f="$flat" -v fr="$flat_ribberink" -v p="${p:-,}" 'BEGIN {
       printf "%s,%.4f,%.4f,%.3f,%s,%s,%.3f\n", b, t, r, m / r, (f == "" ? "" : sprintf("%.3f", m / f)), p, r / fr }'
   done
-} > "$here/reference.csv"
+} > "$dest/reference.csv"
 # table.md: summary.csv and reference.csv side by side, as Markdown.
 awk -F, 'NR == FNR { if (FNR > 1) cell[$1] = sprintf("%.4f", $3) ($4 == "" ? "" : sprintf(" ± %.4f", $4)) " (" $5 ")"; next }
   FNR == 1 {
@@ -48,10 +52,11 @@ awk -F, 'NR == FNR { if (FNR > 1) cell[$1] = sprintf("%.4f", $3) ($4 == "" ? "" 
   }
   { print "| " $1 "° | " cell[$1] " | " $2 " | " $3 " | " $4 " | " ($5 == "" ? "—" : $5) " | " \
       ($6 == "" ? "—" : $6 ($7 == "" ? "" : " ± " $7)) " | " $8 " |" }
-' "$here/summary.csv" "$here/reference.csv" > "$here/table.md"
-{ echo x,y; for beta in $(seq -10 10); do echo "$beta,$(ribberink "$beta")"; done; } > "$here/ribberink.csv"
-draw "$bin" "$out" "$here" fig-4.2 --x $x --y $y --period 0 \
-  --reference-csv "$here/ribberink.csv" \
+' "$dest/summary.csv" "$dest/reference.csv" > "$dest/table.md"
+{ echo x,y; for beta in $(seq -10 10); do echo "$beta,$(ribberink "$beta")"; done; } > "$dest/ribberink.csv"
+kappa=$(scene_value "$out" mixing_length_constant 0.41)
+draw "$bin" "$out" "$dest" fig-4.2 --x $x --y $y --period 0 \
+  --reference-csv "$dest/ribberink.csv" \
   --reference-label "Ribberink (1998), Swart f_w, θc(β) of eq 4.13" \
-  --title "King pulse over a sloping bed, U_max = $u m/s, T = 5 s (seed Fig. 4.2 bottom)" \
+  --title "King pulse over a sloping bed, U_max = $u m/s, T = 5 s, κ_l = $kappa (seed Fig. 4.2 bottom)" \
   --x-label "bed slope β (degrees; > 0: the pulse runs uphill)" --y-label "onshore transport of the pulse (kg/m)"

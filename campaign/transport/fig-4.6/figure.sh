@@ -80,8 +80,7 @@ awk -F, '
       ratio($8, $9) " | " cell($10, $11, $12) " | " ($13 == "" ? "—" : $13) " | " \
       ratio($14, $15) " | " ($16 == "" ? "—" : $16) " |" }
 ' "$dest/summary.csv" > "$dest/table.md"
-first=$(ls -d "$out"/runs/*/ | head -n 1)
-umax=$(sed -n 's/^u_max_m_s = //p' "$first/scene.toml")
+umax=$(scene_value "$out" u_max_m_s)
 for case in "90 sawtooth" "0 skewed"; do
   set -- $case
   awk -F, -v p="$1" 'NR > 1 && $1 == p { found = 1 } END { exit !found }' "$dest/summary.csv" ||
