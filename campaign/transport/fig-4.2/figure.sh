@@ -58,5 +58,5 @@ kappa=$(scene_value "$out" mixing_length_constant 0.41)
 draw "$bin" "$out" "$dest" fig-4.2 --x $x --y $y --period 0 \
   --reference-csv "$dest/ribberink.csv" \
   --reference-label "Ribberink (1998), Swart f_w, θc(β) of eq 4.13" \
-  --title "King pulse over a sloping bed, U_max = $u m/s, T = 5 s, κ_l = $kappa (seed Fig. 4.2 bottom)" \
+  --title "King pulse on a slope, U_max = $u m/s, T = 5 s, κ_l = $kappa (seed Fig. 4.2 bottom)" \
   --x-label "bed slope β (degrees; > 0: the pulse runs uphill)" --y-label "onshore transport of the pulse (kg/m)"
