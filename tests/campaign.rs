@@ -325,8 +325,8 @@ fn results_periods_are_recomputed_from_flux_csv_and_equal_the_summary() {
             cells += 1;
         }
     }
-    // 2 runs × 2 periods × 16 statistics.
-    assert_eq!(cells, 64, "{results}");
+    // 2 runs × 2 periods × 18 statistics.
+    assert_eq!(cells, 72, "{results}");
     for run in std::fs::read_dir(dir.join("out/runs")).unwrap() {
         let summary = run.unwrap().path().join("summary.json");
         let mut s: serde_json::Value = serde_json::from_str(&read(&summary)).unwrap();
@@ -419,6 +419,31 @@ fn summarise_gives_the_mean_and_student_t_interval_over_seeds() {
         e.contains("no column \"beta\"") && e.contains("domain.beta_deg"),
         "{e}"
     );
+}
+
+/// The seed's half-period protocol (spec/wave-statistics.md): y = half_period_transport_kg_m
+/// takes every period, transient included, weighted by its counted half periods, so run a
+/// (period 0 with one half at 1, period 1 with two at mean 4) gives (1 + 2·4)/3 = 3 and run b
+/// (no counted half in period 0, one at 6, one at 0) gives 3; an empty cell is skipped.
+#[test]
+fn summarise_weights_the_half_period_protocol_by_counted_halves() {
+    let dir = scratch("campaign_summarise_half_periods");
+    let rows = "name,x,seed,period,transient,counted_half_periods,half_period_transport_kg_m\n\
+                a,1,1,0,true,1,1\na,1,1,1,false,2,4\n\
+                b,1,2,0,true,0,\nb,1,2,1,false,1,6\nb,1,2,2,false,1,0\n";
+    std::fs::write(dir.join("results.csv"), rows).unwrap();
+    let v = ok(
+        &dir,
+        &words("campaign --summarise . --x x --y half_period_transport_kg_m"),
+    );
+    let p = &v["points"][0];
+    let values: Vec<f64> = p["values"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    assert_eq!(values, [3.0, 3.0], "{v}");
 }
 
 /// `--summarise A B --period 0`: the runs of two folders pooled, each contributing its

@@ -134,3 +134,61 @@ fn onset_is_u_inf_where_the_flux_first_exceeds_0_1_in_each_half_cycle() {
     assert!(p[2].onset_onshore_u_m_s.is_some());
     assert_eq!(p[2].onset_offshore_u_m_s, None); // 0.2 × (1 − 0.7) = 0.06 < 0.1
 }
+
+/// The seed's half-period protocol (§3.3.2, spec/wave-statistics.md) on hand-built runs.
+/// A sine flow u = sin(2πt/T) with flux q = Q_k sin(2πt/T) in half period k (k = 0, 1, …):
+/// every half flows, so period 0 counts only its second half; the transport along the flow
+/// of half k is (2 Q_k T/π)·(1/2)·… = Q_k T/π in magnitude, positive for both signs of u
+/// (sand moving with the flow). King's pulses (u = 0 in each second half) count only the
+/// pulses after the first. Tolerance: the midpoint-free Riemann sum of sin over a half
+/// period is exact to O(dt²)·QT ≈ 1e-5 relative at 600 samples a period.
+#[test]
+fn half_period_protocol_counts_flowing_halves_after_the_first() {
+    use surfdem::observe::periods::half_period_mean;
+    let (t_wave, n) = (5.0, 600);
+    let dt = t_wave / n as f64;
+    let amplitudes = [9.0, 1.0, 2.0, 3.0, 4.0, 5.0]; // per half period; the first is excluded
+    let run = |pulse: bool| -> Vec<Sample> {
+        (0..3 * n)
+            .map(|i| {
+                let t = i as f64 * dt;
+                let w = (2.0 * PI * t / t_wave).sin();
+                let half = i / (n / 2);
+                let u = if pulse && half % 2 == 1 { 0.0 } else { w };
+                Sample {
+                    t,
+                    u,
+                    a: 0.0,
+                    q: amplitudes[half] * w,
+                    q_y: 0.0,
+                }
+            })
+            .collect()
+    };
+    let unit = t_wave / PI; // ∫ |sin(2πt/T)| over a half period
+    let close = |a: f64, b: f64| (a - b).abs() < 1e-4 * b.abs();
+
+    let p = period_stats(&run(false), dt, t_wave);
+    assert_eq!(
+        p.iter().map(|s| s.counted_half_periods).collect::<Vec<_>>(),
+        [1, 2, 2]
+    );
+    assert!(close(p[0].half_period_transport_kg_m.unwrap(), 1.0 * unit));
+    assert!(close(p[1].half_period_transport_kg_m.unwrap(), 2.5 * unit));
+    let (count, mean) = half_period_mean(&p).unwrap();
+    assert_eq!(count, 5);
+    assert!(close(mean, 3.0 * unit), "{mean} vs {}", 3.0 * unit);
+
+    // King's pulses: halves 1, 3, 5 carry no flow (their flux is ignored), so the pulses of
+    // periods 1 and 2 count: (2 + 4)/2.
+    let p = period_stats(&run(true), dt, t_wave);
+    assert_eq!(
+        p.iter().map(|s| s.counted_half_periods).collect::<Vec<_>>(),
+        [0, 1, 1]
+    );
+    assert_eq!(p[0].half_period_transport_kg_m, None);
+    let (count, mean) = half_period_mean(&p).unwrap();
+    assert_eq!(count, 2);
+    assert!(close(mean, 3.0 * unit));
+    assert_eq!(half_period_mean(&p[..1]), None);
+}

@@ -201,14 +201,16 @@ fn series(g: &mut Gen) -> SeriesWave {
 }
 
 fn forcing(g: &mut Gen) -> ForcingSection {
-    match u8::arbitrary(g) % 5 {
+    let half_sine = |g: &mut Gen| HalfSineWave {
+        period_s: finite(g),
+        u_max_m_s: finite(g),
+        direction_deg: finite(g),
+    };
+    match u8::arbitrary(g) % 6 {
         0 => ForcingSection::Eq21(series(g)),
         1 => ForcingSection::Eq314Literal(series(g)),
-        2 => ForcingSection::KingHalfSine(HalfSineWave {
-            period_s: finite(g),
-            u_max_m_s: finite(g),
-            direction_deg: finite(g),
-        }),
+        2 => ForcingSection::KingHalfSine(half_sine(g)),
+        5 => ForcingSection::Sine(half_sine(g)),
         3 => ForcingSection::SteadyPressureGradient(SteadyGradient {
             a_x_m_s2: finite(g),
             a_y_m_s2: finite(g),

@@ -10,7 +10,7 @@ use surfdem::theory::waveform::{HarmonicSeries, Waveform};
 const T: f64 = 6.0; // seed: T = 6 s for every waveform
 const PHIS: [f64; 5] = [0.0, PI / 8.0, FRAC_PI_4, 3.0 * PI / 8.0, FRAC_PI_2];
 
-/// The four waveform kinds with U_max = 1 m/s (the seed's value) at φ = π/4.
+/// The five waveform kinds with U_max = 1 m/s (the seed's value) at φ = π/4.
 fn all_kinds() -> Vec<(&'static str, Waveform)> {
     vec![
         ("eq2.1", Waveform::eq_2_1(T, FRAC_PI_4, 1.0).unwrap()),
@@ -19,6 +19,7 @@ fn all_kinds() -> Vec<(&'static str, Waveform)> {
             Waveform::eq_3_14_literal(T, FRAC_PI_4, 1.0).unwrap(),
         ),
         ("king", Waveform::king_half_sine(T, 1.0).unwrap()),
+        ("sine", Waveform::sine(T, 1.0).unwrap()),
         ("steady", Waveform::steady(T, 0.7).unwrap()),
     ]
 }
@@ -157,6 +158,34 @@ fn king_half_sine_pulse_shape() {
         "periodic"
     );
     assert_eq!(w.acceleration(0.6 * T), 0.0);
+}
+
+/// The continuous reading of King's waves (seed §3.3.2, spec/waveforms.md): u = U sin ωt in
+/// both halves, so a rest start is at t = 0 and the second half is the offshore mirror of
+/// the first. Tolerances: a few ulps of U (sin is correctly rounded to within 1 ulp).
+#[test]
+fn sine_is_one_harmonic_with_zero_upcrossing_at_zero() {
+    let (u, w) = (1.1, Waveform::sine(T, 1.1).unwrap());
+    let omega = TAU / T;
+    assert_eq!(w.velocity(0.0), 0.0);
+    assert_eq!(w.zero_upcrossing(), Some(0.0));
+    for i in 0..97 {
+        let t = T * i as f64 / 97.0;
+        assert!(
+            (w.velocity(t) - u * (omega * t).sin()).abs() < 1e-15,
+            "u at {t}"
+        );
+        assert!(
+            (w.acceleration(t) - u * omega * (omega * t).cos()).abs() < 1e-14,
+            "a at {t}"
+        );
+        assert!(
+            (w.velocity(t + 0.5 * T) + w.velocity(t)).abs() < 1e-14,
+            "odd half at {t}"
+        );
+    }
+    assert!((w.velocity(T / 4.0) - u).abs() < 1e-15);
+    assert!(Waveform::sine(0.0, 1.0).is_err() && Waveform::sine(T, -1.0).is_err());
 }
 
 /// ⟨u³⟩ of u = Σ A_k cos(kθ + p_k) from its Fourier coefficients: writing each cosine as two

@@ -115,7 +115,7 @@ pub fn write_manifest(out: &Path, axes: &[String], rows: &[Row]) -> Result<(), C
 }
 
 /// The per-period statistics that results.csv carries (`PeriodStats`).
-const PERIOD_COLUMNS: [&str; 16] = [
+const PERIOD_COLUMNS: [&str; 18] = [
     "period",
     "transient",
     "net_flux_kg_m_s",
@@ -132,6 +132,8 @@ const PERIOD_COLUMNS: [&str; 16] = [
     "impulse_m_s",
     "onset_onshore_u_m_s",
     "onset_offshore_u_m_s",
+    "counted_half_periods",
+    "half_period_transport_kg_m",
 ];
 
 /// Writes `DIR/results.csv` from the finished runs: each one's periods recomputed from its

@@ -9,6 +9,11 @@
 //! standard deviation s and CI half-width t(0.975, n − 1) s / √n. Several folders pool
 //! their runs (repeats of one setting run in separate campaigns); a run name in two of
 //! them is refused.
+//!
+//! The seed's half-period protocol (§3.3.2; spec/wave-statistics.md): y =
+//! `half_period_transport_kg_m` takes every period (its counting already drops the run's
+//! first half period) unless `--period` names one, and weights each period by its
+//! `counted_half_periods`, so a run contributes the mean over its counted half periods.
 
 use super::expand::CampaignError;
 use crate::observe::fit::FitError;
@@ -57,7 +62,8 @@ pub fn grouped(q: &Query) -> Result<Vec<(String, Vec<Point>)>, CampaignError> {
     let mut groups: BTreeMap<String, BTreeMap<String, Runs>> = BTreeMap::new();
     for (name, r) in runs {
         let (values, names) = groups.entry(r.group).or_default().entry(r.x).or_default();
-        values.push(r.y.iter().sum::<f64>() / r.y.len() as f64);
+        let weight: f64 = r.y.iter().map(|(_, w)| w).sum();
+        values.push(r.y.iter().map(|(v, w)| v * w).sum::<f64>() / weight);
         names.push(name);
     }
     let numeric = |s: &str| s.parse::<f64>().unwrap_or(f64::NAN);
@@ -179,8 +185,12 @@ struct Run {
     dir: usize,
     group: String,
     x: String,
-    y: Vec<f64>,
+    /// The periods' values of y and their weights (1, or the counted half periods).
+    y: Vec<(f64, f64)>,
 }
+
+/// The y column whose periods are weighted by their counted half periods.
+const HALF_PERIOD_COLUMN: &str = "half_period_transport_kg_m";
 
 /// Reads the runs of `dirs[d]/results.csv` into `runs` (see [`grouped`]).
 fn read_runs(q: &Query, d: usize, runs: &mut BTreeMap<String, Run>) -> Result<(), CampaignError> {
@@ -206,6 +216,11 @@ fn read_runs(q: &Query, d: usize, runs: &mut BTreeMap<String, Run>) -> Result<()
     };
     let (cx, cy, cname) = (col(x)?, col(y)?, col("name")?);
     let (ctrans, cperiod) = (col("transient")?, col("period")?);
+    let cweight = if y == HALF_PERIOD_COLUMN {
+        Some(col("counted_half_periods")?)
+    } else {
+        None
+    };
     // A group key this folder did not sweep is read from each run's scene (its value there,
     // defaults included), so a campaign at the base value pools with one that swept it.
     let cgroup = match group {
@@ -216,7 +231,7 @@ fn read_runs(q: &Query, d: usize, runs: &mut BTreeMap<String, Run>) -> Result<()
         let rec = rec.map_err(|e| err(e.to_string()))?;
         let wanted = match period {
             Some(p) => rec[cperiod].parse::<usize>().ok() == Some(p),
-            None => &rec[ctrans] != "true",
+            None => cweight.is_some() || &rec[ctrans] != "true",
         };
         if !wanted || rec[cy].is_empty() {
             continue;
@@ -259,7 +274,17 @@ fn read_runs(q: &Query, d: usize, runs: &mut BTreeMap<String, Run>) -> Result<()
                 dirs[entry.dir].display()
             )));
         }
-        entry.y.push(v);
+        let weight = match cweight {
+            Some(c) => rec[c].parse::<f64>().map_err(|_| {
+                err(format!(
+                    "row {}: counted_half_periods = {:?} is not a number",
+                    k + 2,
+                    &rec[c]
+                ))
+            })?,
+            None => 1.0,
+        };
+        entry.y.push((v, weight));
     }
     Ok(())
 }

@@ -16,6 +16,14 @@
 //! sample whose flux exceeds [`ONSET_FLUX`] in the direction of the flow. Period 0 is
 //! flagged transient: the seed discards the first half period for the size sorting of
 //! the initial bed.
+//!
+//! The seed's King protocol (§3.3.2: "mean rates calculated from at least three half
+//! periods, and transport rates during the first half period of a simulation are
+//! excluded"): a half period [kT, kT + T/2) or [kT + T/2, (k+1)T) *counts* when the free
+//! stream flows in it (some |u∞| > 0) and it is not the run's first; its transport is
+//! along its flow, sign(Σ u∞) ∫ q_x dt. Each period carries how many of its halves count
+//! and their mean transport; the run's protocol value is the mean over every counted half
+//! ([`half_period_mean`]; spec/wave-statistics.md, "The half-period protocol").
 
 use crate::theory::wave_stats::WaveStats;
 use serde::Serialize;
@@ -67,6 +75,10 @@ pub struct PeriodStats {
     pub peak_offshore_flux_kg_m_s: f64,
     pub first_half_transport_kg_m: f64,
     pub second_half_transport_kg_m: f64,
+    /// How many of this period's two halves count in the seed's protocol (0–2).
+    pub counted_half_periods: usize,
+    /// Mean transport along the flow of this period's counted halves (None if none count).
+    pub half_period_transport_kg_m: Option<f64>,
     pub mean_u_cubed_m3_s3: Option<f64>,
     pub a_spike_m_s2: Option<f64>,
     pub impulse_m_s: Option<f64>,
@@ -74,6 +86,27 @@ pub struct PeriodStats {
     pub onset_onshore_u_m_s: Option<f64>,
     /// u∞ (negative) at incipient motion in the offshore part.
     pub onset_offshore_u_m_s: Option<f64>,
+}
+
+/// Transport of one half period along its flow: sign(Σ u∞) ∫ q_x dt (kg m⁻¹).
+fn along_flow_transport(half: &[Sample], dt: f64) -> f64 {
+    let sign = half.iter().map(|x| x.u).sum::<f64>().signum();
+    sign * half.iter().map(|x| x.q).sum::<f64>() * dt
+}
+
+/// The seed's protocol over a run's periods: (counted half periods, their mean transport
+/// along the flow, kg m⁻¹), `None` when no half period counts. The seed asks for at least
+/// three (§3.3.2); the count is reported so the caller can hold a run to that.
+pub fn half_period_mean(periods: &[PeriodStats]) -> Option<(usize, f64)> {
+    let n: usize = periods.iter().map(|p| p.counted_half_periods).sum();
+    let sum: f64 = periods
+        .iter()
+        .filter_map(|p| {
+            p.half_period_transport_kg_m
+                .map(|m| m * p.counted_half_periods as f64)
+        })
+        .sum();
+    (n > 0).then(|| (n, sum / n as f64))
 }
 
 /// Statistics of every complete period of length `period` in `samples` taken every `dt`.
@@ -96,6 +129,11 @@ pub fn period_stats(samples: &[Sample], dt: f64, period: f64) -> Vec<PeriodStats
             let u: Vec<f64> = s.iter().map(|x| x.u).collect();
             let a: Vec<f64> = s.iter().map(|x| x.a).collect();
             let wave = WaveStats::from_samples(&u, &a, dt).ok();
+            let counted: Vec<f64> = [(&s[..half], 0), (&s[half..], 1)]
+                .into_iter()
+                .filter(|&(h, i)| (k, i) != (0, 0) && h.iter().any(|x| x.u != 0.0))
+                .map(|(h, _)| along_flow_transport(h, dt))
+                .collect();
             let q_c = q.iter().map(|x| x.abs()).sum::<f64>() * dt;
             let q_t = -s.iter().map(|x| x.q_y).sum::<f64>() * dt;
             PeriodStats {
@@ -113,6 +151,9 @@ pub fn period_stats(samples: &[Sample], dt: f64, period: f64) -> Vec<PeriodStats
                 peak_offshore_flux_kg_m_s: q.iter().fold(0.0, |m: f64, &x| m.min(x)),
                 first_half_transport_kg_m: integral(&q[..half]),
                 second_half_transport_kg_m: integral(&q[half..]),
+                counted_half_periods: counted.len(),
+                half_period_transport_kg_m: (!counted.is_empty())
+                    .then(|| counted.iter().sum::<f64>() / counted.len() as f64),
                 mean_u_cubed_m3_s3: wave.map(|w| w.u3),
                 a_spike_m_s2: wave.and_then(|w| w.a_spike),
                 impulse_m_s: wave.and_then(|w| w.impulse.map(|i| i.value)),

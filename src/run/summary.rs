@@ -3,7 +3,7 @@
 //! golden snapshots and the resume test compare.
 
 use super::state::RunState;
-use crate::observe::periods::{period_stats, PeriodStats, Sample};
+use crate::observe::periods::{half_period_mean, period_stats, PeriodStats, Sample};
 use crate::scene::{file::SceneFile, Scene};
 use crate::sim::Model;
 use serde_json::json;
@@ -80,6 +80,9 @@ pub fn summary(
             "peak_q_x_kg_m_s": peak,
             "max_overlap_fraction": model.world().map_or(0.0, |w| w.stats().max_overlap_fraction),
         },
+        "half_period_protocol": periods.as_deref().and_then(half_period_mean).map(|(n, mean)| {
+            json!({ "counted_half_periods": n, "mean_transport_kg_m": mean })
+        }),
         "periods": periods,
         "final_state_hash": state_hash(model),
     })

@@ -248,6 +248,9 @@ pub enum ForcingSection {
     /// King (1991) half-cycle sine pulses.
     #[serde(rename = "king_half_sine")]
     KingHalfSine(HalfSineWave),
+    /// A pure sine of the same keys (the continuous reading of King's waves, spec/waveforms.md).
+    #[serde(rename = "sine")]
+    Sine(HalfSineWave),
     /// Constant a∞ (a steady current builds up until the bed stress balances it).
     #[serde(rename = "steady_pressure_gradient")]
     SteadyPressureGradient(SteadyGradient),
@@ -262,7 +265,7 @@ impl ForcingSection {
     pub fn period_s(&self) -> Option<f64> {
         match self {
             ForcingSection::Eq21(w) | ForcingSection::Eq314Literal(w) => Some(w.period_s),
-            ForcingSection::KingHalfSine(w) => Some(w.period_s),
+            ForcingSection::KingHalfSine(w) | ForcingSection::Sine(w) => Some(w.period_s),
             _ => None,
         }
     }
@@ -280,6 +283,7 @@ pub struct SeriesWave {
     pub direction_deg: f64,
 }
 
+/// The keys of `[forcing.king_half_sine]` and `[forcing.sine]`.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct HalfSineWave {

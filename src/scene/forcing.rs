@@ -61,9 +61,13 @@ pub(super) fn forcing(s: &LoadedScene, f: &ForcingSection) -> Result<Forcing, Sc
                 Some(w.phi_deg),
             )?
         }
-        ForcingSection::KingHalfSine(w) => wave_keys(
+        ForcingSection::KingHalfSine(w) | ForcingSection::Sine(w) => wave_keys(
             s,
-            "king_half_sine",
+            if matches!(f, ForcingSection::Sine(_)) {
+                "sine"
+            } else {
+                "king_half_sine"
+            },
             [w.period_s, w.u_max_m_s, w.direction_deg],
             None,
         )?,
@@ -83,6 +87,11 @@ pub(super) fn forcing(s: &LoadedScene, f: &ForcingSection) -> Result<Forcing, Sc
         ForcingSection::KingHalfSine(w) => wave(
             "king_half_sine",
             Waveform::king_half_sine(w.period_s, w.u_max_m_s),
+            w.direction_deg,
+        ),
+        ForcingSection::Sine(w) => wave(
+            "sine",
+            Waveform::sine(w.period_s, w.u_max_m_s),
             w.direction_deg,
         ),
         ForcingSection::SteadyPressureGradient(p) => Ok(Forcing::PressureGradient {

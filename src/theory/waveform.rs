@@ -4,6 +4,8 @@
 //! * eq 3.14 / 4.1 (literal): the forcing F ∝ Σ_{i=0..4} 2^{−i} sin((i+1)ωt + iφ) taken as du/dt and
 //!   integrated to a zero-mean velocity; this has the opposite skewness sign (see `spec/waveforms.md`).
 //! * King (1991) half-sine pulse: u = U_max sin(2πt/T) on the first half of each period, 0 on the second.
+//! * A pure sine u = U_max sin(2πt/T): the continuous reading of King's "half-period sine waves"
+//!   (seed §3.3.2), whose onshore and offshore halves each move sand.
 //! * Steady flow u = U.
 //!
 //! Series waveforms are scaled so that max_t u(t) = U_max exactly (to round-off): see
@@ -206,6 +208,7 @@ pub struct Waveform {
 enum Shape {
     Series(HarmonicSeries),
     HalfSine { u_max: f64 },
+    Sine { u_max: f64 },
     Steady { u: f64 },
 }
 
@@ -240,6 +243,17 @@ impl Waveform {
         })
     }
 
+    /// A pure sine u = U_max sin(2πτ/T), τ = t mod T: zero up-crossing exactly at t = 0, so a
+    /// rest start begins its onshore half (seed §3.3.2's continuous reading of King's waves).
+    pub fn sine(period: f64, u_max: f64) -> Result<Self, WaveformError> {
+        Ok(Self {
+            period: check_period(period)?,
+            shape: Shape::Sine {
+                u_max: check_u_max(u_max)?,
+            },
+        })
+    }
+
     /// Steady flow u = U (any sign); `period` is the averaging window used by the statistics.
     pub fn steady(period: f64, u: f64) -> Result<Self, WaveformError> {
         check("u", u, "m/s", true, "finite")?;
@@ -262,7 +276,8 @@ impl Waveform {
         self.period
     }
 
-    /// The harmonic series behind eq 2.1 / eq 3.14 waveforms (`None` for half-sine and steady).
+    /// The harmonic series behind eq 2.1 / eq 3.14 waveforms (`None` for the half-sine, the
+    /// sine and steady flow).
     pub fn harmonics(&self) -> Option<&HarmonicSeries> {
         match &self.shape {
             Shape::Series(s) => Some(s),
@@ -282,6 +297,7 @@ impl Waveform {
                     0.0
                 }
             }
+            Shape::Sine { u_max } => u_max * (TAU * t.rem_euclid(self.period) / self.period).sin(),
             Shape::Steady { u } => *u,
         }
     }
@@ -299,6 +315,10 @@ impl Waveform {
                 } else {
                     0.0
                 }
+            }
+            Shape::Sine { u_max } => {
+                let omega = TAU / self.period;
+                u_max * omega * (omega * t.rem_euclid(self.period)).cos()
             }
             Shape::Steady { .. } => 0.0,
         }
