@@ -304,3 +304,24 @@ fn zero_external_force_and_mass_step_bit_identically_to_the_plain_engine() {
         assert_eq!(plain.omega(0), hooked.omega(0), "{stepper:?}");
     }
 }
+
+/// Eq 3.11's origin under each reading of "where N exceeds N_z" (spec/fluid.md): slabs of
+/// 1 mm with N = 0.6, 0.5, 0.3, 0.1 and N_z = 0.4: the highest slab above N_z is slab 1, so
+/// z0 = 2 mm (its top), 1.5 mm (its centre), or 1.5 + (0.5 − 0.4)/(0.5 − 0.3) = 2.0 mm on
+/// the line between the centres of slabs 1 and 2 (exact in binary to round-off); no slab
+/// above N_z gives 0, and the top slab interpolates to its centre.
+#[test]
+fn mixing_origin_readings_give_the_hand_worked_heights() {
+    use surfdem::coupling::coupled::MixingOrigin;
+    let (n, h) = ([0.6, 0.5, 0.3, 0.1], 1e-3);
+    let close = |a: f64, b: f64| (a - b).abs() < 1e-18;
+    assert!(close(MixingOrigin::SlabTop.height(&n, h, 0.4), 2e-3));
+    assert!(close(MixingOrigin::SlabCentre.height(&n, h, 0.4), 1.5e-3));
+    assert!(close(MixingOrigin::Interpolated.height(&n, h, 0.4), 2.0e-3));
+    assert!(close(MixingOrigin::Interpolated.height(&n, h, 0.55), 1e-3)); // 0.5 + 0.5
+    assert_eq!(MixingOrigin::SlabTop.height(&n, h, 0.7), 0.0);
+    assert!(close(
+        MixingOrigin::Interpolated.height(&[0.6, 0.6], h, 0.4),
+        1.5e-3
+    ));
+}

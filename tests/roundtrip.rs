@@ -11,10 +11,10 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use surfdem::bed::bed_file::{self, BedSphere};
 use surfdem::engine::Engine;
 use surfdem::scene::file::{
-    AccelerationSource, BedSection, CompositeShape, DistributionSection, DomainSection, DtPolicy,
-    EffectsSection, FixedSection, FluidSection, FluidStart, FluidTop, ForcingSection, GrainEntry,
-    HalfSineWave, MaterialSection, RunSection, SceneFile, SeriesFile, SeriesWave, SettleSection,
-    SteadyGradient, Stepper,
+    AccelerationSource, AddedMass, BedSection, CompositeShape, DistributionSection, DomainSection,
+    DtPolicy, EffectsSection, FixedSection, FluidSection, FluidStart, FluidTop, ForcingSection,
+    GrainEntry, HalfSineWave, HinderedDrag, MaterialSection, MixingOrigin, RunSection, SceneFile,
+    SeriesFile, SeriesWave, SettleSection, SteadyGradient, Stepper,
 };
 
 /// Number of random cases per property: enough to hit subnormals, −0 and 17-digit values
@@ -181,6 +181,19 @@ fn fluid(g: &mut Gen) -> FluidSection {
         mixing_length_constant: finite(g),
         theta: finite(g),
         area_weight: finite(g),
+        drag_multiplier: finite(g),
+        hindered_drag: *g
+            .choose(&[HinderedDrag::None, HinderedDrag::DiFelice])
+            .unwrap(),
+        added_mass: *g.choose(&[AddedMass::Constant, AddedMass::Zuber]).unwrap(),
+        drag_per_slab: bool::arbitrary(g),
+        mixing_origin: *g
+            .choose(&[
+                MixingOrigin::SlabTop,
+                MixingOrigin::SlabCentre,
+                MixingOrigin::Interpolated,
+            ])
+            .unwrap(),
         fluid_acceleration_at_grains: *g
             .choose(&[AccelerationSource::FreeStream, AccelerationSource::Slabs])
             .unwrap(),

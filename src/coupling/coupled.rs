@@ -22,8 +22,11 @@
 //! vertical part of a grain's reaction has no slab to act on and is not applied (a 1-D
 //! fluid, seed §3.2.2).
 
+use super::closures::Closures;
 pub use super::grain_force::DEFAULT_AREA_WEIGHT;
-use super::grain_force::{fluid_force, FluidAtGrain, FluidForce, FluidGeometry, ForceTerms};
+use super::grain_force::{
+    fluid_force, per_slab_drag, FluidAtGrain, FluidForce, FluidGeometry, ForceTerms,
+};
 use super::slab_volume::{for_each_body_slab, BallPair, SlabBody};
 use crate::engine::{Engine, World};
 use crate::fluid::column::SlabColumn;
@@ -48,6 +51,41 @@ pub const DEFAULT_MIXING_THRESHOLD: f64 = 0.4;
 pub enum FluidAcceleration {
     FreeStream,
     Slabs,
+}
+
+/// Where eq 3.11's mixing length starts, given the highest slab i whose concentration
+/// exceeds N_z (seed §3.2.2: "where the volume concentration of particles N_z exceeds a
+/// fixed value"; spec/fluid.md, "The mixing length's origin").
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum MixingOrigin {
+    /// The top face of slab i, (i + 1) h (the default).
+    #[default]
+    SlabTop,
+    /// The centre of slab i, (i + ½) h.
+    SlabCentre,
+    /// Where N crosses N_z on the line between the centres of slab i and slab i + 1 (the
+    /// centre of slab i when it is the top slab).
+    Interpolated,
+}
+
+impl MixingOrigin {
+    /// z0 (m) for the concentrations `n` of slabs of thickness `h` and threshold `n_z`;
+    /// 0 when no slab exceeds it.
+    pub fn height(self, n: &[f64], h: f64, n_z: f64) -> f64 {
+        let Some(i) = n.iter().rposition(|&c| c > n_z) else {
+            return 0.0;
+        };
+        let centre = (i as f64 + 0.5) * h;
+        match self {
+            MixingOrigin::SlabTop => (i + 1) as f64 * h,
+            MixingOrigin::SlabCentre => centre,
+            MixingOrigin::Interpolated => match n.get(i + 1) {
+                Some(&above) => centre + h * (n[i] - n_z) / (n[i] - above),
+                None => centre,
+            },
+        }
+    }
 }
 
 /// One mobile grain's share of the current step.
@@ -140,6 +178,8 @@ impl CoupledWorld {
             mixing_origin: 0.0,
             fluid_acceleration: FluidAcceleration::FreeStream,
             area_weight: DEFAULT_AREA_WEIGHT,
+            closures: Closures::SEED,
+            mixing_origin_rule: MixingOrigin::SlabTop,
         };
         Ok(CoupledWorld::from(state))
     }
@@ -179,6 +219,27 @@ impl CoupledWorld {
         )?;
         self.update_concentration();
         Ok(self)
+    }
+
+    /// Chooses the drag and added-mass closures (spec/coupling.md, "Closure options");
+    /// the drag multiplier must be finite and > 0.
+    pub fn with_closures(mut self, closures: Closures) -> Result<CoupledWorld, OutOfRange> {
+        let m = closures.drag_multiplier;
+        require(
+            "coupling.drag_multiplier",
+            m,
+            m.is_finite() && m > 0.0,
+            "> 0",
+        )?;
+        self.state.closures = closures;
+        Ok(self)
+    }
+
+    /// Chooses where the mixing length starts (see [`MixingOrigin`]).
+    pub fn with_mixing_origin(mut self, rule: MixingOrigin) -> CoupledWorld {
+        self.state.mixing_origin_rule = rule;
+        self.update_concentration();
+        self
     }
 
     /// Chooses the fluid acceleration at the grains (see [`FluidAcceleration`]).
@@ -259,10 +320,10 @@ impl CoupledWorld {
         }
         start.push(weights.len());
         concentration.iter_mut().for_each(|c| *c *= scale);
-        self.state.mixing_origin = concentration
-            .iter()
-            .rposition(|&c| c > self.state.mixing_threshold)
-            .map_or(0.0, |i| (i + 1) as f64 * h);
+        self.state.mixing_origin =
+            self.state
+                .mixing_origin_rule
+                .height(concentration, h, self.state.mixing_threshold);
         self.state
             .column
             .set_mixing_origin(self.state.mixing_origin);
@@ -343,6 +404,9 @@ impl CoupledWorld {
             .unwrap_or_else(Vector3::zeros);
         let bodies = self.state.world.bodies();
         let column = &self.state.column;
+        let closures = self.state.closures;
+        let needs_n = closures.needs_concentration();
+        let concentration = column.concentration();
         let (u, a) = (
             [column.velocity(0), column.velocity(1)],
             [column.acceleration(0), column.acceleration(1)],
@@ -352,12 +416,22 @@ impl CoupledWorld {
             if bodies.kind[b] == BodyKind::Fixed {
                 continue;
             }
+            let weights = &self.slab_weights[self.weight_start[b]..self.weight_start[b + 1]];
             let (mut slab_volume, mut u_sum, mut a_sum) = (0.0, [0.0; 2], [0.0; 2]);
-            for &(i, v) in &self.slab_weights[self.weight_start[b]..self.weight_start[b + 1]] {
+            for &(i, v) in weights {
                 slab_volume += v;
                 u_sum = [u_sum[0] + v * u[0][i], u_sum[1] + v * u[1][i]];
                 a_sum = [a_sum[0] + v * a[0][i], a_sum[1] + v * a[1][i]];
             }
+            let n_at_grain = if needs_n {
+                weights
+                    .iter()
+                    .map(|&(i, v)| v * concentration[i])
+                    .sum::<f64>()
+                    / slab_volume
+            } else {
+                0.0
+            };
             let at = FluidAtGrain {
                 velocity: Vector3::new(u_sum[0], u_sum[1], 0.0) / slab_volume,
                 acceleration: match self.state.fluid_acceleration {
@@ -365,14 +439,23 @@ impl CoupledWorld {
                     FluidAcceleration::Slabs => Vector3::new(a_sum[0], a_sum[1], 0.0) / slab_volume,
                 },
                 pressure_acceleration: a_inf,
+                concentration: n_at_grain,
             };
             let shape = self.shapes[b];
             let velocity = bodies.velocity[b];
+            let terms = self.state.terms;
+            let mut force = fluid_force(terms, &fluid, &gravity, &shape, &velocity, &at, &closures);
+            if terms.drag && closures.drag_per_slab {
+                let (n, u) = (n_at_grain, [u[0], u[1]]);
+                force.add_drag(per_slab_drag(
+                    &fluid, &shape, &closures, n, weights, u, &velocity,
+                ));
+            }
             self.grains.push(GrainStep {
                 body: b,
                 slab_volume,
                 velocity,
-                force: fluid_force(self.state.terms, &fluid, &gravity, &shape, &velocity, &at),
+                force,
                 reaction: Vector3::zeros(),
             });
         }
@@ -411,6 +494,8 @@ struct CoupledState {
     fluid_acceleration: FluidAcceleration,
     /// w of a composite's drag area (seed §5.6.1).
     area_weight: f64,
+    closures: Closures,
+    mixing_origin_rule: MixingOrigin,
 }
 
 impl serde::Serialize for CoupledWorld {

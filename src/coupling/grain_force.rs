@@ -24,6 +24,7 @@
 //! balances the fluid's weight along a tilted bed acts on the grain's volume too
 //! (spec/coupling.md; cf. Maurin, Chauchat & Frey 2017).
 
+use super::closures::Closures;
 use super::slab_volume::{ball_pair_volume, disc_overlap_area};
 use crate::fluid::column::FluidProperties;
 use nalgebra::Vector3;
@@ -120,6 +121,9 @@ pub struct FluidAtGrain {
     pub velocity: Vector3<f64>,
     pub acceleration: Vector3<f64>,
     pub pressure_acceleration: Vector3<f64>,
+    /// Volume-weighted slab concentration N around the grain (read only by the
+    /// concentration-dependent closures, spec/coupling.md "Closure options"; 0 otherwise).
+    pub concentration: f64,
 }
 
 /// The fluid's action on a grain and what the grain gives back.
@@ -142,6 +146,12 @@ impl FluidForce {
     pub fn on_fluid(&self, grain_acceleration: &Vector3<f64>) -> Vector3<f64> {
         self.reaction_explicit + self.added_mass * grain_acceleration
     }
+
+    /// Adds a drag computed by the caller (drag per slab), with its reaction.
+    pub fn add_drag(&mut self, drag: Vector3<f64>) {
+        self.on_grain += drag;
+        self.reaction_explicit -= drag;
+    }
 }
 
 /// Drag of eq 3.12 with C_d of eq 3.13, written as
@@ -159,7 +169,44 @@ pub fn drag_force(
     relative_velocity * (0.5 * fluid.density * shape.area * factor)
 }
 
-/// Eq 3.12's fluid terms for one grain of velocity `u_s` under `gravity`.
+/// The drag on a grain of `shape` at relative velocity `w` under the `closures`, at
+/// concentration `n`: eq 3.13's times [`Closures::drag_factor`] (bit for bit eq 3.13's
+/// under [`Closures::SEED`], whose factor is exactly 1).
+#[inline]
+pub fn closure_drag(
+    fluid: &FluidProperties,
+    shape: &FluidGeometry,
+    closures: &Closures,
+    n: f64,
+    w: &Vector3<f64>,
+) -> Vector3<f64> {
+    let factor = closures.drag_factor(n, w.norm(), shape.diameter, fluid.kinematic_viscosity);
+    drag_force(fluid, shape, w) * factor
+}
+
+/// The drag per slab (§2.2.2; `Closures::drag_per_slab`): Σ_i (V_i/V) drag(u_i − u_s) over
+/// the grain's slab volumes `weights` (slab, V_i), with `u` the slabs' x and y velocities
+/// and V = Σ V_i.
+pub fn per_slab_drag(
+    fluid: &FluidProperties,
+    shape: &FluidGeometry,
+    closures: &Closures,
+    n: f64,
+    weights: &[(usize, f64)],
+    u: [&[f64]; 2],
+    u_s: &Vector3<f64>,
+) -> Vector3<f64> {
+    let (mut drag, mut volume) = (Vector3::zeros(), 0.0);
+    for &(i, v) in weights {
+        let w = Vector3::new(u[0][i], u[1][i], 0.0) - u_s;
+        drag += closure_drag(fluid, shape, closures, n, &w) * v;
+        volume += v;
+    }
+    drag / volume
+}
+
+/// Eq 3.12's fluid terms for one grain of velocity `u_s` under `gravity`, with c_m and
+/// C_d from the `closures` (the drag is left to the caller under `drag_per_slab`).
 pub fn fluid_force(
     terms: ForceTerms,
     fluid: &FluidProperties,
@@ -167,6 +214,7 @@ pub fn fluid_force(
     shape: &FluidGeometry,
     u_s: &Vector3<f64>,
     at: &FluidAtGrain,
+    closures: &Closures,
 ) -> FluidForce {
     let rho_v = fluid.density * shape.volume;
     let mut on_grain = Vector3::zeros();
@@ -179,14 +227,15 @@ pub fn fluid_force(
         reaction -= (at.acceleration - at.pressure_acceleration) * rho_v;
     }
     let added_mass = if terms.added_mass {
-        ADDED_MASS_COEFFICIENT * rho_v
+        closures.added_mass_coefficient(at.concentration) * rho_v
     } else {
         0.0
     };
     on_grain += at.acceleration * added_mass;
     reaction -= at.acceleration * added_mass;
-    if terms.drag {
-        let drag = drag_force(fluid, shape, &(at.velocity - u_s));
+    if terms.drag && !closures.drag_per_slab {
+        let w = at.velocity - u_s;
+        let drag = closure_drag(fluid, shape, closures, at.concentration, &w);
         on_grain += drag;
         reaction -= drag;
     }

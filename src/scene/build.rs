@@ -28,6 +28,8 @@ pub struct ColumnSpec {
     pub theta: f64,
     pub mixing_threshold: f64,
     pub area_weight: f64,
+    pub closures: crate::coupling::closures::Closures,
+    pub mixing_origin: crate::coupling::coupled::MixingOrigin,
     pub fluid_acceleration: crate::coupling::coupled::FluidAcceleration,
     pub start: FluidStart,
     pub top: FluidTop,
@@ -365,6 +367,18 @@ fn column_spec(s: &LoadedScene, f: &FluidSection, eddy: bool) -> Result<ColumnSp
             f.mixing_threshold,
         )?,
         area_weight: within(s, "fluid.area_weight", "fluid.area_weight", f.area_weight)?,
+        closures: crate::coupling::closures::Closures {
+            drag_multiplier: within(
+                s,
+                "fluid.drag_multiplier",
+                "fluid.drag_multiplier",
+                f.drag_multiplier,
+            )?,
+            hindered_drag: f.hindered_drag,
+            added_mass: f.added_mass,
+            drag_per_slab: f.drag_per_slab,
+        },
+        mixing_origin: f.mixing_origin,
         fluid_acceleration: match f.fluid_acceleration_at_grains {
             AccelerationSource::FreeStream => {
                 crate::coupling::coupled::FluidAcceleration::FreeStream

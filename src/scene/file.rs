@@ -3,6 +3,8 @@
 //! checked afterwards by `build`, which names the field. spec/scene.md documents each
 //! key with an annotated example.
 
+pub use crate::coupling::closures::{AddedMass, HinderedDrag};
+pub use crate::coupling::coupled::MixingOrigin;
 pub use crate::engine::{DtPolicy, Stepper};
 use serde::{Deserialize, Serialize};
 
@@ -169,6 +171,21 @@ pub struct FluidSection {
     /// Du_f/Dt in eq 3.12's fluid-acceleration and added-mass terms (spec/coupling.md).
     #[serde(default = "default_acceleration_source")]
     pub fluid_acceleration_at_grains: AccelerationSource,
+    /// Factor on eq 3.13's C_d (spec/coupling.md, "Closure options").
+    #[serde(default = "default_drag_multiplier")]
+    pub drag_multiplier: f64,
+    /// A concentration-dependent drag correction (§2.2.1; spec/coupling.md).
+    #[serde(default)]
+    pub hindered_drag: HinderedDrag,
+    /// c_m: constant 0.5 or concentration-dependent (§2.2.1; spec/coupling.md).
+    #[serde(default)]
+    pub added_mass: AddedMass,
+    /// Drag summed slab by slab (§2.2.2; spec/coupling.md).
+    #[serde(default)]
+    pub drag_per_slab: bool,
+    /// Where eq 3.11's mixing length starts (spec/fluid.md).
+    #[serde(default)]
+    pub mixing_origin: MixingOrigin,
     /// The column's state at t = 0 (spec/forcing.md, "The start").
     #[serde(default)]
     pub start: FluidStart,
@@ -206,6 +223,9 @@ pub enum AccelerationSource {
     Slabs,
 }
 
+fn default_drag_multiplier() -> f64 {
+    1.0
+}
 fn default_area_weight() -> f64 {
     crate::coupling::grain_force::DEFAULT_AREA_WEIGHT
 }

@@ -80,6 +80,7 @@ pub const LIMITS: &[Limit] = &[
     open("fluid.mixing_length_constant", 0.0, 2.0, "", "κ_l: 0.41 (von Kármán) or 1 (the seed read literally)"),
     closed("fluid.theta", 0.5, 1.0, "", "Crank–Nicolson to backward Euler"),
     closed("fluid.area_weight", 0.0, 1.0, "", "w of §5.6.1"),
+    open("fluid.drag_multiplier", 0.0, 10.0, "", "a factor on eq 3.13's C_d: Schmeeckle (1998) finds 1.5 or more"),
     closed("forcing.period_s", 1e-3, 10_000.0, "s", "waves: seconds; 1 ms for tests"),
     closed("forcing.phi_deg", -360.0, 360.0, "degrees", ANGLE),
     open("forcing.u_max_m_s", 0.0, MAX_SPEED_M_S, "m/s", "surf-zone flows reach a few m/s; also each time-series sample"),
