@@ -60,7 +60,7 @@ proptest! {
     /// Σ_i V_i = V of eq 5.2 for any shape, orientation and height: CM anywhere from
     /// below the bottom (overlap with the plane) to above the top of a 6-slab stack, so
     /// the particle straddles slab boundaries, the bottom and the top. Tolerance 1e-12
-    /// relative (the requirement; measured worst ~2e-15, spec/coupling.md).
+    /// relative (the requirement; tests/coupling_composite_volumes.rs checks each slab).
     #[test]
     fn eq_5_2_union_slab_volumes_sum_to_the_composite_volume(
         r1 in 0.2e-3..1.5e-3f64, ratio in 0.05..=1.0f64, gamma2 in 0.0..=PI,
@@ -94,8 +94,8 @@ fn eq_5_2_vertical_axis_slab_volumes_equal_the_cap_differences() {
     // ball 2's centre) ball 1 lies inside ball 2, so the lens is ball 1's part there and
     // ball 2's part on the other side. The union below c is
     // cap1(c) + cap2(c) − lens(c), all from the cap formula: an independent closed form.
-    // The quadrature is exact here (every piece of A(z) is quadratic), so the tolerance
-    // is round-off: 1e-13 of V.
+    // The closed form's planes are parallel here (its vertical-axis branch), and these
+    // caps are written independently of it: the tolerance is round-off, 1e-13 of V.
     let (h, n) = (0.4e-3, 8);
     let mut checked = 0;
     for &(ratio, gamma2) in &[
@@ -329,7 +329,7 @@ fn concentration_counts_the_lens_once() {
         coupled.column().concentration().iter().all(|&n| n > 0.0),
         "three slabs occupied"
     );
-    // Round-off of the quadrature and the scaling: 1e-12 (the lens is 5 % of V here).
+    // Round-off of the closed form and the scaling: 1e-12 (the lens is 5 % of V here).
     assert!((total / c.volume() - 1.0).abs() < 1e-12);
 }
 

@@ -1,7 +1,8 @@
 //! Volume of a grain inside each fluid slab, for the slab concentrations N_i and
 //! the volume weights of eq 3.12's forces: exact spherical-cap differences for a
-//! sphere; for a composite (union of two overlapping balls, seed §5.2) the integral
-//! of the union's horizontal cross-section by piecewise Gauss–Legendre quadrature
+//! sphere; for a composite (union of two overlapping balls, seed §5.2) the same
+//! differences of a closed form, the union's volume below a plane: two caps less the
+//! lens, each half of the lens a ball cut by two non-parallel planes
 //! (spec/coupling.md, "Composite particles").
 //!
 //! The slabs tile 0 ≤ z < n·h. A grain's volume below z = 0 (a contact overlap
@@ -11,7 +12,6 @@
 
 use nalgebra::Vector3;
 use std::f64::consts::PI;
-use std::sync::OnceLock;
 
 /// Volume of a ball of radius `r` lying below the plane at height `d` above its
 /// centre: π (r + d)² (2r − d) / 3 for −r ≤ d ≤ r (0 below, 4πr³/3 above).
@@ -60,7 +60,8 @@ fn slab_index(height: f64, h: f64, top: usize) -> usize {
 }
 
 /// Area of the intersection of two discs of radii `a` and `b` whose centres are `s`
-/// apart (the lens subtracted in A = A1 + A2 − lens, eq 3.12's V for a composite):
+/// apart (the lens subtracted from a composite's silhouette across its axis, seed
+/// §5.6.1's A_max):
 /// 0 if s ≥ a + b, π min(a, b)² if s ≤ |a − b|, else the two circular segments on
 /// either side of the common chord, a² θa + b² θb − s y, with y the half-chord from
 /// Heron's formula in factored form (no cancellation near tangency).
@@ -102,61 +103,10 @@ pub fn ball_pair_volume(d: f64, r1: f64, r2: f64) -> f64 {
     4.0 / 3.0 * PI * (r1 * r1 * r1 + r2 * r2 * r2) - ball_overlap_volume(d, r1, r2)
 }
 
-/// Gauss–Legendre points on each sub-piece of the one piece of A(z) that is not a
-/// polynomial (both discs present and crossing; [`BallPair::pieces`]). There, after
-/// the endpoint map and the geometric cuts, every integrand is analytic on a Bernstein
-/// ellipse clear of its interval, so the rule converges geometrically. Measured on
-/// 20 000 random composites (R2:R1 in [0.05, 1], γ2 in [0, π], any orientation and
-/// height, 5 slabs), worst |Σ slabs / V − 1|: 8 points 5.8e-9, 12 points 8.0e-13,
-/// 16 and 20 points 1.7e-15 (round-off). 20 keeps the 1e-12 requirement with three
-/// orders of margin. (Without the geometric cuts, 20 points give 1.3e-9: poles just
-/// outside the crossing piece, as for two nearly equal spheres side by side, stall it.)
-const CROSSING_POINTS: usize = 20;
-
-/// Nodes and weights of the `N`-point Gauss–Legendre rule on [−1, 1]: the roots of
-/// the Legendre polynomial P_N by Newton's method from x ≈ cos(π(i + 3/4)/(N + 1/2)),
-/// with P_N from the three-term recurrence k P_k = (2k − 1) x P_{k−1} − (k − 1) P_{k−2},
-/// P_N' = N (x P_N − P_{N−1})/(x² − 1), and weights 2/((1 − x²) P_N'²).
-fn gauss_legendre<const N: usize>() -> ([f64; N], [f64; N]) {
-    let (mut nodes, mut weights) = ([0.0; N], [0.0; N]);
-    let legendre = |x: f64| {
-        let (mut p_prev, mut p) = (1.0, x);
-        for k in 2..=N {
-            let kf = k as f64;
-            (p_prev, p) = (p, ((2.0 * kf - 1.0) * x * p - (kf - 1.0) * p_prev) / kf);
-        }
-        (p, N as f64 * (x * p - p_prev) / (x * x - 1.0))
-    };
-    for i in 0..N.div_ceil(2) {
-        let mut x = (PI * (i as f64 + 0.75) / (N as f64 + 0.5)).cos();
-        for _ in 0..100 {
-            let (p, dp) = legendre(x);
-            let step = p / dp;
-            x -= step;
-            if step.abs() <= 1e-16 {
-                break;
-            }
-        }
-        let (_, dp) = legendre(x);
-        let w = 2.0 / ((1.0 - x * x) * dp * dp);
-        (nodes[i], nodes[N - 1 - i]) = (x, -x);
-        (weights[i], weights[N - 1 - i]) = (w, w);
-    }
-    if N % 2 == 1 {
-        nodes[N / 2] = 0.0;
-    }
-    (nodes, weights)
-}
-
-/// The 24-point rule, computed once.
-fn crossing_rule() -> &'static ([f64; CROSSING_POINTS], [f64; CROSSING_POINTS]) {
-    static RULE: OnceLock<([f64; CROSSING_POINTS], [f64; CROSSING_POINTS])> = OnceLock::new();
-    RULE.get_or_init(gauss_legendre::<CROSSING_POINTS>)
-}
-
 /// Two overlapping balls in space as the slabs see them (a composite particle, seed
-/// §5.2): centre heights, radii, and the horizontal distance between the centres
-/// (constant in z, so the discs cut by a horizontal plane keep that distance).
+/// §5.2): centre heights, radii, and the horizontal distance between the centres.
+/// The union is symmetric about the vertical plane through both centres, so these five
+/// numbers fix every horizontal section, hence every slab volume.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct BallPair {
     pub z: [f64; 2],
@@ -174,63 +124,6 @@ impl BallPair {
         }
     }
 
-    /// Squared radius of ball k's disc at height `z` (≤ 0 where the plane misses it).
-    #[inline]
-    fn disc_radius_squared(&self, k: usize, z: f64) -> f64 {
-        let dz = z - self.z[k];
-        (self.r[k] - dz) * (self.r[k] + dz)
-    }
-
-    /// A(z): area of the union of the two discs cut by the plane at height `z`,
-    /// A1 + A2 − lens (the integrand of the union volume).
-    pub fn cross_section(&self, z: f64) -> f64 {
-        let p1 = self.disc_radius_squared(0, z).max(0.0);
-        let p2 = self.disc_radius_squared(1, z).max(0.0);
-        PI * (p1 + p2) - disc_overlap_area(self.horizontal, p1.sqrt(), p2.sqrt())
-    }
-
-    /// Whether the discs at height `z` cross (neither disjoint nor nested): the only
-    /// regime where A(z) is not a quadratic polynomial in z.
-    fn discs_cross(&self, z: f64) -> bool {
-        let (p1, p2) = (
-            self.disc_radius_squared(0, z),
-            self.disc_radius_squared(1, z),
-        );
-        if p1 <= 0.0 || p2 <= 0.0 {
-            return false;
-        }
-        let (a, b, s) = (p1.sqrt(), p2.sqrt(), self.horizontal);
-        s < a + b && s > (a - b).abs()
-    }
-
-    /// Heights where A(z) has a kink, sorted: the poles z_k ± r_k (a disc appears or
-    /// vanishes) and, when the two sphere surfaces intersect, the top and bottom of
-    /// their intersection circle, where the discs are tangent (the lens formula's
-    /// regime changes). With D the centre distance, δ = z2 − z1 and
-    /// m = D² + r1² − r2², that circle lies at distance m/(2D) from c1 along the axis
-    /// and has radius √(4D²r1² − m²)/(2D), so its extreme heights are
-    /// z1 + δm/(2D²) ± s√(4D²r1² − m²)/(2D²) (s = horizontal distance): the two roots
-    /// of the quadratic Heron product (ρ1 + ρ2)² − s²)(s² − (ρ1 − ρ2)²) = 0 in z.
-    fn kinks(&self) -> ([f64; 6], usize) {
-        let ([z1, z2], [r1, r2], s) = (self.z, self.r, self.horizontal);
-        let mut k = [z1 - r1, z1 + r1, z2 - r2, z2 + r2, 0.0, 0.0];
-        let mut n = 4;
-        let delta = z2 - z1;
-        let d2 = s * s + delta * delta;
-        let d = d2.sqrt();
-        if d > (r1 - r2).abs() && d < r1 + r2 {
-            let m = d2 + (r1 - r2) * (r1 + r2);
-            // 4D²r1² − m² = (2Dr1 − m)(2Dr1 + m), = −((D − r1)² − r2²)((D + r1)² − r2²).
-            let disc = ((r2 - d + r1) * (r2 + d - r1) * ((d + r1) * (d + r1) - r2 * r2)).max(0.0);
-            let (centre, half) = (z1 + delta * m / (2.0 * d2), s * disc.sqrt() / (2.0 * d2));
-            k[4] = centre - half;
-            k[5] = centre + half;
-            n = 6;
-        }
-        k[..n].sort_by(f64::total_cmp);
-        (k, n)
-    }
-
     /// Union volume (m³), closed form: [`ball_pair_volume`] of the centre distance.
     pub fn volume(&self) -> f64 {
         let delta = self.z[1] - self.z[0];
@@ -241,187 +134,259 @@ impl BallPair {
     /// in increasing slab order (slabs of thickness `h` numbered 0..n_slabs, volume
     /// below 0 in slab 0 and above the top in the top slab, as [`for_each_slab`]).
     ///
-    /// Each slab's volume is ∫ A(z) dz over the slab, split at the kinks of A(z)
-    /// (`BallPair::kinks`) so that each piece has one formula; `BallPair::pieces`
-    /// gives the rule used on each (spec/coupling.md).
+    /// Slab i's volume is U(upper face) − U(lower face), U(c) the union's volume below
+    /// the plane z = c in closed form ([`UnionBelow`], spec/coupling.md "Composite
+    /// particles"); each face is evaluated once. U is 0 at the lower face of the lowest
+    /// slab and the whole volume above the top of the highest one, so those two are not
+    /// evaluated and the weights sum to U(+∞) − 0 exactly as the faces telescope.
     pub fn for_each_slab(&self, h: f64, n_slabs: usize, mut visit: impl FnMut(usize, f64)) {
-        let (pieces, n_pieces) = self.pieces();
-        let pieces = &pieces[..n_pieces];
-        let (lo, hi) = (pieces[0].from, pieces[n_pieces - 1].to);
+        let union = UnionBelow::new(self);
+        let (lo, hi) = (
+            (self.z[0] - self.r[0]).min(self.z[1] - self.r[1]),
+            (self.z[0] + self.r[0]).max(self.z[1] + self.r[1]),
+        );
         let top = n_slabs - 1;
         let slab_of = |height: f64| slab_index(height, h, top);
-        let mut first_piece = 0;
-        for i in slab_of(lo)..=slab_of(hi) {
-            let lower = if i == 0 { lo } else { lo.max(i as f64 * h) };
-            let upper = if i == top {
-                hi
+        let (first, last) = (slab_of(lo), slab_of(hi));
+        let mut below = 0.0;
+        for i in first..=last {
+            let above = if i == last {
+                union.total()
             } else {
-                hi.min((i + 1) as f64 * h)
+                union.below((i + 1) as f64 * h)
             };
-            let mut v = 0.0;
-            for (k, piece) in pieces.iter().enumerate().skip(first_piece) {
-                if piece.from >= upper {
-                    break;
-                }
-                let (from, to) = (piece.from.max(lower), piece.to.min(upper));
-                if to > from {
-                    v += self.integral(piece, from, to);
-                }
-                if piece.to <= upper {
-                    first_piece = k + 1;
-                }
-            }
+            let v = above - below;
             if v > 0.0 {
                 visit(i, v);
             }
+            below = above;
         }
     }
+}
 
-    /// The integration pieces of A(z), in increasing z, covering [min(z_k − r_k),
-    /// max(z_k + r_k)]:
-    /// * between kinks where A is a quadratic (no disc, one disc, disjoint or nested
-    ///   discs): 2-point Gauss–Legendre, exact;
-    /// * the piece [t1, t2] where the discs cross. There A behaves like (z − t)^{3/2}
-    ///   at the tangency heights t (the lens grows as its half-chord cubed), and its
-    ///   only other singularities are the poles z_k ± r_k (log-type, from the segment
-    ///   angles), which lie outside [t1, t2] but can be arbitrarily close to it (two
-    ///   nearly equal spheres side by side). The piece is cut geometrically towards
-    ///   each end, the first cut at the distance δ from that end to the nearest pole and
-    ///   each next sub-piece twice as long, so every sub-piece is at least its own
-    ///   length (half of it for the middle one) away from a pole; the two sub-pieces
-    ///   touching t1 or t2 are mapped by z = a + (b − a) sin²(πθ/2), θ ∈ [0, 1],
-    ///   which turns (z − a)^{k/2} into sin^k(πθ/2) (analytic). Every sub-piece's
-    ///   integrand is then analytic on a Bernstein ellipse well clear of the interval,
-    ///   so [`CROSSING_POINTS`]-point Gauss–Legendre converges geometrically.
-    fn pieces(&self) -> ([Piece; MAX_PIECES], usize) {
-        let (kinks, n_kinks) = self.kinks();
-        let mut out = [Piece {
-            from: 0.0,
-            to: 0.0,
-            rule: Rule::Quadratic,
-        }; MAX_PIECES];
-        let mut n = 0;
-        let mut push = |from: f64, to: f64, rule: Rule| {
-            out[n] = Piece { from, to, rule };
-            n += 1;
-        };
-        for w in kinks[..n_kinks].windows(2) {
-            let (a, b) = (w[0], w[1]);
-            if b <= a {
-                continue;
-            }
-            if !self.discs_cross(0.5 * (a + b)) {
-                push(a, b, Rule::Quadratic);
-                continue;
-            }
-            let poles = [
-                self.z[0] - self.r[0],
-                self.z[0] + self.r[0],
-                self.z[1] - self.r[1],
-                self.z[1] + self.r[1],
-            ];
-            let len = b - a;
-            // Distance to the nearest pole, floored at 2⁻³⁰ (b − a): at most 30 cuts
-            // per end (a pole *at* a tangency height is a degenerate case of measure
-            // zero whose log singularity has a vanishing amplitude).
-            let gap = |x: f64| {
-                poles
-                    .iter()
-                    .map(|p| (p - x).abs())
-                    .fold(f64::INFINITY, f64::min)
-                    .max(len * GRADING_FLOOR)
+/// U(c), the volume of the union of a [`BallPair`]'s balls below the plane z = c, by
+/// inclusion–exclusion (eq 5.2's V, cut at c):
+///
+///   U(c) = B1(c) + B2(c) − L(c),   L(c) = W1(c) + W2(c),
+///
+/// B_k(c) the spherical cap of ball k below c ([`ball_volume_below`]), L(c) the lens
+/// ball1 ∩ ball2 below c. The radical plane (where the two spheres' powers are equal,
+/// containing their intersection circle) splits the lens into ball 1's part beyond it
+/// (towards c2) and ball 2's part beyond it (towards c1): W_k(c) is ball k cut by two
+/// half-spaces, the radical plane's and z < c ([`LensPart`]). Nested balls (d ≤ |r1 −
+/// r2|) are the larger ball alone, disjoint ones (d ≥ r1 + r2) have no lens.
+#[derive(Clone, Copy, Debug)]
+struct UnionBelow {
+    z: [f64; 2],
+    r: [f64; 2],
+    /// The balls that count: 1 if one holds the other (then `z[0]`, `r[0]` are the
+    /// larger's), else 2.
+    balls: usize,
+    /// Each ball's part of the lens, if the balls overlap without nesting.
+    lens: Option<[LensPart; 2]>,
+}
+
+impl UnionBelow {
+    fn new(pair: &BallPair) -> UnionBelow {
+        let ([z1, z2], [r1, r2], s) = (pair.z, pair.r, pair.horizontal);
+        let delta = z2 - z1;
+        let d = s.hypot(delta);
+        if d <= (r1 - r2).abs() {
+            let k = usize::from(r2 > r1);
+            return UnionBelow {
+                z: [pair.z[k], 0.0],
+                r: [pair.r[k], 0.0],
+                balls: 1,
+                lens: None,
             };
-            let mid = 0.5 * (a + b);
-            let mut right_cuts = [0.0; GRADING_LEVELS];
-            let mut n_right = 0;
-            let (mut x, mut step) = (b, gap(b));
-            while x - step > mid && n_right < GRADING_LEVELS {
-                x -= step;
-                right_cuts[n_right] = x;
-                n_right += 1;
-                step *= 2.0;
-            }
-            let (mut x, mut step) = (a, gap(a));
-            let mut from = a;
-            let mut n_left = 0;
-            while x + step < mid && n_left < GRADING_LEVELS {
-                x += step;
-                push(from, x, if from == a { Rule::Mapped } else { Rule::Plain });
-                from = x;
-                n_left += 1;
-                step *= 2.0;
-            }
-            for &cut in right_cuts[..n_right].iter().rev() {
-                let touches = from == a;
-                push(from, cut, if touches { Rule::Mapped } else { Rule::Plain });
-                from = cut;
-            }
-            push(from, b, Rule::Mapped); // touches t2
         }
-        (out, n)
+        let lens = (d < r1 + r2).then(|| {
+            // Cap heights of the lens on either side of the radical plane, in factored
+            // form (as `ball_overlap_volume`): no cancellation near tangency (gap → 0) or
+            // nesting (r2 − r1 + d → 0).
+            let gap = r1 + r2 - d;
+            let h1 = gap * (r2 - r1 + d) / (2.0 * d);
+            let h2 = gap * (r1 - r2 + d) / (2.0 * d);
+            // γ1: angle between ball 1's downward vertical and its normal (s, δ)/d.
+            let gamma1 = s.atan2(-delta);
+            [
+                LensPart::new(z1, r1, h1, s / d, delta / d, gamma1),
+                LensPart::new(z2, r2, h2, s / d, -delta / d, PI - gamma1),
+            ]
+        });
+        UnionBelow {
+            z: pair.z,
+            r: pair.r,
+            balls: 2,
+            lens,
+        }
     }
 
-    /// ∫ A(z) dz over [from, to] ⊂ [piece.from, piece.to] with the piece's rule.
-    fn integral(&self, piece: &Piece, from: f64, to: f64) -> f64 {
-        let (nodes, weights) = crossing_rule();
-        match piece.rule {
-            Rule::Quadratic => {
-                // 2-point Gauss–Legendre, nodes ±1/√3: exact for the quadratic A(z).
-                let (mid, half) = (0.5 * (from + to), 0.5 * (to - from));
-                let off = half / 3f64.sqrt();
-                half * (self.cross_section(mid - off) + self.cross_section(mid + off))
-            }
-            Rule::Plain => {
-                let (mid, half) = (0.5 * (from + to), 0.5 * (to - from));
-                let sum: f64 = nodes
-                    .iter()
-                    .zip(weights)
-                    .map(|(x, w)| w * self.cross_section(mid + half * x))
-                    .sum();
-                half * sum
-            }
-            Rule::Mapped => {
-                let (a, len) = (piece.from, piece.to - piece.from);
-                let theta = |z: f64| 2.0 / PI * ((z - a) / len).clamp(0.0, 1.0).sqrt().asin();
-                let (t0, t1) = (theta(from), theta(to));
-                let (mid, half) = (0.5 * (t0 + t1), 0.5 * (t1 - t0));
-                let mut sum = 0.0;
-                for (x, w) in nodes.iter().zip(weights) {
-                    let t = mid + half * x;
-                    let s = (0.5 * PI * t).sin();
-                    let jacobian = len * 0.5 * PI * (PI * t).sin();
-                    sum += w * self.cross_section(a + len * s * s) * jacobian;
+    /// U(c) (m³).
+    #[inline]
+    fn below(&self, c: f64) -> f64 {
+        let mut v = ball_volume_below(self.r[0], c - self.z[0]);
+        if self.balls == 2 {
+            v += ball_volume_below(self.r[1], c - self.z[1]);
+        }
+        if let Some([w1, w2]) = &self.lens {
+            v -= w1.below(c) + w2.below(c);
+        }
+        v
+    }
+
+    /// U(+∞): the union's volume, V1 + V2 − lens (eq 5.2), the lens as its two caps.
+    fn total(&self) -> f64 {
+        self.below(f64::INFINITY)
+    }
+}
+
+/// One ball's part of a lens: the ball (centre height `z`, radius r) cut by the radical
+/// plane, kept on the other ball's side, then by the plane z = c. In the ball's unit
+/// coordinates (lengths / r; volumes × r³ on the way out), in the vertical plane through
+/// both centres, with x horizontal towards the other centre and y = (z − z_k)/r: the
+/// radical plane is n·w = p with n = (nx, ny), nx ≥ 0, p = 1 − h/r, and the face
+/// is y = c. Integrating the ball across that plane leaves the 2-D integral
+///
+///   W(c) = ∫∫_D 2 √(1 − |w|²) dA,   D = unit disc ∩ {n·w ≥ p} ∩ {y ≤ c},
+///
+/// of a radial function over a disc cut by two lines. The lines are not parallel unless
+/// the composite's axis is vertical (nx = 0), and where they cross inside the disc
+/// (the corner X) D is bounded by two segments from X and an arc:
+/// [`LensPart::corner_volume`]. Otherwise each line's chord lies on one side of the
+/// other line and D is empty, a spherical cap, or the disc less two disjoint caps.
+#[derive(Clone, Copy, Debug)]
+struct LensPart {
+    z: f64,
+    inv_r: f64,
+    r3: f64,
+    nx: f64,
+    ny: f64,
+    p: f64,
+    /// Unit volume of the whole part: the cap π ĥ²(3 − ĥ)/3, ĥ = h/r.
+    cap: f64,
+    /// π − γ, γ ∈ [0, π] the angle from the downward vertical to n (the arc's constant;
+    /// see [`LensPart::corner_volume`]).
+    corner: f64,
+    /// p (1 + a²/2), a² = ĥ(2 − ĥ) the squared half-chord of the radical line.
+    p_term: f64,
+}
+
+/// Volume of the unit ball below y = c (−1 ≤ c ≤ 1): π (1 + c)²(2 − c)/3.
+#[inline(always)]
+fn unit_below(c: f64) -> f64 {
+    PI * (1.0 + c) * (1.0 + c) * (2.0 - c) / 3.0
+}
+
+impl LensPart {
+    fn new(z: f64, r: f64, h: f64, nx: f64, ny: f64, gamma: f64) -> LensPart {
+        let hh = h / r;
+        LensPart {
+            z,
+            inv_r: 1.0 / r,
+            r3: r * r * r,
+            nx,
+            ny,
+            p: 1.0 - hh,
+            cap: PI * hh * hh * (3.0 - hh) / 3.0,
+            corner: PI - gamma,
+            p_term: (1.0 - hh) * (1.0 + 0.5 * hh * (2.0 - hh)),
+        }
+    }
+
+    /// W_k(c) (m³).
+    #[inline]
+    fn below(&self, c: f64) -> f64 {
+        self.r3 * self.unit_below((c - self.z) * self.inv_r)
+    }
+
+    /// W(c) in unit coordinates (c = face height above the centre / r).
+    fn unit_below(&self, c: f64) -> f64 {
+        if c >= 1.0 {
+            return self.cap;
+        }
+        if c <= -1.0 {
+            return 0.0;
+        }
+        let (nx, ny, p) = (self.nx, self.ny, self.p);
+        if nx == 0.0 {
+            // Vertical axis: parallel planes, a difference of caps.
+            return if ny > 0.0 {
+                if c > p {
+                    unit_below(c) - unit_below(p)
+                } else {
+                    0.0
                 }
-                half * sum
-            }
+            } else {
+                unit_below(c.min(-p))
+            };
+        }
+        // ρ² = 1 − c²: squared half-chord of the face. The lines cross at
+        // X = (x, c), nx·x = p − ny·c; X is inside the disc iff x² < ρ².
+        let rho2 = (1.0 - c) * (1.0 + c);
+        let num = p - ny * c;
+        if num * num < rho2 * nx * nx {
+            return self.corner_volume(c, rho2, num / nx);
+        }
+        // The chords do not cross. The face's chord lies in the radical half-space iff
+        // X is on its negative side (x < 0); the radical chord lies below the face iff
+        // X is at its positive end along t = (−ny, nx) (s_X = (c − p·ny)/nx > 0).
+        let face_chord_in_part = num < 0.0;
+        let radical_chord_below = c - p * ny > 0.0;
+        match (face_chord_in_part, radical_chord_below) {
+            // D = disc below c less the disc outside the radical plane.
+            (true, true) => unit_below(c) + self.cap - 4.0 / 3.0 * PI,
+            (true, false) => unit_below(c),
+            (false, true) => self.cap,
+            (false, false) => 0.0,
         }
     }
-}
 
-/// How a piece of A(z) is integrated (see [`BallPair::pieces`]).
-#[derive(Clone, Copy, Debug)]
-enum Rule {
-    /// A is a quadratic: 2-point Gauss–Legendre.
-    Quadratic,
-    /// Analytic, no endpoint singularity: [`CROSSING_POINTS`]-point Gauss–Legendre.
-    Plain,
-    /// Endpoint singularity (z − t)^{3/2}: sin² map, then Gauss–Legendre in θ.
-    Mapped,
+    /// W(c) when the radical line and the face y = c cross at X = (x, c) inside the unit
+    /// disc. D's boundary, counter-clockwise: X → E1 along the radical line (to its end
+    /// below the face), the arc E1 → E2, E2 = (ρ, c) → X along the face. Splitting D
+    /// into signed triangles and sectors from the centre O, an edge on a line at signed
+    /// distance d from O, from the foot of the perpendicular to the point at signed
+    /// position t along the line, contributes
+    ///
+    ///   G(d, t) = ⅔ [ −atan Φ(d, t) + d (1 + a²/2) asin(t/a) + d t w/2 ],
+    ///   Φ = t d (d² + t²) / ((1 + w)(d² w + t²)),  a² = 1 − d²,  w = √(a² − t²)
+    ///
+    /// (the integral over the triangle of F(ρ) = ⅔(1 − (1 − ρ²)^{3/2}), the ball's
+    /// volume over a disc of radius ρ per unit angle; −atan Φ is the polar angle ψ less
+    /// atan(t/(d w)), written as one angle so that it vanishes with d), and the arc
+    /// from angle θ1 to θ2 contributes ⅔ (θ2 − θ1). Here
+    ///   W = G(p, −a) − G(p, s_X) + ⅔ Δθ + G(c, ρ) − G(c, x),
+    /// with Δθ = α1 + α2 − γ, α1 = acos p and α2 = acos(−c) the half-angles of the arcs
+    /// beyond each line. At the chord ends (w = 0) G's atan and asin are the angles
+    /// atan(p/a) and atan(c/ρ), which cancel α1 and α2 against π/2 each; what is left:
+    ///
+    ///   W = ⅔ [ π − γ + atan Φ(p, s_X) + atan Φ(c, x)
+    ///           − p (1 + a²/2)(π/2 + asin(s_X/a)) + c (1 + ρ²/2)(π/2 − asin(x/ρ))
+    ///           − (p s_X + c x) w_X / 2 ],
+    ///
+    /// w_X = √(1 − |X|²) the sphere's height above X, common to both lines, and
+    /// asin(t/a) = atan2(t, w_X). The two atan Φ are added as one angle, the argument
+    /// of (M1 + i N1)(M2 + i N2) (Φ = N/M, M ≥ 0, the sum lies in (−π, π)). Every term
+    /// is bounded by a few times the unit ball, so the round-off is a few ulps of r³
+    /// whatever the pose; the square root's argument cancels near the circle, but W's
+    /// derivative in w_X vanishes there (the cap edge has zero slope), so that does not
+    /// propagate.
+    #[inline]
+    fn corner_volume(&self, c: f64, rho2: f64, x: f64) -> f64 {
+        let p = self.p;
+        let s = self.nx * c - self.ny * x;
+        let w = (rho2 - x * x).max(0.0).sqrt();
+        let phi = |d: f64, t: f64| (t * d * (d * d + t * t), (1.0 + w) * (d * d * w + t * t));
+        let ((n1, m1), (n2, m2)) = (phi(p, s), phi(c, x));
+        let turn = (n1 * m2 + n2 * m1).atan2(m1 * m2 - n1 * n2);
+        let half_pi = 0.5 * PI;
+        2.0 / 3.0
+            * (self.corner + turn - self.p_term * (half_pi + s.atan2(w))
+                + c * (1.0 + 0.5 * rho2) * (half_pi - x.atan2(w))
+                - 0.5 * (p * s + c * x) * w)
+    }
 }
-
-#[derive(Clone, Copy, Debug)]
-struct Piece {
-    from: f64,
-    to: f64,
-    rule: Rule,
-}
-
-/// Most geometric cuts towards one end of the crossing piece.
-const GRADING_LEVELS: usize = 30;
-/// 2⁻³⁰: the smallest first cut relative to the crossing piece.
-const GRADING_FLOOR: f64 = 1.0 / (1u64 << 30) as f64;
-/// 5 quadratic pieces (6 kinks) plus the crossing piece cut at most 2 × 30 times.
-const MAX_PIECES: usize = 5 + 2 * GRADING_LEVELS + 1;
 
 /// A grain as the slabs see it: one ball, or the union of two (a composite).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -435,8 +400,8 @@ pub enum SlabBody {
 }
 
 /// Calls `visit(slab, volume)` for every slab `body` occupies, in increasing slab
-/// order: the spherical-cap fast path [`for_each_slab`] for a sphere, the union
-/// quadrature [`BallPair::for_each_slab`] for a composite (the lens counted once).
+/// order: the spherical-cap fast path [`for_each_slab`] for a sphere, the closed-form
+/// union [`BallPair::for_each_slab`] for a composite (the lens counted once).
 #[inline]
 pub fn for_each_body_slab(body: &SlabBody, h: f64, n_slabs: usize, visit: impl FnMut(usize, f64)) {
     match body {
