@@ -134,11 +134,14 @@ impl BallPair {
     /// in increasing slab order (slabs of thickness `h` numbered 0..n_slabs, volume
     /// below 0 in slab 0 and above the top in the top slab, as [`for_each_slab`]).
     ///
-    /// Slab i's volume is U(upper face) − U(lower face), U(c) the union's volume below
-    /// the plane z = c in closed form ([`UnionBelow`], spec/coupling.md "Composite
-    /// particles"); each face is evaluated once. U is 0 at the lower face of the lowest
-    /// slab and the whole volume above the top of the highest one, so those two are not
-    /// evaluated and the weights sum to U(+∞) − 0 exactly as the faces telescope.
+    /// Slab i's volume (its share of eq 5.2's V: the weight of slab i in eq 3.12's
+    /// volume-weighted fluid velocity and reaction, and the grain's part of N_i) is
+    /// U(upper face) − U(lower face), U(c) the union's volume below the plane z = c in
+    /// closed form ([`UnionBelow`], spec/coupling.md "Composite particles"); each face is
+    /// evaluated once. U is 0 at the lower face of the lowest slab and the whole volume
+    /// at the upper face of the highest, so those two are not evaluated (a face that
+    /// rounding puts an ulp inside the grain loses nothing) and the weights telescope to
+    /// U(+∞) = V to round-off.
     pub fn for_each_slab(&self, h: f64, n_slabs: usize, mut visit: impl FnMut(usize, f64)) {
         let union = UnionBelow::new(self);
         let (lo, hi) = (
@@ -274,7 +277,7 @@ struct LensPart {
 
 /// Volume of the unit ball below y = c (−1 ≤ c ≤ 1): π (1 + c)²(2 − c)/3.
 #[inline(always)]
-fn unit_below(c: f64) -> f64 {
+fn unit_ball_below(c: f64) -> f64 {
     PI * (1.0 + c) * (1.0 + c) * (2.0 - c) / 3.0
 }
 
@@ -313,12 +316,12 @@ impl LensPart {
             // Vertical axis: parallel planes, a difference of caps.
             return if ny > 0.0 {
                 if c > p {
-                    unit_below(c) - unit_below(p)
+                    unit_ball_below(c) - unit_ball_below(p)
                 } else {
                     0.0
                 }
             } else {
-                unit_below(c.min(-p))
+                unit_ball_below(c.min(-p))
             };
         }
         // ρ² = 1 − c²: squared half-chord of the face. The lines cross at
@@ -335,8 +338,8 @@ impl LensPart {
         let radical_chord_below = c - p * ny > 0.0;
         match (face_chord_in_part, radical_chord_below) {
             // D = disc below c less the disc outside the radical plane.
-            (true, true) => unit_below(c) + self.cap - 4.0 / 3.0 * PI,
-            (true, false) => unit_below(c),
+            (true, true) => unit_ball_below(c) + self.cap - 4.0 / 3.0 * PI,
+            (true, false) => unit_ball_below(c),
             (false, true) => self.cap,
             (false, false) => 0.0,
         }
