@@ -83,8 +83,9 @@ fn render(name: &str, text: &str) -> String {
 fn snapshot(name: &str, phi_deg: f64, beta_deg: f64, bed: Bed) {
     let mut scene = settled_scene(phi_deg, beta_deg, bed, MATERIAL);
     if let Bed::Composites = bed {
-        // The composite coupled step costs ~60× a sphere's (the union slab volumes,
-        // spec/fast-path.md): 4 ms sampled every 1 ms keeps the run to seconds.
+        // 4 ms sampled every 1 ms: chosen when a composite's coupled step cost ~60× a
+        // sphere's; the closed-form slab volumes make it 2.2× (spec/fast-path.md), and
+        // the snapshot keeps its length (a longer run would be another re-baseline).
         scene = scene
             .replace("duration_s = 0.01", "duration_s = 0.004")
             .replace("output_interval_s = 0.002", "output_interval_s = 0.001");
