@@ -1,36 +1,53 @@
-//! Contact geometry: sphere–sphere and sphere–plane (z = 0).
+//! Contact geometry: sphere–sphere and sphere–plane (z = 0), over [`Lane`]s.
 
-use nalgebra::Vector3;
+use super::lane::{Lane, V3};
 
 /// Overlap geometry of one contact.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Overlap {
+pub struct Overlap<L> {
     /// Overlap a = r_i + r_j − |d| (m), > 0 in contact.
-    pub a: f64,
+    pub a: L,
     /// Unit normal from element i towards j (or towards the plane).
-    pub n: Vector3<f64>,
+    pub n: V3<L>,
 }
 
-/// Sphere–sphere overlap from the minimum-image separation `d = x_j − x_i`; None if apart.
+/// Whether two spheres with reach r_i + r_j, whose minimum-image separation has squared
+/// length `d2`, overlap: d² < (r_i + r_j)² and d ≠ 0, written as !(d² ≥ (r_i + r_j)²) so
+/// that a NaN (a state already lost) counts as touching and its NaN forces show.
 #[inline(always)]
-pub fn sphere_sphere(d: &Vector3<f64>, ri: f64, rj: f64) -> Option<Overlap> {
-    let reach = ri + rj;
-    let d2 = d.norm_squared();
-    if d2 >= reach * reach || d2 == 0.0 {
-        return None;
-    }
+pub fn spheres_touch<L: Lane>(d2: L, reach: L) -> L::Mask {
+    !d2.ge(reach * reach) & !d2.eq(L::splat(0.0))
+}
+
+/// Sphere–sphere overlap from the minimum-image separation `d = x_j − x_i`, its squared
+/// length `d2 = d·d` and the reach r_i + r_j, for spheres that touch ([`spheres_touch`]).
+#[inline(always)]
+pub fn sphere_sphere<L: Lane>(d: V3<L>, d2: L, reach: L) -> Overlap<L> {
     let dist = d2.sqrt();
-    Some(Overlap {
+    Overlap {
         a: reach - dist,
         n: d / dist,
-    })
+    }
 }
 
-/// Overlap of a sphere at height `z` (m) with the smooth plane z = 0; None if apart.
+/// Whether a sphere of radius `r` at height `z` (m) overlaps the plane z = 0.
 #[inline(always)]
-pub fn sphere_plane(z: f64, r: f64) -> Option<Overlap> {
-    (z < r).then(|| Overlap {
+pub fn sphere_touches_plane<L: Lane>(z: L, r: L) -> L::Mask {
+    z.lt(r)
+}
+
+/// Overlap of a sphere at height `z` (m) with the smooth plane z = 0, for a sphere that
+/// touches it ([`sphere_touches_plane`]).
+#[inline(always)]
+pub fn sphere_plane<L: Lane>(z: L, r: L) -> Overlap<L> {
+    Overlap {
         a: r - z,
-        n: Vector3::new(0.0, 0.0, -1.0),
-    })
+        n: V3::new(L::splat(0.0), L::splat(0.0), L::splat(-1.0)),
+    }
+}
+
+/// Overlap `a` as a fraction of the smaller diameter, 2 min(r_i, r_j) (the plane: r_i = r_j).
+#[inline(always)]
+pub fn overlap_fraction<L: Lane>(a: L, ri: L, rj: L) -> L {
+    a / (L::splat(2.0) * ri.min(rj))
 }

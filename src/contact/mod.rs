@@ -1,11 +1,17 @@
 //! Contacts: force laws, geometry, the periodic box, neighbour search and the contact list
 //! with per-pair history (seed §3.2.1, eqs 3.7–3.10; §3.3.1; §5.3.1).
+//!
+//! The laws (`geometry`, `normal`, `tangential`, `point`, and the minimum image of
+//! `periodic`) are written once over the lane type of `lane`: the reference engine runs
+//! them on `f64`, the fast engine on four contacts at a time (spec/engine.md).
 
 pub mod geometry;
+pub mod lane;
 pub mod list;
 pub mod neighbour;
 pub mod normal;
 pub mod periodic;
+pub mod point;
 pub mod tangential;
 
 use normal::WaltonBraun;

@@ -1,5 +1,6 @@
 //! Walton–Braun hysteretic normal force (seed eqs 3.7–3.9; Walton & Braun 1986).
 
+use super::lane::Lane;
 use super::{check_range, ContactError};
 
 /// Stiffnesses of the Walton–Braun law (N/m).
@@ -40,14 +41,16 @@ impl WaltonBraun {
 /// on the unloading/reloading line F = k2 (a − a0), a0 = a_max (1 − k1/k2), or the k3
 /// branch max(·, k3 a) of eq 3.8 when k3 > 0. F is clipped at 0 (no attraction).
 #[inline(always)]
-pub fn walton_braun_force(law: &WaltonBraun, a: f64, a_max: &mut f64) -> f64 {
-    if a >= *a_max {
-        *a_max = a;
-        law.k1 * a
+pub fn walton_braun_force<L: Lane>(law: &WaltonBraun, a: L, a_max: &mut L) -> L {
+    let loading = a.ge(*a_max);
+    let a0 = *a_max * L::splat(1.0 - law.k1 / law.k2);
+    let f = L::splat(law.k2) * (a - a0);
+    let f = if law.k3 > 0.0 {
+        f.max(L::splat(law.k3) * a)
     } else {
-        let a0 = *a_max * (1.0 - law.k1 / law.k2);
-        let f = law.k2 * (a - a0);
-        let f = if law.k3 > 0.0 { f.max(law.k3 * a) } else { f };
-        f.max(0.0)
-    }
+        f
+    };
+    let unloading = f.max(L::splat(0.0));
+    *a_max = L::select(loading, a, *a_max);
+    L::select(loading, L::splat(law.k1) * a, unloading)
 }

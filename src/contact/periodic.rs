@@ -8,6 +8,7 @@
 //! with shifting `s` by a multiple of ulp(B): a pair across the seam evolves bit for bit
 //! like the same pair translated into the middle of the box.
 
+use super::lane::{Lane, V3};
 use super::{check_range, ContactError};
 use nalgebra::Vector3;
 
@@ -64,15 +65,14 @@ impl PeriodicAxis {
 
     /// Minimum image of a stored difference (exact).
     #[inline(always)]
-    pub fn min_image(&self, d: f64) -> f64 {
-        let half = 0.5 * self.length;
-        if d > half {
-            d - self.length
-        } else if d < -half {
-            d + self.length
-        } else {
-            d
-        }
+    pub fn min_image<L: Lane>(&self, d: L) -> L {
+        let half = L::splat(0.5 * self.length);
+        let length = L::splat(self.length);
+        L::select(
+            d.gt(half),
+            d - length,
+            L::select(d.lt(-half), d + length, d),
+        )
     }
 }
 
@@ -95,7 +95,13 @@ impl PeriodicBox {
     /// Minimum-image separation `b − a` of two stored positions.
     #[inline(always)]
     pub fn separation(&self, a: &Vector3<f64>, b: &Vector3<f64>) -> Vector3<f64> {
-        Vector3::new(
+        self.lane_separation(V3::from(*a), V3::from(*b)).into()
+    }
+
+    /// [`PeriodicBox::separation`] over lanes.
+    #[inline(always)]
+    pub fn lane_separation<L: Lane>(&self, a: V3<L>, b: V3<L>) -> V3<L> {
+        V3::new(
             self.x.min_image(b.x - a.x),
             self.y.min_image(b.y - a.y),
             b.z - a.z,

@@ -1,7 +1,7 @@
 //! Tangential spring with a Coulomb cap (seed eq 3.10; Drake & Walton 1995).
 
+use super::lane::{Lane, V3};
 use super::{check_range, ContactError};
-use nalgebra::Vector3;
 
 /// Tangential stiffness (N/m) and friction coefficient.
 #[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -35,33 +35,30 @@ impl TangentialSpring {
 /// −kt·ds is capped at μ F_n (eq 3.10); when capped, ds is shortened to match the force
 /// (sliding), so the spring never stores more than μ F_n / kt.
 #[inline(always)]
-pub fn tangential_force(
+pub fn tangential_force<L: Lane>(
     law: &TangentialSpring,
-    xi: &mut Vector3<f64>,
-    n: &Vector3<f64>,
-    v_t: &Vector3<f64>,
+    xi: &mut V3<L>,
+    n: V3<L>,
+    v_t: V3<L>,
     dt: f64,
-    f_n: f64,
-) -> Vector3<f64> {
-    let len2 = xi.norm_squared();
-    if len2 > 0.0 {
-        let proj = *xi - n * n.dot(xi);
-        let p2 = proj.norm_squared();
-        *xi = if p2 > 0.0 {
-            proj * (len2 / p2).sqrt()
-        } else {
-            Vector3::zeros()
-        };
+    f_n: L,
+) -> V3<L> {
+    let zero = L::splat(0.0);
+    let len2 = xi.dot(*xi);
+    let proj = *xi - n * n.dot(*xi);
+    let p2 = proj.dot(proj);
+    let rotated = V3::select(p2.gt(zero), proj * (len2 / p2).sqrt(), V3::zero());
+    *xi = V3::select(len2.gt(zero), rotated, *xi);
+    *xi = *xi + v_t * L::splat(dt);
+    let f = *xi * L::splat(-law.kt);
+    let cap = L::splat(law.mu) * f_n;
+    let f2 = f.dot(f);
+    let slip = f2.gt(cap * cap);
+    // Sliding is rare in a bed: its square root and divisions only when a lane slides.
+    if !L::any(slip) {
+        return f;
     }
-    *xi += v_t * dt;
-    let f = *xi * -law.kt;
-    let cap = law.mu * f_n;
-    let f2 = f.norm_squared();
-    if f2 > cap * cap {
-        let f = f * (cap / f2.sqrt());
-        *xi = f / -law.kt;
-        f
-    } else {
-        f
-    }
+    let capped = f * (cap / f2.sqrt());
+    *xi = V3::select(slip, capped / L::splat(-law.kt), *xi);
+    V3::select(slip, capped, f)
 }

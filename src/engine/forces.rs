@@ -2,17 +2,13 @@
 //! fixed-order assembly onto bodies (force through the CM, torque about it, seed §5.3.1).
 
 use super::{Engine, World};
-use crate::contact::geometry::{sphere_plane, sphere_sphere, Overlap};
-use crate::contact::normal::walton_braun_force;
-use crate::contact::tangential::tangential_force;
+use crate::contact::geometry::{
+    overlap_fraction, sphere_plane, sphere_sphere, sphere_touches_plane, spheres_touch,
+};
+use crate::contact::lane::V3;
+use crate::contact::point::{Body, History, Laws};
 use crate::particle::BodyKind;
 use nalgebra::Vector3;
-
-/// Contact-point result: force on the element and its lever arm from the body CM.
-struct ContactResult {
-    force: Vector3<f64>,
-    arm_i: Vector3<f64>,
-}
 
 impl World {
     /// Runs the force stages. `dt_spring` is the time over which the tangential springs
@@ -60,70 +56,56 @@ impl World {
         }
     }
 
-    /// Normal + tangential force at one contact of element `e` (body `b`) whose contact
-    /// point sits at `lever` along `n` from the element centre; `v_other` is the velocity
-    /// of the other surface at the contact point.
-    #[inline(always)]
-    #[allow(clippy::too_many_arguments)]
-    fn contact_force(
-        &self,
-        e: usize,
-        ov: &Overlap,
-        lever: f64,
-        a_max: &mut f64,
-        xi: &mut Vector3<f64>,
-        v_other: Vector3<f64>,
-        dt_spring: f64,
-    ) -> ContactResult {
-        let law = &self.config.contact;
+    /// The contact laws of this force evaluation (both engines).
+    pub(super) fn laws(&self, dt_spring: f64) -> Laws {
+        Laws {
+            model: self.config.contact,
+            dt: dt_spring,
+            rotation: self.config.effects.rotation,
+        }
+    }
+
+    /// Element `e`'s arm and its body's motion, as a contact of `e` sees them.
+    fn body_of(&self, e: usize) -> Body<f64> {
         let b = self.elements.body[e] as usize;
-        let f_n = walton_braun_force(&law.normal, ov.a, a_max);
-        let arm_i = self.elements.arm[e] + ov.n * lever;
-        let v_i = self.bodies.velocity[b] + self.bodies.omega[b].cross(&arm_i);
-        let v_rel = v_i - v_other;
-        let v_t = v_rel - ov.n * ov.n.dot(&v_rel);
-        let f_t = tangential_force(&law.tangential, xi, &ov.n, &v_t, dt_spring, f_n);
-        ContactResult {
-            force: f_t - ov.n * f_n,
-            arm_i,
+        Body {
+            arm: self.elements.arm[e].into(),
+            v: self.bodies.velocity[b].into(),
+            w: self.bodies.omega[b].into(),
         }
     }
 
     /// Grain–grain forces for every listed pair (first pass: results into the list).
     fn pair_forces(&mut self, dt_spring: f64) {
         let mut list = std::mem::take(&mut self.contacts);
-        let rotation = self.config.effects.rotation;
+        let laws = self.laws(dt_spring);
         let mut max_ov = self.stats.max_overlap_fraction;
         for k in 0..list.len() {
             let (i, j) = (list.i[k] as usize, list.j[k] as usize);
             let (pi, pj) = (&self.elements.position[i], &self.elements.position[j]);
             let (ri, rj) = (self.elements.radius[i], self.elements.radius[j]);
-            let Some(ov) = sphere_sphere(&self.bx.separation(pi, pj), ri, rj) else {
+            let d = V3::from(self.bx.separation(pi, pj));
+            let (d2, reach) = (d.dot(d), ri + rj);
+            if !spheres_touch(d2, reach) {
                 list.a_max[k] = 0.0;
                 list.xi[k] = Vector3::zeros();
                 list.force[k] = Vector3::zeros();
                 list.torque_i[k] = Vector3::zeros();
                 list.torque_j[k] = Vector3::zeros();
                 continue;
-            };
-            max_ov = max_ov.max(ov.a / (2.0 * ri.min(rj)));
-            let bj = self.elements.body[j] as usize;
-            let arm_j = self.elements.arm[j] - ov.n * (rj - 0.5 * ov.a);
-            let (vj, wj) = (self.bodies.velocity[bj], self.bodies.omega[bj]);
-            let c = self.contact_force(
-                i,
-                &ov,
-                ri - 0.5 * ov.a,
-                &mut list.a_max[k],
-                &mut list.xi[k],
-                vj + wj.cross(&arm_j),
-                dt_spring,
-            );
-            list.force[k] = c.force;
-            if rotation {
-                list.torque_i[k] = c.arm_i.cross(&c.force);
-                list.torque_j[k] = -arm_j.cross(&c.force);
             }
+            let ov = sphere_sphere(d, d2, reach);
+            max_ov = max_ov.max(overlap_fraction(ov.a, ri, rj));
+            let mut h = History {
+                a_max: list.a_max[k],
+                xi: list.xi[k].into(),
+            };
+            let c = laws.pair(&ov, ri, rj, &self.body_of(i), &self.body_of(j), &mut h);
+            list.a_max[k] = h.a_max;
+            list.xi[k] = h.xi.into();
+            list.force[k] = c.force.into();
+            list.torque_i[k] = c.torque_i.into();
+            list.torque_j[k] = c.torque_j.into();
         }
         self.stats.max_overlap_fraction = max_ov;
         self.contacts = list;
@@ -132,35 +114,28 @@ impl World {
     /// Forces from the smooth plane z = 0 on every moving element touching it.
     fn plane_forces(&mut self, dt_spring: f64) {
         let mut plane = std::mem::take(&mut self.plane);
-        let rotation = self.config.effects.rotation;
+        let laws = self.laws(dt_spring);
         let mut max_ov = self.stats.max_overlap_fraction;
         for e in 0..self.elements.body.len() {
-            let r = self.elements.radius[e];
+            let (z, r) = (self.elements.position[e].z, self.elements.radius[e]);
             let moving = self.bodies.kind[self.elements.body[e] as usize] != BodyKind::Fixed;
-            match sphere_plane(self.elements.position[e].z, r).filter(|_| moving) {
-                Some(ov) => {
-                    max_ov = max_ov.max(ov.a / (2.0 * r));
-                    let c = self.contact_force(
-                        e,
-                        &ov,
-                        r - ov.a,
-                        &mut plane.a_max[e],
-                        &mut plane.xi[e],
-                        Vector3::zeros(),
-                        dt_spring,
-                    );
-                    plane.force[e] = c.force;
-                    if rotation {
-                        plane.torque[e] = c.arm_i.cross(&c.force);
-                    }
-                }
-                None if plane.a_max[e] != 0.0 || plane.force[e] != Vector3::zeros() => {
-                    plane.a_max[e] = 0.0;
-                    plane.xi[e] = Vector3::zeros();
-                    plane.force[e] = Vector3::zeros();
-                    plane.torque[e] = Vector3::zeros();
-                }
-                None => {}
+            if moving && sphere_touches_plane(z, r) {
+                let ov = sphere_plane(z, r);
+                max_ov = max_ov.max(overlap_fraction(ov.a, r, r));
+                let mut h = History {
+                    a_max: plane.a_max[e],
+                    xi: plane.xi[e].into(),
+                };
+                let c = laws.plane(&ov, r, &self.body_of(e), &mut h);
+                plane.a_max[e] = h.a_max;
+                plane.xi[e] = h.xi.into();
+                plane.force[e] = c.force.into();
+                plane.torque[e] = c.torque.into();
+            } else if plane.a_max[e] != 0.0 || plane.force[e] != Vector3::zeros() {
+                plane.a_max[e] = 0.0;
+                plane.xi[e] = Vector3::zeros();
+                plane.force[e] = Vector3::zeros();
+                plane.torque[e] = Vector3::zeros();
             }
         }
         self.stats.max_overlap_fraction = max_ov;
