@@ -1,6 +1,7 @@
-//! Particle-steps per second of the reference engine on the settled benchmark beds
+//! Particle-steps per second of the default engine (`Engine::default()`, the fast one,
+//! as for `surfdem bench --bed`) on the settled benchmark beds
 //! (benches/data, copied from ../shared/benchmarks) under the dry protocol of
-//! `surfdem::bed::benchmark` (also `surfdem bench --bed`): quartz, gravity, Walton–Braun
+//! `surfdem::bed::benchmark`: quartz, gravity, Walton–Braun
 //! k1 = 1e5 N/m, e = 0.6, μ = 1, dt = 2e-7 s, plane z = 0, periodic x and y.
 
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};

@@ -9,7 +9,7 @@ use engine_support::config;
 use nalgebra::Vector3;
 use surfdem::constants::{GRAVITY, QUARTZ_DENSITY};
 use surfdem::contact::normal::{walton_braun_force, WaltonBraun};
-use surfdem::engine::{Config, World};
+use surfdem::engine::{Config, Engine, World};
 use surfdem::particle::{sphere_mass, ParticleSet};
 
 const R: f64 = 0.5e-3;
@@ -430,6 +430,9 @@ fn eq_3_10_xi_follows_turning_normal_sphere_over_fixed_sphere() {
     p.add_sphere(centre + dir * (2.0 * R - a_init), v0, w0, R, QUARTZ_DENSITY)
         .unwrap();
     let mut w = World::new(cfg, p).unwrap();
+    // The contact list's per-pair force, read below, is written by the reference engine
+    // only (the fast engine adds it to the bodies directly; same state, engine_fast.rs).
+    w.set_engine(Engine::Reference);
     let k = (0..w.contacts().len())
         .find(|&k| (w.contacts().i[k], w.contacts().j[k]) == (0, 1))
         .expect("the pair is listed");

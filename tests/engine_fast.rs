@@ -65,6 +65,27 @@ fn dry_bed(bed: scene_support::Bed, beta_deg: f64, stepper: &str) -> World {
     model.world().unwrap().clone()
 }
 
+/// One engine default (spec/engine.md, "The engine choice"): a scene without
+/// `run.engine`, `World::new` itself (through the repose bed, which sets no engine), and
+/// a world read back from a checkpoint's bytes all take `Engine::default()`, the fast
+/// engine, so no path runs the reference without saying so.
+#[test]
+fn one_engine_default_for_scenes_worlds_repose_and_checkpoints() {
+    assert_eq!(Engine::default(), Engine::Fast);
+    let scene_world = dry_bed(scene_support::Bed::Spheres, 0.0, "velocity_verlet");
+    assert_eq!(scene_world.engine(), Engine::default());
+    let setup = surfdem::repose::ReposeSetup {
+        grains: 20,
+        ..surfdem::repose::ReposeSetup::seed_spheres()
+    };
+    let (mut repose, _) = surfdem::repose::world(&setup).unwrap();
+    assert_eq!(repose.engine(), Engine::default());
+    repose.set_engine(Engine::Reference);
+    let bytes = postcard::to_stdvec(&repose).unwrap();
+    let resumed: World = postcard::from_bytes(&bytes).unwrap();
+    assert_eq!(resumed.engine(), Engine::default());
+}
+
 /// Live contacts whose two elements sit on opposite sides of the x or y seam.
 fn contacts_across_seam(w: &World) -> usize {
     let [lx, ly] = [w.periodic_box().x.length, w.periodic_box().y.length];

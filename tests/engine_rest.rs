@@ -6,7 +6,7 @@ mod engine_support;
 use engine_support::config;
 use nalgebra::Vector3;
 use surfdem::constants::{GRAVITY, QUARTZ_DENSITY};
-use surfdem::engine::World;
+use surfdem::engine::{Engine, World};
 use surfdem::particle::{BodyKind, ParticleSet};
 
 fn gravity_config(dt: f64, k1: f64, l: f64) -> surfdem::engine::Config {
@@ -157,6 +157,10 @@ fn small_settled_pile_stays_at_rest_1e5_steps() {
         }
     }
     let mut w = World::new(gravity_config(dt, k1, l), p).unwrap();
+    // `elastic_energy_bound` reads the contact list's per-pair forces, which only the
+    // reference engine writes (the fast engine adds them to the bodies directly; the
+    // two give the same state, tests/engine_fast.rs).
+    w.set_engine(Engine::Reference);
     // Settle: 0.3 s of free fall and rattling.
     w.run((0.3 / dt) as u64);
     let (ke0, e0, u0) = (

@@ -47,10 +47,9 @@ struct Subject {
 
 fn bed_subject(path: &Path) -> Result<Subject, CliError> {
     let bed = benchmark::read(path).map_err(|e| CliError(e.to_string()))?;
-    let mut world = bed
+    let world = bed
         .world()
         .map_err(|e| CliError(format!("{}: cannot build the bed: {e}", path.display())))?;
-    world.set_engine(Engine::default());
     Ok(Subject {
         kind: "bed",
         source: path.to_path_buf(),

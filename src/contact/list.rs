@@ -15,7 +15,9 @@ pub struct ContactList {
     pub a_max: Vec<f64>,
     /// Accumulated tangential displacement (m); zero when apart.
     pub xi: Vec<Vector3<f64>>,
-    /// Force on element i (N); element j receives −force.
+    /// Force on element i (N); element j receives −force. This and the two torques are
+    /// the reference engine's per-pair results, written by its pair stage only (the fast
+    /// engine adds each pair's result to the bodies directly, spec/fast-path.md).
     pub force: Vec<Vector3<f64>>,
     /// Torque on the body of i (N m), about its CM.
     pub torque_i: Vec<Vector3<f64>>,

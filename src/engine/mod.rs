@@ -132,7 +132,8 @@ pub struct World {
     external: Option<External>,
     report: Option<TimeStepReport>,
     stats: Stats,
-    /// Which implementation runs the contact stages; not state (both give the same bits).
+    /// Which implementation runs the grain–grain contact stage; not state (both give the
+    /// same bits). Starts at `Engine::default()`, as a scene does.
     #[serde(skip)]
     engine: Engine,
     /// The fast engine's pass-1 results (empty for the reference).
@@ -227,7 +228,7 @@ impl World {
             external: None,
             report,
             stats: Stats::default(),
-            engine: Engine::Reference,
+            engine: Engine::default(),
             fast: fast::Scratch::default(),
         };
         world.compute_forces(0.0);

@@ -50,8 +50,8 @@ pub struct RunSection {
     /// Seeds the bed generator (lattice jitter, grain sizes).
     #[serde(default)]
     pub seed: u64,
-    /// Implementation of the contact stages: "fast" (default) or "reference"; both give
-    /// the same bits (spec/fast-path.md).
+    /// Implementation of the grain–grain contact stage: "fast" (`Engine::default()`, as
+    /// for `World::new`) or "reference"; both give the same bits (spec/engine.md).
     #[serde(default)]
     pub engine: crate::engine::Engine,
 }

@@ -62,8 +62,12 @@ pub fn head_on(cfg: Config, r: f64, v: f64, gap: f64) -> World {
 
 /// True while any pair contact pushes (its force at the last evaluation is non-zero).
 /// Walton–Braun releases at a = a0 > 0, before the spheres separate geometrically.
+/// Read from the bodies' forces, which either engine gives: without gravity and plane
+/// (as `config` sets them), a body's force is the sum of its pair forces.
 pub fn in_contact(w: &World) -> bool {
-    w.contacts().force.iter().any(|f| *f != Vector3::zeros())
+    let fx = w.config().effects;
+    assert!(fx.gravity.is_none() && !fx.plane, "only pair forces on the bodies");
+    (0..w.len()).any(|b| w.force(b) != Vector3::zeros())
 }
 
 /// Runs until the contact force has switched on and off again; returns the number of
