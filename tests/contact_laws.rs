@@ -1,6 +1,7 @@
 //! Contact-law branches with analytic answers (issue 11, item 4): Walton–Braun reloading
 //! and the k3 branch (seed eqs 3.7–3.8), the tangential spring history ξ of eq 3.10 under a
-//! turning normal, and static friction / rolling / sliding on a tilted plane (eq 3.10).
+//! turning normal, and static friction / rolling / sliding on a tilted plane (eq 3.10);
+//! and every law on four lanes giving the bits it gives on one contact (issue 33).
 
 mod engine_support;
 
@@ -789,4 +790,249 @@ fn eq_3_10_sphere_slides_and_spins_up_above_tan_theta_seven_halves_mu() {
     // Slip keeps growing: (v − ω r)/v → 1 − α r / a; at T the start-up (≈ 1e-3 of v, as
     // for the block) still shows: 3e-3.
     assert_abs_diff_eq!(r.final_slip, slip_expected, epsilon = 3e-3);
+}
+
+// ---------------------------------------------------------------------------------------
+// One law, two kernels (issue 33, spec/engine.md): the lanes give the scalar bits
+// ---------------------------------------------------------------------------------------
+
+mod lanes {
+    //! Random contacts for the lane test: one `Contact` per lane.
+    use nalgebra::Vector3;
+    use rand::RngExt;
+    use rand_pcg::Pcg64;
+    use surfdem::contact::lane::{F64x4, LANES, V3};
+    use surfdem::contact::point::{Body, History};
+
+    /// One contact's inputs: radii, separation d = x_j − x_i, history, the two bodies'
+    /// arms, velocities and spins, a height over the plane and a periodic difference.
+    pub struct Contact {
+        pub ri: f64,
+        pub rj: f64,
+        pub d: Vector3<f64>,
+        pub a_max: f64,
+        pub xi: Vector3<f64>,
+        pub body: [[Vector3<f64>; 3]; 2],
+        pub z: f64,
+        pub image: f64,
+    }
+
+    fn unit(rng: &mut Pcg64) -> Vector3<f64> {
+        let v = Vector3::new(
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+            rng.random_range(-1.0..1.0),
+        );
+        v / v.norm()
+    }
+
+    fn vector(rng: &mut Pcg64, size: f64) -> Vector3<f64> {
+        unit(rng) * rng.random_range(0.0..size)
+    }
+
+    impl Contact {
+        /// Drawn so that every branch occurs: apart or touching (d up to 1.0005 reach),
+        /// a_max 0, below or above a (loading or unloading), ξ = 0 in a quarter of the
+        /// draws, spins large enough to slide at μ = 0.05.
+        pub fn random(rng: &mut Pcg64) -> Self {
+            let (ri, rj) = (rng.random_range(4e-4..6e-4), rng.random_range(4e-4..6e-4));
+            let d = unit(rng) * ((ri + rj) * rng.random_range(0.97..1.0005));
+            let a_max = match rng.random_range(0..3) {
+                0 => 0.0,
+                1 => rng.random_range(0.0..2e-5),
+                _ => rng.random_range(0.0..3e-6),
+            };
+            let xi = if rng.random_range(0..4) == 0 {
+                Vector3::zeros()
+            } else {
+                vector(rng, 2e-6)
+            };
+            let mut body = || [vector(rng, 3e-4), vector(rng, 0.5), vector(rng, 300.0)];
+            let body = [body(), body()];
+            let z = rng.random_range(0.9..1.01) * ri;
+            let image = rng.random_range(-0.006..0.006);
+            Self {
+                ri,
+                rj,
+                d,
+                a_max,
+                xi,
+                body,
+                z,
+                image,
+            }
+        }
+
+        /// Side `e` (0: i, 1: j) as a contact sees it.
+        pub fn side(&self, e: usize) -> Body<f64> {
+            let [arm, v, w] = self.body[e];
+            Body {
+                arm: arm.into(),
+                v: v.into(),
+                w: w.into(),
+            }
+        }
+
+        pub fn history(&self) -> History<f64> {
+            History {
+                a_max: self.a_max,
+                xi: self.xi.into(),
+            }
+        }
+    }
+
+    /// Lane l is `f(contacts[l])`.
+    pub fn gather(c: &[Contact], f: impl Fn(&Contact) -> f64) -> F64x4 {
+        F64x4::from_fn(|l| f(&c[l]))
+    }
+
+    pub fn gather3(c: &[Contact], f: impl Fn(&Contact) -> Vector3<f64>) -> V3<F64x4> {
+        V3::from_fn(|l| f(&c[l]))
+    }
+
+    pub fn side(c: &[Contact], e: usize) -> Body<F64x4> {
+        Body {
+            arm: gather3(c, |c| c.body[e][0]),
+            v: gather3(c, |c| c.body[e][1]),
+            w: gather3(c, |c| c.body[e][2]),
+        }
+    }
+
+    pub fn history(c: &[Contact]) -> History<F64x4> {
+        History {
+            a_max: gather(c, |c| c.a_max),
+            xi: gather3(c, |c| c.xi),
+        }
+    }
+
+    /// The bits of lane `l`.
+    pub fn lane_bits(v: F64x4, l: usize) -> u64 {
+        v.0[l].to_bits()
+    }
+
+    /// The bits of lane `l` of a vector.
+    pub fn lane_bits3(v: V3<F64x4>, l: usize) -> [u64; 3] {
+        bits3(v.get(l).into())
+    }
+
+    /// The bits of a vector computed on one contact.
+    pub fn bits3(v: V3<f64>) -> [u64; 3] {
+        [v.x.to_bits(), v.y.to_bits(), v.z.to_bits()]
+    }
+
+    pub fn contacts(rng: &mut Pcg64) -> Vec<Contact> {
+        (0..LANES).map(|_| Contact::random(rng)).collect()
+    }
+}
+
+/// Every law written over `Lane` (sphere–sphere and plane geometry, eqs 3.7–3.8, eq 3.10
+/// with ξ's rotation, the contact point's kinematics and torques, the minimum image) run
+/// on four random contacts at once gives, lane by lane, the bits it gives on each contact
+/// alone with `f64`: 20 000 blocks from a fixed seed, drawn so that every branch occurs
+/// (loading and unloading, the k3 line, ξ = 0 and ξ ≠ 0, sticking and sliding, rotation
+/// on and off, each side of the minimum image) and mixed within blocks. This is the
+/// construction the fast engine relies on; tests/engine_fast.rs checks the engines.
+#[test]
+fn every_law_on_four_lanes_gives_the_bits_of_one_contact_at_a_time() {
+    use lanes::{bits3, gather, lane_bits, lane_bits3};
+    use rand::SeedableRng;
+    use surfdem::contact::geometry::{
+        overlap_fraction, sphere_plane, sphere_sphere, sphere_touches_plane, spheres_touch,
+    };
+    use surfdem::contact::lane::V3;
+    use surfdem::contact::periodic::PeriodicAxis;
+    use surfdem::contact::point::Laws;
+    use surfdem::contact::tangential::TangentialSpring;
+    use surfdem::contact::ContactModel;
+
+    let mut rng = rand_pcg::Pcg64::seed_from_u64(33);
+    let models = [
+        ContactModel::new(1e5, 0.6, 0.5).unwrap(),
+        ContactModel {
+            normal: WaltonBraun::new(1e5, 4e5, 5e4).unwrap(),
+            tangential: TangentialSpring::new(3e4, 0.05).unwrap(),
+        },
+    ];
+    let axis = PeriodicAxis::new("x", 0.006).unwrap();
+    let mut seen = [0usize; 5]; // loading, unloading, sliding, sticking, from ξ = 0
+    for block in 0..20_000 {
+        let laws = Laws {
+            model: models[block % 2],
+            dt: [0.0, 2e-7][(block / 2) % 2],
+            rotation: block % 5 != 0,
+        };
+        let c = lanes::contacts(&mut rng);
+        // Four at once.
+        let (ri, rj) = (gather(&c, |c| c.ri), gather(&c, |c| c.rj));
+        let d = lanes::gather3(&c, |c| c.d);
+        let d2 = d.dot(d);
+        let touch = spheres_touch(d2, ri + rj);
+        let ov = sphere_sphere(d, d2, ri + rj);
+        let fraction = overlap_fraction(ov.a, ri, rj);
+        let mut h = lanes::history(&c);
+        let pair = laws.pair(
+            &ov,
+            ri,
+            rj,
+            &lanes::side(&c, 0),
+            &lanes::side(&c, 1),
+            &mut h,
+        );
+        let z = gather(&c, |c| c.z);
+        let on_plane = sphere_touches_plane(z, ri);
+        let mut hp = lanes::history(&c);
+        let plane = laws.plane(&sphere_plane(z, ri), ri, &lanes::side(&c, 0), &mut hp);
+        let image = axis.min_image(gather(&c, |c| c.image));
+        // One at a time.
+        for (l, c) in c.iter().enumerate() {
+            let d1 = V3::from(c.d);
+            let d2_1 = d1.dot(d1);
+            assert_eq!(spheres_touch(d2_1, c.ri + c.rj), touch.0[l]);
+            let ov1 = sphere_sphere(d1, d2_1, c.ri + c.rj);
+            let mut h1 = c.history();
+            let pair1 = laws.pair(&ov1, c.ri, c.rj, &c.side(0), &c.side(1), &mut h1);
+            assert_eq!(ov1.a.to_bits(), lane_bits(ov.a, l));
+            assert_eq!(bits3(ov1.n), lane_bits3(ov.n, l));
+            assert_eq!(
+                overlap_fraction(ov1.a, c.ri, c.rj).to_bits(),
+                lane_bits(fraction, l)
+            );
+            assert_eq!(
+                bits3(pair1.force),
+                lane_bits3(pair.force, l),
+                "block {block}"
+            );
+            assert_eq!(bits3(pair1.torque_i), lane_bits3(pair.torque_i, l));
+            assert_eq!(bits3(pair1.torque_j), lane_bits3(pair.torque_j, l));
+            assert_eq!(h1.a_max.to_bits(), lane_bits(h.a_max, l));
+            assert_eq!(bits3(h1.xi), lane_bits3(h.xi, l));
+            assert_eq!(sphere_touches_plane(c.z, c.ri), on_plane.0[l]);
+            let mut hp1 = c.history();
+            let plane1 = laws.plane(&sphere_plane(c.z, c.ri), c.ri, &c.side(0), &mut hp1);
+            assert_eq!(bits3(plane1.force), lane_bits3(plane.force, l));
+            assert_eq!(bits3(plane1.torque), lane_bits3(plane.torque, l));
+            assert_eq!(hp1.a_max.to_bits(), lane_bits(hp.a_max, l));
+            assert_eq!(bits3(hp1.xi), lane_bits3(hp.xi, l));
+            assert_eq!(axis.min_image(c.image).to_bits(), lane_bits(image, l));
+            // Which branches this contact took (pair contacts that touch).
+            if spheres_touch(d2_1, c.ri + c.rj) {
+                seen[if ov1.a >= c.a_max { 0 } else { 1 }] += 1;
+                let f_n = -pair1.force.dot(ov1.n);
+                let f_t = pair1.force + ov1.n * f_n;
+                let cap = laws.model.tangential.mu * f_n;
+                let sliding = f_n > 0.0 && f_t.dot(f_t).sqrt() >= 0.999_999 * cap;
+                seen[if sliding { 2 } else { 3 }] += 1;
+                seen[4] += (c.xi == Vector3::zeros()) as usize;
+            }
+        }
+    }
+    println!(
+        "lanes = scalar over 80 000 contacts: loading {}, unloading {}, sliding {}, \
+         sticking {}, from ξ = 0 {}",
+        seen[0], seen[1], seen[2], seen[3], seen[4]
+    );
+    let names = ["loading", "unloading", "sliding", "sticking", "ξ = 0"];
+    for (name, n) in names.iter().zip(seen) {
+        assert!(n > 1000, "only {n} contacts {name}");
+    }
 }

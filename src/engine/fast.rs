@@ -140,7 +140,9 @@ impl PairStage<'_> {
                 a_max: gather(&list.a_max, &k),
                 xi: gather3(&list.xi, &k),
             };
-            let r = self.laws.pair(&ov, ri, rj, &side(&i, &bi), &side(&j, &bj), &mut h);
+            let r = self
+                .laws
+                .pair(&ov, ri, rj, &side(&i, &bi), &side(&j, &bj), &mut h);
             let fraction = overlap_fraction(ov.a, ri, rj);
             for l in 0..count {
                 max_ov = max_ov.max(fraction.0[l]);

@@ -66,7 +66,10 @@ pub fn head_on(cfg: Config, r: f64, v: f64, gap: f64) -> World {
 /// (as `config` sets them), a body's force is the sum of its pair forces.
 pub fn in_contact(w: &World) -> bool {
     let fx = w.config().effects;
-    assert!(fx.gravity.is_none() && !fx.plane, "only pair forces on the bodies");
+    assert!(
+        fx.gravity.is_none() && !fx.plane,
+        "only pair forces on the bodies"
+    );
     (0..w.len()).any(|b| w.force(b) != Vector3::zeros())
 }
 
