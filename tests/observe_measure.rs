@@ -215,3 +215,65 @@ fn sheet_thickness_of_a_layered_bed_through_the_coupled_concentrations() {
         assert_relative_eq!(t, thickness, max_relative = EPS);
     }
 }
+
+/// Vertical sorting (issue 35; `observe::sorting`) on hand-built grains: CM heights 1, 2, 3,
+/// 4 mm with diameters 1, 1, 2, 2 mm put the large grains (> 1.5 mm) at 3.5 mm against the
+/// mean 2.5 mm, in mean diameters (1.5 mm): 2/3; inverted, −2/3; without large grains, 0.
+/// The sheet [1.5, 3.5] mm holds the grains at 2 and 3 mm: median (1 + 2)/2 mm; [0.5, 3.5]
+/// holds three: median 1 mm; an empty sheet gives 0. Exact binary fractions but for /1.5.
+#[test]
+fn sorting_measures_match_hand_built_beds() {
+    use surfdem::observe::sorting::{sheet_median_diameter, sorting_index, Grain};
+    let bed = |d: [f64; 4]| -> Vec<Grain> {
+        (0..4)
+            .map(|k| Grain {
+                z: (k + 1) as f64 * 1e-3,
+                diameter: d[k] * 1e-3,
+            })
+            .collect()
+    };
+    let close = |a: f64, b: f64| (a - b).abs() < 1e-14;
+    assert!(close(sorting_index(&bed([1.0, 1.0, 2.0, 2.0])), 2.0 / 3.0));
+    assert!(close(sorting_index(&bed([2.0, 2.0, 1.0, 1.0])), -2.0 / 3.0));
+    assert_eq!(sorting_index(&bed([1.0, 1.2, 1.4, 1.5])), 0.0);
+    assert_eq!(sorting_index(&[]), 0.0);
+    let mut scratch = Vec::new();
+    let g = bed([1.0, 1.0, 2.0, 2.0]);
+    assert!(close(
+        sheet_median_diameter(&g, 1.5e-3, 3.5e-3, &mut scratch),
+        1.5e-3
+    ));
+    assert!(close(
+        sheet_median_diameter(&g, 0.5e-3, 3.5e-3, &mut scratch),
+        1e-3
+    ));
+    assert_eq!(sheet_median_diameter(&g, 5e-3, 6e-3, &mut scratch), 0.0);
+}
+
+/// `mobile_grains` reads every mobile body once with its equal-volume diameter and CM
+/// height, and skips fixed spheres: the three spheres of `flux_scene` (diameters 1.0, 0.8,
+/// 1.2 mm at 3 mm) and its composite of two 0.4 mm balls 0.6 mm apart (V = 2·(4/3)π r³
+/// less two caps of height 0.1 mm, π h²(3r − h)/3 each: D = (6V/π)^(1/3) = 0.99332 mm, by
+/// hand) at 5 mm.
+#[test]
+fn mobile_grains_take_equal_volume_diameters_and_skip_fixed_spheres() {
+    use surfdem::observe::sorting::mobile_grains;
+    let (world, _) = flux_scene(true);
+    let mut g = Vec::new();
+    mobile_grains(&world, &mut g);
+    assert_eq!(g.len(), 4);
+    let (r, h) = (0.4f64, 0.1f64);
+    let v = 2.0 * (4.0 / 3.0 * std::f64::consts::PI * r.powi(3))
+        - 2.0 * std::f64::consts::PI * h * h * (3.0 * r - h) / 3.0;
+    let d_composite = (6.0 * v / std::f64::consts::PI).cbrt() * 1e-3;
+    let mut d: Vec<f64> = g.iter().map(|x| x.diameter).collect();
+    d.sort_by(f64::total_cmp);
+    for (got, want) in d.iter().zip([0.8e-3, d_composite, 1.0e-3, 1.2e-3]) {
+        assert_relative_eq!(*got, want, max_relative = 1e-12);
+    }
+    let composite = g
+        .iter()
+        .find(|x| (x.diameter - d_composite).abs() < 1e-9)
+        .unwrap();
+    assert_relative_eq!(composite.z, 5e-3, max_relative = 1e-12);
+}

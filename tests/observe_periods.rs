@@ -22,6 +22,8 @@ fn sinusoidal_flux_gives_the_analytic_period_statistics() {
                 a: -w.sin() * 2.0 * PI / t_wave,
                 q: q_amp * w.sin(),
                 q_y: q_y_mean + q_amp * w.sin(),
+                sorting: 0.0,
+                sheet_d50: 0.0,
             }
         })
         .collect();
@@ -79,6 +81,8 @@ fn onshore_and_offshore_peaks_are_the_largest_and_smallest_flux() {
                 a: 0.0,
                 q: if w > 0.0 { 0.5 * w } else { offshore * w },
                 q_y: 0.0,
+                sorting: 0.0,
+                sheet_d50: 0.0,
             }
         })
         .collect();
@@ -119,6 +123,8 @@ fn onset_is_u_inf_where_the_flux_first_exceeds_0_1_in_each_half_cycle() {
                 a: 0.0,
                 q,
                 q_y: 0.0,
+                sorting: 0.0,
+                sheet_d50: 0.0,
             }
         })
         .collect();
@@ -161,6 +167,8 @@ fn half_period_protocol_counts_flowing_halves_after_the_first() {
                     a: 0.0,
                     q: amplitudes[half] * w,
                     q_y: 0.0,
+                    sorting: 0.0,
+                    sheet_d50: 0.0,
                 }
             })
             .collect()

@@ -115,7 +115,7 @@ pub fn write_manifest(out: &Path, axes: &[String], rows: &[Row]) -> Result<(), C
 }
 
 /// The per-period statistics that results.csv carries (`PeriodStats`).
-const PERIOD_COLUMNS: [&str; 18] = [
+const PERIOD_COLUMNS: [&str; 21] = [
     "period",
     "transient",
     "net_flux_kg_m_s",
@@ -134,6 +134,9 @@ const PERIOD_COLUMNS: [&str; 18] = [
     "onset_offshore_u_m_s",
     "counted_half_periods",
     "half_period_transport_kg_m",
+    "sorting_index",
+    "sorting_index_end",
+    "sheet_median_diameter_m",
 ];
 
 /// Writes `DIR/results.csv` from the finished runs: each one's periods recomputed from its

@@ -3,4 +3,5 @@
 pub mod fit;
 pub mod measure;
 pub mod periods;
+pub mod sorting;
 pub mod stats;

@@ -50,6 +50,10 @@ pub struct Sample {
     pub a: f64,
     pub q: f64,
     pub q_y: f64,
+    /// The sorting index and the sheet's median diameter (m) at this sample
+    /// (`observe::sorting`); NaN in the flux.csv of a run made before they were recorded.
+    pub sorting: f64,
+    pub sheet_d50: f64,
 }
 
 /// Statistics of one wave period.
@@ -79,6 +83,12 @@ pub struct PeriodStats {
     pub counted_half_periods: usize,
     /// Mean transport along the flow of this period's counted halves (None if none count).
     pub half_period_transport_kg_m: Option<f64>,
+    /// The period's mean sorting index and its value at the period's last sample
+    /// (`observe::sorting`; None where not recorded).
+    pub sorting_index: Option<f64>,
+    pub sorting_index_end: Option<f64>,
+    /// Mean over the period's samples with grains in the sheet of their median diameter, m.
+    pub sheet_median_diameter_m: Option<f64>,
     pub mean_u_cubed_m3_s3: Option<f64>,
     pub a_spike_m_s2: Option<f64>,
     pub impulse_m_s: Option<f64>,
@@ -86,6 +96,14 @@ pub struct PeriodStats {
     pub onset_onshore_u_m_s: Option<f64>,
     /// u∞ (negative) at incipient motion in the offshore part.
     pub onset_offshore_u_m_s: Option<f64>,
+}
+
+/// The mean of the values, None if there are none or one is not finite (not recorded).
+fn finite_mean(values: impl Iterator<Item = f64>) -> Option<f64> {
+    let (sum, n, finite) = values.fold((0.0, 0usize, true), |(s, n, f), x| {
+        (s + x, n + 1, f && x.is_finite())
+    });
+    (n > 0 && finite).then(|| sum / n as f64)
 }
 
 /// Transport of one half period along its flow: sign(Σ u∞) ∫ q_x dt (kg m⁻¹).
@@ -154,6 +172,11 @@ pub fn period_stats(samples: &[Sample], dt: f64, period: f64) -> Vec<PeriodStats
                 counted_half_periods: counted.len(),
                 half_period_transport_kg_m: (!counted.is_empty())
                     .then(|| counted.iter().sum::<f64>() / counted.len() as f64),
+                sorting_index: finite_mean(s.iter().map(|x| x.sorting)),
+                sorting_index_end: s.last().map(|x| x.sorting).filter(|x| x.is_finite()),
+                sheet_median_diameter_m: finite_mean(
+                    s.iter().map(|x| x.sheet_d50).filter(|&d| d != 0.0),
+                ),
                 mean_u_cubed_m3_s3: wave.map(|w| w.u3),
                 a_spike_m_s2: wave.and_then(|w| w.a_spike),
                 impulse_m_s: wave.and_then(|w| w.impulse.map(|i| i.value)),

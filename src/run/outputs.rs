@@ -5,12 +5,13 @@ use crate::engine::World;
 use crate::forcing::Forcing;
 use crate::observe::measure::{bedload_flux, grain_velocity_profile, sheet_thickness};
 use crate::observe::periods::Sample;
+use crate::observe::sorting::{mobile_grains, sheet_median_diameter, sorting_index, Grain};
 use crate::sim::Model;
 use std::fs::{File, OpenOptions};
 use std::io::{BufWriter, Seek, SeekFrom, Write};
 use std::path::{Path, PathBuf};
 
-const FLUX_HEADER: &str = "t_s,u_inf_m_s,v_inf_m_s,a_inf_x_m_s2,a_inf_y_m_s2,q_x_kg_m_s,q_y_kg_m_s,bed_level_m,sheet_thickness_m,max_overlap_fraction,active_contacts";
+const FLUX_HEADER: &str = "t_s,u_inf_m_s,v_inf_m_s,a_inf_x_m_s2,a_inf_y_m_s2,q_x_kg_m_s,q_y_kg_m_s,bed_level_m,sheet_thickness_m,max_overlap_fraction,active_contacts,sorting_index,sheet_median_diameter_m";
 const PROFILE_HEADER: &str =
     "t_s,z_m,u_fluid_m_s,v_fluid_m_s,concentration,grain_u_m_s,grain_v_m_s,eddy_viscosity_m2_s";
 const TRACE_HEADER: &str =
@@ -102,6 +103,9 @@ pub struct Outputs {
     vtk: Option<Vec<(f64, String)>>,
     grain_velocity: Vec<[f64; 2]>,
     grain_volume: Vec<f64>,
+    /// Scratch of the sorting measures (observe/sorting.rs), filled at each flux row.
+    grains: Vec<Grain>,
+    diameters: Vec<f64>,
 }
 
 macro_rules! w {
@@ -127,6 +131,8 @@ impl Outputs {
             vtk,
             grain_velocity: vec![[0.0; 2]; n],
             grain_volume: vec![0.0; n],
+            grains: Vec::new(),
+            diameters: Vec::new(),
         }
     }
 
@@ -226,9 +232,18 @@ impl Outputs {
         let (overlap, contacts) = model.world().map_or((0.0, 0), |w| {
             (w.stats().max_overlap_fraction, w.active_contacts())
         });
+        let (sorting, sheet_d50) = match model.world() {
+            Some(w) => {
+                mobile_grains(w, &mut self.grains);
+                let top = z0 + thickness;
+                let d50 = sheet_median_diameter(&self.grains, z0, top, &mut self.diameters);
+                (sorting_index(&self.grains), d50)
+            }
+            None => (0.0, 0.0),
+        };
         w!(
             self.flux,
-            "{t},{},{},{},{},{},{},{z0},{thickness},{overlap},{contacts}",
+            "{t},{},{},{},{},{},{},{z0},{thickness},{overlap},{contacts},{sorting},{sheet_d50}",
             u[0],
             u[1],
             a[0],
@@ -242,6 +257,8 @@ impl Outputs {
             a: a[0],
             q: q[0],
             q_y: q[1],
+            sorting,
+            sheet_d50,
         })
     }
 

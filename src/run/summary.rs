@@ -126,7 +126,19 @@ pub fn period_stats_of_folder(
         "q_x_kg_m_s",
         "q_y_kg_m_s",
     ];
-    let c = crate::io::columns::read(&dir.join("flux.csv"), &names)?;
+    let path = dir.join("flux.csv");
+    let c = crate::io::columns::read(&path, &names)?;
+    // The sorting columns came later (issue 35): a run made before them reads as NaN.
+    let header = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let sorting = if header
+        .lines()
+        .next()
+        .is_some_and(|h| h.contains(",sorting_index,"))
+    {
+        crate::io::columns::read(&path, &["sorting_index", "sheet_median_diameter_m"])?
+    } else {
+        vec![vec![f64::NAN; c[0].len()]; 2]
+    };
     let samples: Vec<Sample> = (0..c[0].len())
         .map(|i| Sample {
             t: c[0][i],
@@ -134,6 +146,8 @@ pub fn period_stats_of_folder(
             a: c[2][i],
             q: c[3][i],
             q_y: c[4][i],
+            sorting: sorting[0][i],
+            sheet_d50: sorting[1][i],
         })
         .collect();
     Ok(Some(period_stats(&samples, dt_out, period)))
