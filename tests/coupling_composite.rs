@@ -8,7 +8,9 @@ use proptest::prelude::*;
 use std::f64::consts::PI;
 use surfdem::constants::{GRAVITY, QUARTZ_DENSITY};
 use surfdem::coupling::coupled::{CoupledWorld, DEFAULT_AREA_WEIGHT};
-use surfdem::coupling::grain_force::{ball_pair_projected_areas, FluidGeometry, ForceTerms};
+use surfdem::coupling::grain_force::{
+    ball_pair_projected_areas, CompositeDragArea, FluidGeometry, ForceTerms,
+};
 use surfdem::coupling::slab_volume::BallPair;
 use surfdem::engine::World;
 use surfdem::fluid::column::SlabColumn;
@@ -260,7 +262,7 @@ fn eq_5_2_and_section_5_6_1_shape_from_the_elements_matches_shape_composite() {
             c.projected_area_max()
         );
         for w in [0.0, 0.5, 1.0] {
-            let s = FluidGeometry::ball_pair(c.r1, c.r2, d, w);
+            let s = FluidGeometry::ball_pair(c.r1, c.r2, d, CompositeDragArea::Blend, w);
             assert!(
                 close(s.volume, c.volume()),
                 "{ratio} {gamma2}: V {} vs {}",

@@ -14,18 +14,20 @@
 //! (f) the column step under a∞.
 //! Explicit coupling: first order in dt.
 //!
-//! Composite bodies (seed §5.6.1) take V = the union of their two balls, A = A_min +
-//! w (A_max − A_min) (w = [`DEFAULT_AREA_WEIGHT`] unless set by
-//! [`CoupledWorld::with_area_weight`]) and D = the equal-volume diameter
-//! ([`FluidGeometry::ball_pair`]); the fluid force acts at the CM and exerts no torque
-//! (seed §3.2.3: no rotational drag). The slabs carry only horizontal momentum, so the
+//! Composite bodies (seed §5.6.1) take V = the union of their two balls, the drag area
+//! of [`CoupledWorld::with_drag_area`] (default A = A_min + w (A_max − A_min), w =
+//! [`DEFAULT_AREA_WEIGHT`] unless set by [`CoupledWorld::with_area_weight`]; a constant
+//! fixed at set-up, or under `Projected` the silhouette along the relative velocity at
+//! the start of each step) and D = the equal-volume diameter ([`FluidGeometry::ball_pair`]);
+//! the fluid force acts at the CM and exerts no torque (seed §3.2.3: no rotational drag). The slabs carry only horizontal momentum, so the
 //! vertical part of a grain's reaction has no slab to act on and is not applied (a 1-D
 //! fluid, seed §3.2.2).
 
 use super::closures::Closures;
 pub use super::grain_force::DEFAULT_AREA_WEIGHT;
 use super::grain_force::{
-    fluid_force, per_slab_drag, FluidAtGrain, FluidForce, FluidGeometry, ForceTerms,
+    fluid_force, per_slab_drag, CompositeDragArea, FluidAtGrain, FluidForce, FluidGeometry,
+    ForceTerms, Silhouette,
 };
 use super::slab_volume::{for_each_body_slab, BallPair, SlabBody};
 use crate::engine::{Engine, World};
@@ -107,7 +109,7 @@ struct GrainStep {
 pub struct CoupledWorld {
     /// What is carried from step to step (and checkpointed).
     state: CoupledState,
-    /// V, A, D of every body (eq 3.12), fixed by its elements and `area_weight`.
+    /// V, A, D of every body (eq 3.12), fixed by its elements, `drag_area` and `area_weight`.
     shapes: Vec<FluidGeometry>,
     /// (slab, V_i) of every body at the last concentration update, body b's entries
     /// at `slab_weights[weight_start[b]..weight_start[b + 1]]`: the concentrations and
@@ -137,19 +139,31 @@ fn slab_body(bodies: &Bodies, elements: &Elements, b: usize) -> SlabBody {
 
 /// V, A, D of body `b` (eq 3.12): [`FluidGeometry::sphere`] of its radius, or for a
 /// composite [`FluidGeometry::ball_pair`] of its two radii and the (body-frame, constant)
-/// distance between their centres.
+/// distance between their centres, with the constant area of `area` and `area_weight`.
 fn fluid_geometry(
     bodies: &Bodies,
     elements: &Elements,
     b: usize,
+    area: CompositeDragArea,
     area_weight: f64,
 ) -> FluidGeometry {
     let e = bodies.first_element[b] as usize;
     if bodies.kind[b] == BodyKind::Composite {
         let d = (elements.offset_body[e + 1] - elements.offset_body[e]).norm();
-        FluidGeometry::ball_pair(elements.radius[e], elements.radius[e + 1], d, area_weight)
+        let r = [elements.radius[e], elements.radius[e + 1]];
+        FluidGeometry::ball_pair(r[0], r[1], d, area, area_weight)
     } else {
         FluidGeometry::sphere(elements.radius[e])
+    }
+}
+
+/// Composite body `b`'s silhouette at its current orientation: c2 − c1 from the elements'
+/// space-frame arms, and the two radii.
+fn silhouette(bodies: &Bodies, elements: &Elements, b: usize) -> Silhouette {
+    let e = bodies.first_element[b] as usize;
+    Silhouette {
+        axis: elements.arm[e + 1] - elements.arm[e],
+        radii: [elements.radius[e], elements.radius[e + 1]],
     }
 }
 
@@ -178,6 +192,7 @@ impl CoupledWorld {
             mixing_origin: 0.0,
             fluid_acceleration: FluidAcceleration::FreeStream,
             area_weight: DEFAULT_AREA_WEIGHT,
+            drag_area: CompositeDragArea::Blend,
             closures: Closures::SEED,
             mixing_origin_rule: MixingOrigin::SlabTop,
         };
@@ -197,15 +212,26 @@ impl CoupledWorld {
         Ok(self)
     }
 
-    /// V, A, D of body `b` as eq 3.12 uses them.
+    /// Chooses a composite's drag area (seed §5.6.1; spec/coupling.md, "Composite drag
+    /// area"). Spheres are unaffected.
+    pub fn with_drag_area(mut self, area: CompositeDragArea) -> CoupledWorld {
+        self.state.drag_area = area;
+        self.update_shapes();
+        self
+    }
+
+    /// V, A, D of body `b` as eq 3.12 uses them (A the constant one: under
+    /// `CompositeDragArea::Projected` a composite's A is found each step, and this is its
+    /// orientation mean).
     pub fn fluid_geometry(&self, b: usize) -> FluidGeometry {
         self.shapes[b]
     }
 
     fn update_shapes(&mut self) {
         let (bodies, elements) = (self.state.world.bodies(), self.state.world.elements());
+        let (area, w) = (self.state.drag_area, self.state.area_weight);
         self.shapes = (0..bodies.kind.len())
-            .map(|b| fluid_geometry(bodies, elements, b, self.state.area_weight))
+            .map(|b| fluid_geometry(bodies, elements, b, area, w))
             .collect();
     }
 
@@ -402,7 +428,8 @@ impl CoupledWorld {
             .effects
             .gravity
             .unwrap_or_else(Vector3::zeros);
-        let bodies = self.state.world.bodies();
+        let (bodies, elements) = (self.state.world.bodies(), self.state.world.elements());
+        let projected = self.state.drag_area == CompositeDragArea::Projected;
         let column = &self.state.column;
         let closures = self.state.closures;
         let needs_n = closures.needs_concentration();
@@ -441,14 +468,27 @@ impl CoupledWorld {
                 pressure_acceleration: a_inf,
                 concentration: n_at_grain,
             };
-            let shape = self.shapes[b];
             let velocity = bodies.velocity[b];
+            // A composite's silhouette along the relative velocity, under `Projected` only.
+            let outline = (projected && bodies.kind[b] == BodyKind::Composite)
+                .then(|| silhouette(bodies, elements, b));
+            let shape = match &outline {
+                Some(o) => self.shapes[b].facing(o, &(at.velocity - velocity)),
+                None => self.shapes[b],
+            };
             let terms = self.state.terms;
             let mut force = fluid_force(terms, &fluid, &gravity, &shape, &velocity, &at, &closures);
             if terms.drag && closures.drag_per_slab {
                 let (n, u) = (n_at_grain, [u[0], u[1]]);
                 force.add_drag(per_slab_drag(
-                    &fluid, &shape, &closures, n, weights, u, &velocity,
+                    &fluid,
+                    &shape,
+                    &closures,
+                    n,
+                    weights,
+                    u,
+                    &velocity,
+                    outline.as_ref(),
                 ));
             }
             self.grains.push(GrainStep {
@@ -494,6 +534,8 @@ struct CoupledState {
     fluid_acceleration: FluidAcceleration,
     /// w of a composite's drag area (seed §5.6.1).
     area_weight: f64,
+    /// Which drag area a composite takes (seed §5.6.1).
+    drag_area: CompositeDragArea,
     closures: Closures,
     mixing_origin_rule: MixingOrigin,
 }

@@ -9,10 +9,13 @@
 //! volume in each slab (`slab_volume`).
 //!
 //! V, A and D come from [`FluidGeometry`]: πD²/4 and D = 2r for a sphere; for a composite
-//! (seed §5.6.1) the union volume of its two balls, a constant A between the minimum
-//! and maximum projected areas (weight w, [`DEFAULT_AREA_WEIGHT`]) and the
-//! equal-volume diameter. c_m = 0.5 for both (the seed gives no other value). The
-//! force acts at the CM: no fluid torque (seed §3.2.3, no rotational drag).
+//! (seed §5.6.1) the union volume of its two balls, the drag area of the scene's
+//! [`CompositeDragArea`] (by default a constant between the minimum and maximum projected
+//! areas, weight w = [`DEFAULT_AREA_WEIGHT`]; or the silhouette seen along the relative
+//! velocity, [`Silhouette`]) and the equal-volume diameter. c_m = 0.5 for both (the seed
+//! gives no other value). The force acts at the CM: no fluid torque (seed §3.2.3, no
+//! rotational drag; the drag torque of a force at the silhouette's centroid waits for an
+//! external torque in the engine, spec/coupling.md "Composite drag area").
 //!
 //! Added mass is implicit: its du_s/dt term moves to the left-hand side, so the
 //! grain is integrated with mass ρs V + c_m ρ V (`FluidForce::added_mass`) and an
@@ -27,6 +30,7 @@
 use super::closures::Closures;
 use super::slab_volume::{ball_pair_volume, disc_overlap_area};
 use crate::fluid::column::FluidProperties;
+use crate::theory::quadrature::gauss_legendre;
 use nalgebra::Vector3;
 use std::f64::consts::PI;
 
@@ -87,17 +91,70 @@ impl FluidGeometry {
 
     /// A composite (seed §5.2) from what the engine knows of it, its two element radii
     /// `r1`, `r2` (m) and the distance `d` (m) between their centres:
-    /// V = V1 + V2 − lens (eq 5.2's V), A = A_min + w (A_max − A_min) with the projected
-    /// areas of [`ball_pair_projected_areas`] and w = `area_weight` in [0, 1] (seed
-    /// §5.6.1), and D = (6V/π)^{1/3}, the equal-volume (nominal) diameter, for the
-    /// Reynolds number of eq 3.13 (spec/coupling.md).
-    pub fn ball_pair(r1: f64, r2: f64, d: f64, area_weight: f64) -> FluidGeometry {
+    /// V = V1 + V2 − lens (eq 5.2's V), A = the constant of `area` ([`CompositeDragArea::
+    /// constant_area`], with w = `area_weight` in [0, 1] for the blend), and
+    /// D = (6V/π)^{1/3}, the equal-volume (nominal) diameter, for the Reynolds number of
+    /// eq 3.13 (spec/coupling.md).
+    pub fn ball_pair(
+        r1: f64,
+        r2: f64,
+        d: f64,
+        area: CompositeDragArea,
+        area_weight: f64,
+    ) -> FluidGeometry {
         let volume = ball_pair_volume(d, r1, r2);
-        let [min, max] = ball_pair_projected_areas(d, r1, r2);
         FluidGeometry {
             volume,
-            area: min + area_weight * (max - min),
+            area: area.constant_area(d, r1, r2, area_weight),
             diameter: (6.0 * volume / PI).cbrt(),
+        }
+    }
+
+    /// This geometry with the drag area `silhouette` shows along the relative velocity `w`
+    /// ([`Silhouette::area_along`]); unchanged for w = 0 (no direction, and no drag
+    /// whatever the area).
+    #[inline]
+    pub fn facing(&self, silhouette: &Silhouette, w: &Vector3<f64>) -> FluidGeometry {
+        match silhouette.area_along(w) {
+            Some(area) => FluidGeometry { area, ..*self },
+            None => *self,
+        }
+    }
+}
+
+/// A composite's drag area A in eq 3.12 (seed §5.6.1: "the projected area of the particle
+/// to the flow will change as the particle tumbles"; spec/coupling.md, "Composite drag
+/// area"). Spheres always take πr².
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CompositeDragArea {
+    /// A_min + w (A_max − A_min), w = `area_weight` (the seed's "representative constant
+    /// value between the maximum and minimum projected area"; the default).
+    #[default]
+    Blend,
+    /// A_min = π max(r1, r2)², the silhouette seen along the axis.
+    Min,
+    /// A_max, the silhouette seen across the axis.
+    Max,
+    /// The silhouette averaged over all directions ([`ball_pair_mean_projected_area`]).
+    Mean,
+    /// The silhouette seen along the relative velocity, each step ([`Silhouette`]).
+    Projected,
+}
+
+impl CompositeDragArea {
+    /// The constant A (m²) of two balls of radii `r1`, `r2` whose centres are `d` apart,
+    /// with w = `area_weight` for the blend. Under `Projected` it is the mean: the drag is
+    /// zero whatever A when the relative velocity is, the only case that takes it.
+    pub fn constant_area(self, d: f64, r1: f64, r2: f64, area_weight: f64) -> f64 {
+        let [min, max] = ball_pair_projected_areas(d, r1, r2);
+        match self {
+            CompositeDragArea::Blend => min + area_weight * (max - min),
+            CompositeDragArea::Min => min,
+            CompositeDragArea::Max => max,
+            CompositeDragArea::Mean | CompositeDragArea::Projected => {
+                ball_pair_mean_projected_area(d, r1, r2)
+            }
         }
     }
 }
@@ -105,13 +162,101 @@ impl FluidGeometry {
 /// [A_min, A_max] (m²) of the union of two balls of radii `r1`, `r2` whose centres are
 /// `d` apart (seed §5.6.1; `Composite::projected_area_min/max`): seen along the axis the
 /// silhouette is the larger disc, π max(r1, r2)²; seen across it, the union of the two
-/// discs d apart, π r1² + π r2² − lens.
+/// discs d apart ([`disc_union_area`]).
 pub fn ball_pair_projected_areas(d: f64, r1: f64, r2: f64) -> [f64; 2] {
     let big = r1.max(r2);
-    [
-        PI * big * big,
-        PI * (r1 * r1 + r2 * r2) - disc_overlap_area(d, r1, r2),
-    ]
+    [PI * big * big, disc_union_area(d, r1, r2)]
+}
+
+/// Area (m²) of the union of two discs of radii `r1`, `r2` whose centres are `s` apart:
+/// π r1² + π r2² − lens (`disc_overlap_area`).
+#[inline]
+pub fn disc_union_area(s: f64, r1: f64, r2: f64) -> f64 {
+    PI * (r1 * r1 + r2 * r2) - disc_overlap_area(s, r1, r2)
+}
+
+/// Panels of the 5-point Gauss–Legendre rule for [`ball_pair_mean_projected_area`]: after
+/// its substitution the integrand is smooth, and 32 panels reach round-off (tested against
+/// a closed form and a 10⁶-point midpoint rule, `tests/coupling_composite_drag.rs`).
+const MEAN_AREA_PANELS: usize = 32;
+
+/// The projected area (m²) of two balls (radii `r1`, `r2`, centres `d` apart) averaged over
+/// directions uniform on the sphere. Seen at angle θ to the axis the silhouette is the
+/// union of two discs d sin θ apart ([`disc_union_area`]), so with μ = cos θ
+///
+///   ⟨A⟩ = ∫₀¹ A(d √(1 − μ²)) dμ.
+///
+/// Cauchy's formula (a quarter of the surface area) holds for convex bodies only; the union
+/// of two overlapping balls is not convex, so the integral is evaluated, once per body at
+/// set-up. For μ ≥ μ0 = √(1 − ((r1 − r2)/d)²) the smaller disc lies inside the larger and
+/// A = π max(r1, r2)²; below it the lens has a (μ0 − μ)^{3/2} term, which μ = μ0 (1 − t²)
+/// turns into a polynomial one: ∫₀^μ0 A dμ = ∫₀¹ A(μ0 (1 − t²)) 2 μ0 t dt. Nested balls
+/// (d ≤ |r1 − r2|) give π max(r1, r2)².
+pub fn ball_pair_mean_projected_area(d: f64, r1: f64, r2: f64) -> f64 {
+    let big = PI * r1.max(r2).powi(2);
+    let inside = (r1 - r2).abs();
+    if d <= inside {
+        return big;
+    }
+    let mu0 = ((d - inside) * (d + inside)).sqrt() / d;
+    let area = |mu: f64| disc_union_area(d * ((1.0 - mu) * (1.0 + mu)).sqrt(), r1, r2);
+    let outer = gauss_legendre(
+        |t| area(mu0 * (1.0 - t * t)) * 2.0 * mu0 * t,
+        0.0,
+        1.0,
+        MEAN_AREA_PANELS,
+    );
+    big * (1.0 - mu0) + outer
+}
+
+/// A composite's silhouette as the fluid sees it at one instant: its two balls' radii and
+/// the vector between their centres (space frame, from the elements' arms).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Silhouette {
+    /// c2 − c1 (m).
+    pub axis: Vector3<f64>,
+    /// r1, r2 (m).
+    pub radii: [f64; 2],
+}
+
+impl Silhouette {
+    /// The projected area (m²) normal to `w` (any length): the union of two discs whose
+    /// centres are |a × ŵ| = |c2 − c1| sin(angle between the axis and w) apart
+    /// ([`disc_union_area`]). None for w = 0, which has no direction.
+    #[inline]
+    pub fn area_along(&self, w: &Vector3<f64>) -> Option<f64> {
+        let speed = w.norm();
+        if speed == 0.0 {
+            return None;
+        }
+        let s = self.axis.cross(w).norm() / speed;
+        Some(disc_union_area(s, self.radii[0], self.radii[1]))
+    }
+}
+
+/// Distance (m) from disc 1's centre, along the line towards disc 2's, of the centroid of
+/// the union of two discs (radii `r1`, `r2`, centres `s` apart): s A2' / A, A the union's
+/// area and A2' = π r2² less disc 2's segment beyond the common chord, r2²(α2 − sin α2
+/// cos α2) with α2 the chord's half-angle at disc 2's centre. (The union is disc 1's part
+/// and disc 2's part on either side of the chord; about its own centre each part's first
+/// moment is ∓⅔ y³, y the half-chord, so they cancel and only A2' s remains.) Nested
+/// discs give the larger one's centre. The piece the drag torque of a force at the
+/// silhouette's centroid needs (spec/coupling.md, "Composite drag area").
+pub fn disc_union_centroid(s: f64, r1: f64, r2: f64) -> f64 {
+    if s <= (r1 - r2).abs() {
+        return if r1 >= r2 { 0.0 } else { s };
+    }
+    let union = disc_union_area(s, r1, r2);
+    if s >= r1 + r2 {
+        return s * PI * r2 * r2 / union;
+    }
+    let q = (r1 + r2 + s) * (r1 + r2 - s) * (s + r1 - r2) * (s - r1 + r2);
+    let y = q.sqrt() / (2.0 * s);
+    // Distance from disc 2's centre to the chord, towards disc 1's.
+    let d2 = (s * s + (r2 - r1) * (r2 + r1)) / (2.0 * s);
+    let alpha2 = y.atan2(d2);
+    let part2 = PI * r2 * r2 - (r2 * r2 * alpha2 - d2 * y);
+    s * part2 / union
 }
 
 /// The fluid at the grain: volume-weighted slab velocity and acceleration, and
@@ -186,7 +331,9 @@ pub fn closure_drag(
 
 /// The drag per slab (§2.2.2; `Closures::drag_per_slab`): Σ_i (V_i/V) drag(u_i − u_s) over
 /// the grain's slab volumes `weights` (slab, V_i), with `u` the slabs' x and y velocities
-/// and V = Σ V_i.
+/// and V = Σ V_i. With a `silhouette` (a composite under `CompositeDragArea::Projected`)
+/// each slab's drag takes the area seen along its own relative velocity u_i − u_s.
+#[allow(clippy::too_many_arguments)]
 pub fn per_slab_drag(
     fluid: &FluidProperties,
     shape: &FluidGeometry,
@@ -195,11 +342,13 @@ pub fn per_slab_drag(
     weights: &[(usize, f64)],
     u: [&[f64]; 2],
     u_s: &Vector3<f64>,
+    silhouette: Option<&Silhouette>,
 ) -> Vector3<f64> {
     let (mut drag, mut volume) = (Vector3::zeros(), 0.0);
     for &(i, v) in weights {
         let w = Vector3::new(u[0][i], u[1][i], 0.0) - u_s;
-        drag += closure_drag(fluid, shape, closures, n, &w) * v;
+        let facing = silhouette.map_or(*shape, |s| shape.facing(s, &w));
+        drag += closure_drag(fluid, &facing, closures, n, &w) * v;
         volume += v;
     }
     drag / volume

@@ -27,6 +27,7 @@ pub struct ColumnSpec {
     pub mixing: Option<MixingLength>,
     pub theta: f64,
     pub mixing_threshold: f64,
+    pub drag_area: crate::coupling::grain_force::CompositeDragArea,
     pub area_weight: f64,
     pub closures: crate::coupling::closures::Closures,
     pub mixing_origin: crate::coupling::coupled::MixingOrigin,
@@ -366,7 +367,8 @@ fn column_spec(s: &LoadedScene, f: &FluidSection, eddy: bool) -> Result<ColumnSp
             "fluid.mixing_threshold",
             f.mixing_threshold,
         )?,
-        area_weight: within(s, "fluid.area_weight", "fluid.area_weight", f.area_weight)?,
+        drag_area: f.composite_drag_area,
+        area_weight: area_weight(s, f)?,
         closures: crate::coupling::closures::Closures {
             drag_multiplier: within(
                 s,
@@ -388,6 +390,25 @@ fn column_spec(s: &LoadedScene, f: &FluidSection, eddy: bool) -> Result<ColumnSp
         start: f.start,
         top: f.top.unwrap_or(FluidTop::FreeStream),
     })
+}
+
+/// w of the blend (`fluid.area_weight`, default `DEFAULT_AREA_WEIGHT`): the key is refused
+/// with another `composite_drag_area`, where it would silently change nothing.
+fn area_weight(s: &LoadedScene, f: &FluidSection) -> Result<f64, SceneError> {
+    use crate::coupling::grain_force::{CompositeDragArea, DEFAULT_AREA_WEIGHT};
+    match (f.area_weight, f.composite_drag_area) {
+        (None, _) => Ok(DEFAULT_AREA_WEIGHT),
+        (Some(w), CompositeDragArea::Blend) => {
+            within(s, "fluid.area_weight", "fluid.area_weight", w)
+        }
+        (Some(w), other) => Err(s.error(
+            "fluid.area_weight",
+            format!(
+                "fluid.area_weight = {w} applies to composite_drag_area = \"blend\" only, not {}: remove it",
+                serde_json::json!(other)
+            ),
+        )),
+    }
 }
 
 fn material(s: &LoadedScene, m: &MaterialSection) -> Result<(f64, ContactModel), SceneError> {

@@ -4,6 +4,7 @@
 //! key with an annotated example.
 
 pub use crate::coupling::closures::{AddedMass, HinderedDrag};
+pub use crate::coupling::grain_force::CompositeDragArea;
 pub use crate::coupling::coupled::MixingOrigin;
 pub use crate::engine::{DtPolicy, Stepper};
 use serde::{Deserialize, Serialize};
@@ -165,9 +166,14 @@ pub struct FluidSection {
     /// θ of the implicit slab step (½ Crank–Nicolson … 1 backward Euler).
     #[serde(default = "default_theta")]
     pub theta: f64,
-    /// w in a composite's drag area A_min + w (A_max − A_min) (seed §5.6.1).
-    #[serde(default = "default_area_weight")]
-    pub area_weight: f64,
+    /// Which drag area a composite takes (seed §5.6.1; spec/coupling.md, "Composite drag
+    /// area"): "blend" (default), "min", "max", "mean" or "projected".
+    #[serde(default)]
+    pub composite_drag_area: CompositeDragArea,
+    /// w in the blend's A_min + w (A_max − A_min) (seed §5.6.1); default
+    /// `DEFAULT_AREA_WEIGHT`, and only with `composite_drag_area = "blend"`.
+    #[serde(default)]
+    pub area_weight: Option<f64>,
     /// Du_f/Dt in eq 3.12's fluid-acceleration and added-mass terms (spec/coupling.md).
     #[serde(default = "default_acceleration_source")]
     pub fluid_acceleration_at_grains: AccelerationSource,
@@ -225,9 +231,6 @@ pub enum AccelerationSource {
 
 fn default_drag_multiplier() -> f64 {
     1.0
-}
-fn default_area_weight() -> f64 {
-    crate::coupling::grain_force::DEFAULT_AREA_WEIGHT
 }
 fn default_acceleration_source() -> AccelerationSource {
     AccelerationSource::FreeStream

@@ -7,6 +7,7 @@ pub mod bed_frame;
 pub mod energetics;
 pub mod granular;
 pub mod input;
+pub mod quadrature;
 pub mod quasi_steady;
 pub mod settling;
 pub mod shields;

@@ -6,6 +6,7 @@
 //! eq 2.1 is exact for n > 15). The same functions serve simulation output. [`WaveStats::of_waveform`]
 //! samples a [`Waveform`] and computes the impulse from its analytic acceleration.
 
+use super::quadrature::gauss_legendre;
 use super::waveform::{wrap_time, Waveform};
 
 /// Samples per period that [`WaveStats::of_waveform`] uses when asked for fewer (see there).
@@ -182,22 +183,6 @@ pub fn impulse(a: &[f64], dt: f64) -> Result<Option<Impulse>, StatsError> {
     }))
 }
 
-/// 5-point Gauss–Legendre nodes ±√(5 ∓ 2√(10/7))/3, 0 and weights (322 ± 13√70)/900, 128/225 on [−1, 1].
-const GAUSS_NODES: [f64; 5] = [
-    -0.906_179_845_938_664,
-    -0.538_469_310_105_683_1,
-    0.0,
-    0.538_469_310_105_683_1,
-    0.906_179_845_938_664,
-];
-const GAUSS_WEIGHTS: [f64; 5] = [
-    0.236_926_885_056_189_1,
-    0.478_628_670_499_366_5,
-    0.568_888_888_888_888_9,
-    0.478_628_670_499_366_5,
-    0.236_926_885_056_189_1,
-];
-
 /// Panels of the composite Gauss–Legendre rule for the waveform impulse: each panel spans at most
 /// T/256, where the fifth harmonic turns by ≤ 0.13 rad, so the degree-9 rule is exact to round-off.
 const GAUSS_PANELS: usize = 256;
@@ -238,14 +223,7 @@ pub fn waveform_impulse(w: &Waveform, n: usize) -> Result<Option<Impulse>, Stats
     let acc = |t: f64| w.acceleration(t);
     let t_up = bisect_sign_change(acc, time(first - 1), time(first));
     let t_down = bisect_sign_change(acc, time(last), time(last + 1));
-    let h = (t_down - t_up) / GAUSS_PANELS as f64;
-    let mut value = 0.0;
-    for p in 0..GAUSS_PANELS {
-        let centre = t_up + (p as f64 + 0.5) * h;
-        for (x, wt) in GAUSS_NODES.iter().zip(GAUSS_WEIGHTS) {
-            value += wt * 0.5 * h * acc(centre + 0.5 * h * x);
-        }
-    }
+    let value = gauss_legendre(acc, t_up, t_down, GAUSS_PANELS);
     let shift = wrap_time(t_up, w.period()) - t_up;
     Ok(Some(Impulse {
         t_up: t_up + shift,
