@@ -4,7 +4,7 @@ use nalgebra::Vector3;
 use proptest::prelude::*;
 use rand::SeedableRng;
 use rand_pcg::Pcg64;
-use surfdem::bed::bed_file::{self, BedSphere};
+use surfdem::bed::bed_file::{self, BedBody};
 use surfdem::bed::distribution::SizeDistribution;
 use surfdem::bed::lattice::{lattice_centres, Lattice};
 
@@ -92,10 +92,10 @@ fn truncated_lognormal_stays_in_range_with_the_right_median() {
 
 #[test]
 fn bed_file_round_trips_bit_for_bit() {
-    let spheres: Vec<BedSphere> = (0..50)
+    let spheres: Vec<BedBody> = (0..50)
         .map(|k| {
             let s = k as f64;
-            BedSphere {
+            BedBody {
                 fixed: k % 7 == 0,
                 diameter: 1e-3 * (1.0 + 0.1 * (s * 0.77).sin()),
                 centre: Vector3::new(
@@ -103,6 +103,7 @@ fn bed_file_round_trips_bit_for_bit() {
                     0.0055 / 3.0 * s.sqrt(),
                     1e-3 * std::f64::consts::PI * s,
                 ),
+                composite: None,
             }
         })
         .collect();

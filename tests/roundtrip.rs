@@ -1,6 +1,6 @@
 //! Round trips of the two file formats, as quickcheck properties (issue 11): a bed file
-//! written by `bed_file::write` reads back bit for bit (src/bed/bed_file.rs promises
-//! "a bed reloads bit for bit"), and a `SceneFile` serialised to TOML parses back to an
+//! written by `bed_file::write` reads back bit for bit, composites' shapes and orientations
+//! included (src/bed/bed_file.rs promises "a bed reloads bit for bit"), and a `SceneFile` serialised to TOML parses back to an
 //! equal struct. quickcheck's shrinking fits here better than proptest's strategies: the
 //! inputs are plain data whose interesting cases (subnormals, −0, huge exponents, empty
 //! options) come from `Arbitrary` for the primitive types.
@@ -8,10 +8,11 @@
 use nalgebra::Vector3;
 use quickcheck::{Arbitrary, Gen, QuickCheck, TestResult};
 use std::sync::atomic::{AtomicUsize, Ordering};
-use surfdem::bed::bed_file::{self, BedSphere};
+use surfdem::bed::bed_file::{self, BedBody, BedComposite};
+use surfdem::shape::composite::Composite;
 use surfdem::engine::Engine;
 use surfdem::scene::file::{
-    AccelerationSource, AddedMass, BedSection, CompositeShape, DistributionSection, DomainSection,
+    AccelerationSource, AddedMass, BedCompositeShape, BedSection, CompositeDragArea, CompositeShape, DistributionSection, DomainSection,
     DtPolicy, EffectsSection, FixedSection, FluidSection, FluidStart, FluidTop, ForcingSection,
     GrainEntry, HalfSineWave, HinderedDrag, MaterialSection, MixingOrigin, RunSection, SceneFile,
     SeriesFile, SeriesWave, SettleSection, SteadyGradient, Stepper,
@@ -60,17 +61,40 @@ fn triple(g: &mut Gen) -> [f64; 3] {
 }
 
 #[derive(Debug, Clone)]
-struct Bed(Vec<BedSphere>);
+struct Bed(Vec<BedBody>);
+
+/// A valid composite of a bed file with R1 = `diameter` / 2: R2:R1 in (0, 1), γ2 in
+/// [0, π), any orientation (unit to round-off).
+fn composite(g: &mut Gen, diameter: f64) -> BedComposite {
+    let ratio = 1.0 / (1.0 + positive(g));
+    let gamma2 = (finite(g) % std::f64::consts::PI).abs();
+    let angle = |g: &mut Gen| finite(g) % 7.0;
+    BedComposite {
+        ratio,
+        shape: Composite::new(0.5 * diameter, ratio, gamma2).unwrap(),
+        orientation: nalgebra::UnitQuaternion::from_euler_angles(angle(g), angle(g), angle(g)),
+    }
+}
 
 impl Arbitrary for Bed {
     fn arbitrary(g: &mut Gen) -> Bed {
-        // At least one sphere: an empty bed file is an error by design (`BedFileError::Empty`).
+        // At least one body: an empty bed file is an error by design (`BedFileError::Empty`).
+        // A third of the beds hold composites (a mobile body a composite half the time).
         let n = 1 + usize::arbitrary(g) % 40;
+        let composites = u8::arbitrary(g) % 3 == 0;
         Bed((0..n)
-            .map(|_| BedSphere {
-                fixed: bool::arbitrary(g),
-                diameter: positive(g),
-                centre: Vector3::new(finite(g), finite(g), finite(g)),
+            .map(|_| {
+                let fixed = bool::arbitrary(g);
+                // R1 = d/2 must stay a normal number > 0.
+                let diameter = positive(g).max(4.0 * f64::MIN_POSITIVE);
+                let composite = (composites && !fixed && bool::arbitrary(g))
+                    .then(|| composite(g, diameter));
+                BedBody {
+                    fixed,
+                    diameter,
+                    centre: Vector3::new(finite(g), finite(g), finite(g)),
+                    composite,
+                }
             })
             .collect())
     }
@@ -88,9 +112,13 @@ impl Arbitrary for Bed {
     }
 }
 
-fn bits(s: &BedSphere) -> (bool, [u64; 4]) {
+fn bits(s: &BedBody) -> (bool, [u64; 4], Option<[u64; 6]>) {
     let c = s.centre;
-    (s.fixed, [s.diameter, c.x, c.y, c.z].map(f64::to_bits))
+    let composite = s.composite.map(|k| {
+        let q = k.orientation.quaternion();
+        [k.ratio, k.shape.gamma2, q.w, q.i, q.j, q.k].map(f64::to_bits)
+    });
+    (s.fixed, [s.diameter, c.x, c.y, c.z].map(f64::to_bits), composite)
 }
 
 fn bed_round_trip(bed: Bed) -> TestResult {
@@ -180,7 +208,16 @@ fn fluid(g: &mut Gen) -> FluidSection {
         mixing_threshold: finite(g),
         mixing_length_constant: finite(g),
         theta: finite(g),
-        area_weight: finite(g),
+        composite_drag_area: *g
+            .choose(&[
+                CompositeDragArea::Blend,
+                CompositeDragArea::Min,
+                CompositeDragArea::Max,
+                CompositeDragArea::Mean,
+                CompositeDragArea::Projected,
+            ])
+            .unwrap(),
+        area_weight: maybe(g, finite),
         drag_multiplier: finite(g),
         hindered_drag: *g
             .choose(&[HinderedDrag::None, HinderedDrag::DiFelice])
@@ -266,6 +303,10 @@ fn bed(g: &mut Gen) -> BedSection {
         file: maybe(g, String::arbitrary),
         grains: maybe(g, |g| usize::arbitrary(g) >> 1),
         distribution: maybe(g, distribution),
+        composite: maybe(g, |g| BedCompositeShape {
+            ratio: finite(g),
+            gamma2_rad: finite(g),
+        }),
         fixed: maybe(g, |g| FixedSection {
             diameter_m: finite(g),
             spacing_x_m: finite(g),

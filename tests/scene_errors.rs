@@ -93,6 +93,24 @@ fn bad_scenes_give_one_clear_line_each() {
             None,
         ),
         (
+            "area weight with another drag area",
+            base.replace("slabs = 20", "slabs = 20\ncomposite_drag_area = \"projected\"\narea_weight = 0.3"),
+            None,
+        ),
+        (
+            "unknown drag area",
+            base.replace("slabs = 20", "slabs = 20\ncomposite_drag_area = \"average\""),
+            None,
+        ),
+        (
+            "composite bed shape out of range",
+            base.replace(
+                "lattice_gap = 0.05",
+                "lattice_gap = 0.05\ncomposite = { ratio = 2.0, gamma2_rad = 1.96 }",
+            ),
+            None,
+        ),
+        (
             "free-stream top under a steady pressure gradient",
             base.replace("top = \"stress_free\"", "top = \"free_stream\"")
                 .replace(

@@ -160,6 +160,6 @@ pub fn settle(args: &SettleArgs) -> Result<Value, CliError> {
     bed_file::write(&mut text, &bed).map_err(io)?;
     crate::io::write_atomic(&args.out, text).map_err(io)?;
     Ok(
-        json!({ "bed_file": args.out.display().to_string(), "spheres": bed.len(), "settle": report }),
+        json!({ "bed_file": args.out.display().to_string(), "bodies": bed.len(), "settle": report }),
     )
 }

@@ -1,15 +1,16 @@
 //! The settle phase of a generated bed (seed §3.3.1): the lattice falls under gravity
 //! (with the scene's fluid at rest, if any) until the rms grain speed falls below a
-//! threshold, checked at a fixed cadence, or a time limit passes. The settled spheres
-//! become the run's initial bed, at rest, and can be saved (`surfdem settle`).
+//! threshold, checked at a fixed cadence, or a time limit passes. The settled bodies
+//! (spheres, or composites with their orientations) become the run's initial bed, at
+//! rest, and can be saved (`surfdem settle`).
 //! [`until_rest`] is the loop itself, shared with the tilt test (`repose`), which
 //! settles to its own rest measure (spec/repose.md, "Protocol").
 
-use crate::bed::bed_file::BedSphere;
+use crate::bed::bed_file::{BedBody, BedComposite};
 use crate::engine::World;
 use crate::forcing::Forcing;
 use crate::particle::BodyKind;
-use crate::scene::bodies::BodySpec;
+use crate::scene::bodies::{saved_body, BodySpec};
 use crate::scene::build::Scene;
 use crate::scene::file::SettleSection;
 use crate::scene::SceneError;
@@ -106,7 +107,7 @@ pub fn settle(
     scene: &Scene,
     settle: &SettleSection,
     quiet: bool,
-) -> Result<(Vec<BedSphere>, SettleReport), SceneError> {
+) -> Result<(Vec<BedBody>, SettleReport), SceneError> {
     let s = &scene.loaded;
     for (field, v) in [
         ("bed.settle.rms_speed_m_s", settle.rms_speed_m_s),
@@ -120,13 +121,6 @@ pub fn settle(
             .map(|v| ("bed.settle.max_speed_m_s", v)),
     ) {
         crate::scene::limits::within(s, field, field, v)?;
-    }
-    if scene
-        .bodies
-        .iter()
-        .any(|b| matches!(b, BodySpec::Composite(_)))
-    {
-        return Err(s.error("bed.settle", "bed.settle handles sphere beds only (explicit composite grains cannot be saved to a bed file)"));
     }
     let mut still = scene.clone();
     still.forcing = scene.forcing.as_ref().map(|_| Forcing::PressureGradient {
@@ -155,29 +149,33 @@ pub fn settle(
     };
     let w = model.world().expect("a settle phase has grains");
     let (b, e) = (w.bodies(), w.elements());
-    let bed = (0..w.len())
-        .map(|i| BedSphere {
+    // The world's bodies are the scene's, in order (`particle_set`); a composite's shape
+    // comes from its spec, its place and orientation from the world.
+    let bed = scene
+        .bodies
+        .iter()
+        .enumerate()
+        .map(|(i, spec)| BedBody {
             fixed: b.kind[i] == BodyKind::Fixed,
             diameter: 2.0 * e.radius[b.first_element[i] as usize],
             centre: w.position(i),
+            composite: match spec {
+                BodySpec::Composite(c) => Some(BedComposite {
+                    ratio: c.ratio,
+                    shape: c.shape,
+                    orientation: w.orientation(i),
+                }),
+                BodySpec::Sphere { .. } => None,
+            },
         })
         .collect();
     Ok((bed, report))
 }
 
 /// `scene` with its bodies replaced by the settled bed (at rest).
-pub fn with_bed(scene: &Scene, bed: &[BedSphere]) -> Scene {
+pub fn with_bed(scene: &Scene, bed: &[BedBody]) -> Scene {
     let mut out = scene.clone();
-    out.bodies = bed
-        .iter()
-        .map(|b| BodySpec::Sphere {
-            fixed: b.fixed,
-            diameter: b.diameter,
-            position: b.centre,
-            velocity: Vector3::zeros(),
-            omega: Vector3::zeros(),
-        })
-        .collect();
+    out.bodies = bed.iter().map(|b| saved_body(b, Vector3::zeros())).collect();
     out.settle = None;
     out
 }

@@ -5,13 +5,13 @@
 use super::file::*;
 use super::limits::within;
 use super::load::{LoadedScene, SceneError};
-use crate::bed::bed_file;
+use crate::bed::bed_file::{self, BedBody};
 use crate::bed::distribution::SizeDistribution;
 use crate::bed::lattice::{fixed_centres, lattice_centres, FixedLayer, Lattice};
 use crate::particle::ParticleSet;
 use crate::shape::composite::Composite;
 use crate::validate::OutOfRange;
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::{Unit, UnitQuaternion, Vector3};
 use rand::SeedableRng;
 use rand_pcg::Pcg64;
 
@@ -32,6 +32,8 @@ pub enum BodySpec {
 #[derive(Debug, Clone, PartialEq)]
 pub struct CompositeSpec {
     pub shape: Composite,
+    /// R2:R1 as the shape was made from (kept for a bed file, `BedComposite::ratio`).
+    pub ratio: f64,
     pub position: Vector3<f64>,
     pub velocity: Vector3<f64>,
     pub omega: Vector3<f64>,
@@ -50,26 +52,22 @@ pub(super) fn bodies(
         if let Some(file) = &bed.file {
             if bed.grains.is_some()
                 || bed.distribution.is_some()
+                || bed.composite.is_some()
                 || bed.fixed.is_some()
                 || bed.settle.is_some()
             {
-                return Err(s.error("bed.file", "bed.file excludes bed.grains, bed.distribution, bed.fixed and bed.settle (a saved bed is already settled)"));
+                return Err(s.error("bed.file", "bed.file excludes bed.grains, bed.distribution, bed.composite, bed.fixed and bed.settle (a saved bed is already settled)"));
             }
-            let spheres =
+            let saved =
                 bed_file::read(&s.resolve(file)).map_err(|e| s.error("bed.file", e.to_string()))?;
-            check_bed_file(s, file, &spheres, box_lengths)?;
+            check_bed_file(s, file, &saved, box_lengths)?;
             let shift = if bed.seeded_shift {
                 seeded_shift(box_lengths, f.run.seed)
             } else {
                 Vector3::zeros()
             };
-            out.extend(spheres.into_iter().map(|b| BodySpec::Sphere {
-                fixed: b.fixed,
-                diameter: b.diameter,
-                position: b.centre + shift, // World::new wraps it into the box
-                velocity: Vector3::zeros(),
-                omega: Vector3::zeros(),
-            }));
+            // World::new wraps the shifted centres into the box.
+            out.extend(saved.iter().map(|b| saved_body(b, shift)));
         } else {
             out.extend(generated_bed(s, bed, box_lengths, f.run.seed)?);
             settle = bed.settle.clone();
@@ -117,18 +115,16 @@ pub(super) fn bodies(
                     s.error(&field("composite"), format!("{}: {e}", field("composite")))
                 })?;
                 let axis = vec3("axis", g.axis.unwrap_or([0.0, 0.0, 1.0]))?;
-                let axis = nalgebra::Unit::try_new(axis, 1e-12).ok_or_else(|| {
+                let axis = Unit::try_new(axis, 1e-12).ok_or_else(|| {
                     s.error(
                         &field("axis"),
                         format!("{} must be a non-zero vector", field("axis")),
                     )
                 })?;
-                let orientation = UnitQuaternion::rotation_between_axis(&Vector3::z_axis(), &axis)
-                    .unwrap_or_else(|| {
-                        UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
-                    });
+                let orientation = axis_orientation(&axis);
                 BodySpec::Composite(CompositeSpec {
                     shape,
+                    ratio: c.ratio,
                     position,
                     velocity,
                     omega,
@@ -146,14 +142,53 @@ pub(super) fn bodies(
     Ok((out, settle))
 }
 
+/// A saved body as a body of the initial state, at rest, its centre moved by `shift`.
+pub(crate) fn saved_body(b: &BedBody, shift: Vector3<f64>) -> BodySpec {
+    let (position, velocity, omega) = (b.centre + shift, Vector3::zeros(), Vector3::zeros());
+    match b.composite {
+        Some(c) => BodySpec::Composite(CompositeSpec {
+            shape: c.shape,
+            ratio: c.ratio,
+            position,
+            velocity,
+            omega,
+            orientation: c.orientation,
+        }),
+        None => BodySpec::Sphere {
+            fixed: b.fixed,
+            diameter: b.diameter,
+            position,
+            velocity,
+            omega,
+        },
+    }
+}
+
+/// The balls of saved body `b`: (radius, centre), one for a sphere, two for a composite
+/// (centres CM + q (0, 0, z_k), as `ParticleSet::add_composite_shape` places them).
+fn balls(b: &BedBody) -> Vec<(f64, Vector3<f64>)> {
+    match &b.composite {
+        None => vec![(0.5 * b.diameter, b.centre)],
+        Some(c) => {
+            let [z1, z2] = c.shape.sphere_centres_from_cm();
+            let axis = c.orientation * Vector3::z();
+            vec![
+                (c.shape.r1, b.centre + axis * z1),
+                (c.shape.r2, b.centre + axis * z2),
+            ]
+        }
+    }
+}
+
 /// A saved bed obeys the limits of explicit grains: its size (`bed.grains`), each
-/// sphere's diameter and place, and overlaps of at most [`EXPLICIT_OVERLAP_LIMIT`] of the
-/// smaller diameter with another sphere or the plane z = 0 (found on a grid of cells one
-/// largest diameter wide: O(N)). Errors name the file and its line (sphere k is line k + 2).
+/// body's diameter (a composite's 2 R1) and place, and overlaps of at most
+/// [`EXPLICIT_OVERLAP_LIMIT`] of the smaller ball diameter between balls of different
+/// bodies or of a mobile ball with the plane z = 0 (found on a grid of cells one largest
+/// ball diameter wide: O(N)). Errors name the file and its line (body k is line k + 2).
 fn check_bed_file(
     s: &LoadedScene,
     file: &str,
-    spheres: &[bed_file::BedSphere],
+    bodies: &[BedBody],
     [lx, ly]: [f64; 2],
 ) -> Result<(), SceneError> {
     let line = |k: usize| k + 2;
@@ -163,14 +198,10 @@ fn check_bed_file(
         super::limits::limit("grains.diameter_m"),
         super::limits::limit("grains.position_m"),
     );
-    if !count.contains(spheres.len() as f64) {
-        return bad(format!(
-            "{} spheres: allowed {}",
-            spheres.len(),
-            count.range()
-        ));
+    if !count.contains(bodies.len() as f64) {
+        return bad(format!("{} bodies: allowed {}", bodies.len(), count.range()));
     }
-    for (k, b) in spheres.iter().enumerate() {
+    for (k, b) in bodies.iter().enumerate() {
         if !d.contains(b.diameter) {
             let e = OutOfRange::new("diameter_m", b.diameter, d.range());
             return bad(format!("line {}: {e}", line(k)));
@@ -184,8 +215,14 @@ fn check_bed_file(
             ));
         }
     }
+    // (body, radius, centre) of every ball.
+    let balls: Vec<(usize, f64, Vector3<f64>)> = bodies
+        .iter()
+        .enumerate()
+        .flat_map(|(k, b)| balls(b).into_iter().map(move |(r, c)| (k, r, c)))
+        .collect();
     let limit = |r: f64| EXPLICIT_OVERLAP_LIMIT * 2.0 * r;
-    let cell = spheres.iter().map(|b| b.diameter).fold(0.0, f64::max);
+    let cell = balls.iter().map(|b| 2.0 * b.1).fold(0.0, f64::max);
     let n = [
         ((lx / cell).floor() as i64).max(1),
         ((ly / cell).floor() as i64).max(1),
@@ -198,16 +235,15 @@ fn check_bed_file(
         ]
     };
     let mut grid: std::collections::HashMap<[i64; 3], Vec<usize>> = Default::default();
-    for (k, b) in spheres.iter().enumerate() {
-        grid.entry(key(&b.centre)).or_default().push(k);
+    for (k, b) in balls.iter().enumerate() {
+        grid.entry(key(&b.2)).or_default().push(k);
     }
     let wrap = |d: f64, l: f64| d - l * (d / l).round();
-    for (a, b) in spheres.iter().enumerate() {
-        let r = 0.5 * b.diameter;
-        if !b.fixed && r - b.centre.z > limit(r) {
-            return bad(format!("line {}: the sphere reaches below the bottom plane z = 0 by more than {} % of its diameter", line(a), 100.0 * EXPLICIT_OVERLAP_LIMIT));
+    for (a, &(body, r, centre)) in balls.iter().enumerate() {
+        if !bodies[body].fixed && r - centre.z > limit(r) {
+            return bad(format!("line {}: the body reaches below the bottom plane z = 0 by more than {} % of its diameter", line(body), 100.0 * EXPLICIT_OVERLAP_LIMIT));
         }
-        let [cx, cy, cz] = key(&b.centre);
+        let [cx, cy, cz] = key(&centre);
         for (dx, dy, dz) in neighbour_cells() {
             let c = [
                 (cx + dx).rem_euclid(n[0]),
@@ -215,14 +251,17 @@ fn check_bed_file(
                 cz + dz,
             ];
             for &o in grid.get(&c).into_iter().flatten().filter(|&&o| o > a) {
-                let other = &spheres[o];
-                let d = other.centre - b.centre;
+                let (other, ro, oc) = balls[o];
+                if other == body {
+                    continue;
+                }
+                let d = oc - centre;
                 let dist = Vector3::new(wrap(d.x, lx), wrap(d.y, ly), d.z).norm();
-                let (ro, sum) = (0.5 * other.diameter, r + 0.5 * other.diameter);
+                let sum = r + ro;
                 if sum - dist > limit(r.min(ro)) {
                     return bad(format!(
                         "line {} overlaps line {} by more than {} % of the smaller diameter (centre distance {dist:e} m, sum of radii {sum:e} m)",
-                        line(a), line(o), 100.0 * EXPLICIT_OVERLAP_LIMIT
+                        line(body), line(other), 100.0 * EXPLICIT_OVERLAP_LIMIT
                     ));
                 }
             }
@@ -348,8 +387,16 @@ fn generated_bed(
         "bed.lattice_jitter",
         bed.lattice_jitter,
     )?;
+    let composite = match &bed.composite {
+        Some(c) => Some(GrainShape::new(c).map_err(|e| {
+            s.error("bed.composite", format!("bed.composite: {e}"))
+        })?),
+        None => None,
+    };
+    // A lattice cell holds the largest grain whatever its orientation.
+    let reach = composite.as_ref().map_or(1.0, |c| c.reach);
     let lattice = Lattice {
-        d_max: dist.max_diameter(),
+        d_max: dist.max_diameter() * reach,
         gap: bed.lattice_gap,
         jitter: bed.lattice_jitter,
     };
@@ -357,15 +404,72 @@ fn generated_bed(
         lattice_centres(&lattice, n, [lx, ly], z_base, &mut rng).map_err(|e| s.range_error(e))?;
     for c in centres {
         let diameter = dist.sample(&mut rng);
-        out.push(BodySpec::Sphere {
-            fixed: false,
-            diameter,
-            position: c,
-            velocity: Vector3::zeros(),
-            omega: Vector3::zeros(),
+        out.push(match &composite {
+            Some(shape) => BodySpec::Composite(shape.grain(diameter, c, &mut rng)),
+            None => BodySpec::Sphere {
+                fixed: false,
+                diameter,
+                position: c,
+                velocity: Vector3::zeros(),
+                omega: Vector3::zeros(),
+            },
         });
     }
     Ok(out)
+}
+
+/// The shape of a generated composite bed (`[bed] composite`), at R1 = 1.
+struct GrainShape {
+    ratio: f64,
+    gamma2: f64,
+    /// Equal-volume diameter (6V/π)^{1/3} at R1 = 1.
+    nominal: f64,
+    /// Diameter of the smallest sphere about the CM that holds the grain in any
+    /// orientation, 2 max(|z_k| + R_k), over the equal-volume diameter.
+    reach: f64,
+}
+
+impl GrainShape {
+    fn new(c: &BedCompositeShape) -> Result<GrainShape, OutOfRange> {
+        let unit = Composite::new(1.0, c.ratio, c.gamma2_rad)?;
+        let nominal = (6.0 * unit.volume() / std::f64::consts::PI).cbrt();
+        let [z1, z2] = unit.sphere_centres_from_cm();
+        let bound = 2.0 * (z1.abs() + unit.r1).max(z2.abs() + unit.r2);
+        Ok(GrainShape {
+            ratio: c.ratio,
+            gamma2: c.gamma2_rad,
+            nominal,
+            reach: bound / nominal,
+        })
+    }
+
+    /// A grain of equal-volume diameter `diameter` (R1 = diameter / the unit shape's) at
+    /// `position`, at rest, its axis uniform on the sphere (z uniform in [−1, 1], azimuth
+    /// uniform), drawn from `rng`.
+    fn grain(&self, diameter: f64, position: Vector3<f64>, rng: &mut Pcg64) -> CompositeSpec {
+        use rand::RngExt;
+        let shape = Composite::new(diameter / self.nominal, self.ratio, self.gamma2)
+            .expect("the unit shape was valid and R1 > 0");
+        let z: f64 = 2.0 * rng.random::<f64>() - 1.0;
+        let phi = 2.0 * std::f64::consts::PI * rng.random::<f64>();
+        let rho = ((1.0 - z) * (1.0 + z)).sqrt();
+        let axis = Unit::new_normalize(Vector3::new(rho * phi.cos(), rho * phi.sin(), z));
+        CompositeSpec {
+            shape,
+            ratio: self.ratio,
+            position,
+            velocity: Vector3::zeros(),
+            omega: Vector3::zeros(),
+            orientation: axis_orientation(&axis),
+        }
+    }
+}
+
+/// The rotation taking body z to `axis` (the half turn about x for −z).
+fn axis_orientation(axis: &Unit<Vector3<f64>>) -> UnitQuaternion<f64> {
+    UnitQuaternion::rotation_between_axis(&Vector3::z_axis(), axis).unwrap_or_else(|| {
+        UnitQuaternion::from_axis_angle(&Vector3::x_axis(), std::f64::consts::PI)
+    })
 }
 
 /// Builds the particle set.

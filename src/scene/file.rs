@@ -339,6 +339,9 @@ pub struct BedSection {
     /// Number of mobile grains to generate.
     pub grains: Option<usize>,
     pub distribution: Option<DistributionSection>,
+    /// Generate composites of this shape instead of spheres, each with an equal-volume
+    /// diameter drawn from `distribution` and an axis uniform on the sphere (spec/bed.md).
+    pub composite: Option<BedCompositeShape>,
     pub fixed: Option<FixedSection>,
     #[serde(default = "default_gap")]
     pub lattice_gap: f64,
@@ -356,6 +359,17 @@ fn default_gap() -> f64 {
 }
 fn default_jitter() -> f64 {
     0.5
+}
+
+/// `[bed] composite`: the shape of every generated grain (seed §5.2), its size set by the
+/// size distribution's equal-volume diameter.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BedCompositeShape {
+    /// R2:R1 in (0, 1].
+    pub ratio: f64,
+    /// γ2 in [0, π] (rad).
+    pub gamma2_rad: f64,
 }
 
 /// `[bed.distribution.<kind>]`.
