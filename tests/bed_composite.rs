@@ -59,7 +59,11 @@ fn a_generated_composite_bed_has_king_equal_volume_sizes_random_axes_and_no_over
     // isotropic (mean axis and ⟨a_z²⟩ − 1/3 within 4 standard errors, 1/√(3n) and
     // √(4/45 n)), and no two balls of different bodies overlapping.
     let dir = scratch("bed_composite_generated");
-    let s = scene(&dir, "gen.toml", &scene_text(0.02, &generated(2000, ""), 200, 1e-3));
+    let s = scene(
+        &dir,
+        "gen.toml",
+        &scene_text(0.02, &generated(2000, ""), 200, 1e-3),
+    );
     let composites: Vec<_> = s
         .bodies
         .iter()
@@ -84,7 +88,10 @@ fn a_generated_composite_bed_has_king_equal_volume_sizes_random_axes_and_no_over
     let se_median = 1.25 * 0.15 / (n as f64).sqrt() * 1.1e-3;
     println!("median equal-volume diameter {median:e} m (1.1e-3 ± {se_median:e})");
     assert!((median - 1.1e-3).abs() < 4.0 * se_median);
-    let axes: Vec<Vector3<f64>> = composites.iter().map(|c| c.orientation * Vector3::z()).collect();
+    let axes: Vec<Vector3<f64>> = composites
+        .iter()
+        .map(|c| c.orientation * Vector3::z())
+        .collect();
     let mean = axes.iter().sum::<Vector3<f64>>() / n as f64;
     let zz = axes.iter().map(|a| a.z * a.z).sum::<f64>() / n as f64;
     println!("mean axis {mean:?}, <a_z^2> {zz}");
@@ -103,7 +110,12 @@ fn bodies_of_world(w: &surfdem::engine::World) -> Vec<(usize, f64, Vector3<f64>,
     (0..e.radius.len())
         .map(|k| {
             let b = e.body[k] as usize;
-            (b, e.radius[k], e.position[k], w.bodies().kind[b] == BodyKind::Fixed)
+            (
+                b,
+                e.radius[k],
+                e.position[k],
+                w.bodies().kind[b] == BodyKind::Fixed,
+            )
         })
         .collect()
 }
@@ -140,7 +152,10 @@ fn bed_files_with_composites_are_checked_and_errors_name_the_line() {
     let good = read("composite,0.001,0.003,0.002,0.004,0.5,1.9634954084936207,1,0,0,0\n").unwrap();
     assert_eq!(good.len(), 2);
     let c = good[1].composite.unwrap();
-    assert_eq!(c.shape, Composite::new(0.0005, 0.5, 1.9634954084936207).unwrap());
+    assert_eq!(
+        c.shape,
+        Composite::new(0.0005, 0.5, 1.9634954084936207).unwrap()
+    );
     let err = |rows: &str| read(rows).unwrap_err().to_string();
     assert!(err("composite,0.001,0.003,0.002,0.004,0.5,1.96,0.9,0,0,0\n")
         .contains("line 3: the orientation q = (0.9, 0, 0, 0) has |q| = 0.9: it must be a unit quaternion"));
@@ -150,8 +165,11 @@ fn bed_files_with_composites_are_checked_and_errors_name_the_line() {
         .contains("line 3: gamma2_rad = \"\" is not a finite number"));
     assert!(err("mobile,0.001,0.003,0.002,0.004,0.5,,,,,\n")
         .contains("line 3: a mobile sphere leaves ratio, gamma2_rad, q_w, q_x, q_y, q_z empty"));
-    std::fs::write(dir.join("s.csv"), "kind,diameter_m,x_m,y_m,z_m\ncomposite,0.001,0,0,0.001\n")
-        .unwrap();
+    std::fs::write(
+        dir.join("s.csv"),
+        "kind,diameter_m,x_m,y_m,z_m\ncomposite,0.001,0,0,0.001\n",
+    )
+    .unwrap();
     assert!(bed_file::read(&dir.join("s.csv")).unwrap_err().to_string().contains(
         "line 2: kind = \"composite\": allowed mobile or fixed (composite needs the composite columns)"
     ));
@@ -170,7 +188,12 @@ fn bed_files_with_composites_are_checked_and_errors_name_the_line() {
         .map(|e| e.to_string())
         .unwrap();
     println!("{e} (z1 {z1}, z2 {z2})");
-    assert!(e.contains("bed.file: b.csv: line 2 overlaps line 3 by more than 1 % of the smaller diameter"), "{e}");
+    assert!(
+        e.contains(
+            "bed.file: b.csv: line 2 overlaps line 3 by more than 1 % of the smaller diameter"
+        ),
+        "{e}"
+    );
 }
 
 #[test]
@@ -180,7 +203,11 @@ fn settling_a_composite_bed_saves_composites_that_reload_bit_for_bit() {
     // positions and orientations, bit for bit, and the scene's shapes.
     let dir = scratch("bed_composite_settle");
     let settle = "[bed.settle]\nmax_time_s = 0.01\nmax_speed_m_s = 0.1\n";
-    let s = scene(&dir, "s.toml", &scene_text(0.006, &generated(12, settle), 40, 1e-3));
+    let s = scene(
+        &dir,
+        "s.toml",
+        &scene_text(0.006, &generated(12, settle), 40, 1e-3),
+    );
     let spec = s.settle.clone().unwrap();
     let (bed, report) = surfdem::run::settle::settle(&s, &spec, true).unwrap();
     assert!(report.time_s >= 0.01 - 1e-9);
@@ -199,7 +226,10 @@ fn settling_a_composite_bed_saves_composites_that_reload_bit_for_bit() {
         if let Some(c) = b.composite {
             assert_eq!(w.orientation(k), c.orientation);
             let e = w.bodies().first_element[k] as usize;
-            assert_eq!([w.elements().radius[e], w.elements().radius[e + 1]], [c.shape.r1, c.shape.r2]);
+            assert_eq!(
+                [w.elements().radius[e], w.elements().radius[e + 1]],
+                [c.shape.r1, c.shape.r2]
+            );
         }
     }
 }
@@ -232,13 +262,19 @@ fn check_bed(csv: &Path, lx: f64) -> BedCheck {
     // The model's own slab concentrations (union volumes for composites) in 0.1 mm slabs.
     let dir = csv.parent().unwrap();
     let h = 1e-4;
-    let text = scene_text(lx, &format!("[bed]\nfile = {:?}\n", csv.file_name().unwrap()), 400, h);
+    let text = scene_text(
+        lx,
+        &format!("[bed]\nfile = {:?}\n", csv.file_name().unwrap()),
+        400,
+        h,
+    );
     let probe = dir.join(format!("probe-{}.toml", std::process::id()));
     std::fs::write(&probe, text).unwrap();
     let scene = Scene::new(surfdem::scene::load(&probe).unwrap());
     std::fs::remove_file(&probe).unwrap();
     let model = Model::new(&scene.unwrap()).unwrap();
-    let surface = MixingOrigin::Interpolated.height(model.column().unwrap().concentration(), h, 0.3);
+    let surface =
+        MixingOrigin::Interpolated.height(model.column().unwrap().concentration(), h, 0.3);
     let overlap = worst_overlap(&bodies_of_world(model.world().unwrap()), [lx, 0.0055]);
     BedCheck {
         mobile: d.len(),
@@ -268,7 +304,11 @@ fn the_quickstart_sized_composite_bed_matches_its_sphere_counterpart_and_its_spe
     }
     let bed = bed_file::read(&bundled("composite-quickstart-bed.csv")).unwrap();
     let shapes: Vec<_> = bed.iter().filter_map(|b| b.composite).collect();
-    assert_eq!((composite.mobile, shapes.len()), (205, 205), "every mobile body a composite");
+    assert_eq!(
+        (composite.mobile, shapes.len()),
+        (205, 205),
+        "every mobile body a composite"
+    );
     for c in &shapes {
         assert_eq!((c.ratio, c.shape.gamma2), (0.5, 1.9634954084936207));
         let d = nominal(&c.shape);
@@ -280,7 +320,12 @@ fn the_quickstart_sized_composite_bed_matches_its_sphere_counterpart_and_its_spe
     // The count makes the depth in medians the spheres': one grain moves the surface by
     // V/(Lx Ly φ d50) ≈ 0.017 medians here, and 200 composites fell 0.08 short; allowed
     // 0.05 (three grains).
-    assert!((composite.depth - spheres.depth).abs() < 0.05, "{} vs {}", composite.depth, spheres.depth);
+    assert!(
+        (composite.depth - spheres.depth).abs() < 0.05,
+        "{} vs {}",
+        composite.depth,
+        spheres.depth
+    );
     // Settled gently: every overlap far inside the seed's 1 % (a tenth of it).
     assert!(composite.overlap < 0.001, "{}", composite.overlap);
 }

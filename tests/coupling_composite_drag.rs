@@ -69,7 +69,10 @@ fn section_5_6_1_constant_areas_of_two_equal_balls_r_apart() {
     let max = (4.0 * PI / 3.0 + 0.75f64.sqrt()) * r * r;
     let [a_min, a_max] = ball_pair_projected_areas(d, r, r);
     // Round-off of a few operations on r² (and of d from the shape): 1e-14.
-    assert!(rel(a_min, min) < 1e-14 && rel(a_max, max) < 1e-14, "{a_min} {a_max}");
+    assert!(
+        rel(a_min, min) < 1e-14 && rel(a_max, max) < 1e-14,
+        "{a_min} {a_max}"
+    );
     let area = |choice: CompositeDragArea, w: f64| choice.constant_area(d, r, r, w);
     assert!(rel(area(CompositeDragArea::Min, 0.3), min) < 1e-14);
     assert!(rel(area(CompositeDragArea::Max, 0.3), max) < 1e-14);
@@ -85,7 +88,10 @@ fn section_5_6_1_constant_areas_of_two_equal_balls_r_apart() {
     // The default is today's blend at w = 0.5, bit for bit.
     assert_eq!(CompositeDragArea::default(), CompositeDragArea::Blend);
     let today = FluidGeometry::ball_pair(r, r, d, CompositeDragArea::Blend, 0.5);
-    assert_eq!(today.area.to_bits(), (a_min + 0.5 * (a_max - a_min)).to_bits());
+    assert_eq!(
+        today.area.to_bits(),
+        (a_min + 0.5 * (a_max - a_min)).to_bits()
+    );
 }
 
 #[test]
@@ -104,21 +110,30 @@ fn mean_projected_area_against_a_closed_form_and_mpmath() {
     );
     // Nested balls: the silhouette is always the larger disc.
     for (d, r1, r2) in [(0.0, 1.0, 0.5), (0.3, 1.0, 0.5), (0.5, 0.5, 1.0)] {
-        assert_eq!(ball_pair_mean_projected_area(d, r1, r2), PI * r1.max(r2).powi(2));
+        assert_eq!(
+            ball_pair_mean_projected_area(d, r1, r2),
+            PI * r1.max(r2).powi(2)
+        );
     }
-    // References by mpmath (30 digits, tanh-sinh split at the kink sin θ0 = |r1 − r2|/d):
+    // References by mpmath (30 digits, rounded to f64; tanh-sinh split at the kink
+    // sin θ0 = |r1 − r2|/d):
     //   mean(d, a, b) = quad(lambda t: (pi*(a*a + b*b) - lens(d*sin(t), a, b))*sin(t),
     //                        [0, asin(abs(a - b)/d), pi/2])
     // with lens in the acos form above. Both orders of the radii, a kink inside (0, π/2)
     // and none (equal radii), and the seed's S = 0.8 shape (R2:R1 = 0.5, γ2 = 5π/8).
     let seed = Composite::new(1.0, 0.5, 5.0 * PI / 8.0).unwrap();
     let cases = [
-        (1.0, 1.0, 1.0, 4.661_632_641_762_691_670_919_554),
-        (0.8, 1.0, 0.5, 3.260_995_672_301_186_642_208_184),
-        (1.4, 1.0, 0.5, 3.661_210_275_289_818_287_560_022),
-        (0.3, 1.0, 0.9, 3.339_454_027_226_316_211_108_303),
-        (0.3, 0.9, 1.0, 3.339_454_027_226_316_211_108_303),
-        (centre_distance(&seed), 1.0, 0.5, 3.451_494_628_223_976_500_375_672),
+        (1.0, 1.0, 1.0, 4.661_632_641_762_692),
+        (0.8, 1.0, 0.5, 3.260_995_672_301_186_6),
+        (1.4, 1.0, 0.5, 3.661_210_275_289_818),
+        (0.3, 1.0, 0.9, 3.339_454_027_226_316_2),
+        (0.3, 0.9, 1.0, 3.339_454_027_226_316_2),
+        (
+            centre_distance(&seed),
+            1.0,
+            0.5,
+            3.451_494_628_223_976_7,
+        ),
     ];
     for (d, r1, r2, reference) in cases {
         let mean = ball_pair_mean_projected_area(d, r1, r2);
@@ -147,8 +162,14 @@ fn silhouette_along_across_and_at_30_degrees_to_the_axis() {
     let cases = [
         (Vector3::new(0.2, 0.0, 0.0), PI * r * r),
         (Vector3::new(-3.0, 0.0, 0.0), PI * r * r),
-        (Vector3::new(0.0, 0.1, 0.0), (4.0 * PI / 3.0 + 0.75f64.sqrt()) * r * r),
-        (Vector3::new(0.0, 0.6, -0.8), (4.0 * PI / 3.0 + 0.75f64.sqrt()) * r * r),
+        (
+            Vector3::new(0.0, 0.1, 0.0),
+            (4.0 * PI / 3.0 + 0.75f64.sqrt()) * r * r,
+        ),
+        (
+            Vector3::new(0.0, 0.6, -0.8),
+            (4.0 * PI / 3.0 + 0.75f64.sqrt()) * r * r,
+        ),
         (Vector3::new(c, sn, 0.0) * 0.37, at_30),
         (Vector3::new(-c, 0.0, sn) * 1e-6, at_30),
     ];
@@ -157,7 +178,11 @@ fn silhouette_along_across_and_at_30_degrees_to_the_axis() {
         // A cross product, a norm and the lens: 1e-14 (the lens at s = 0 is exact).
         assert!(rel(a, expected) < 1e-14, "w {w:?}: {a:e} vs {expected:e}");
     }
-    assert_eq!(s.area_along(&Vector3::zeros()), None, "no direction at w = 0");
+    assert_eq!(
+        s.area_along(&Vector3::zeros()),
+        None,
+        "no direction at w = 0"
+    );
     // A geometry facing w = 0 keeps its constant area.
     let g = FluidGeometry::ball_pair(r, r, r, CompositeDragArea::Projected, 0.5);
     assert_eq!(g.facing(&s, &Vector3::zeros()), g);
@@ -233,7 +258,12 @@ fn centroid_of_two_discs_by_symmetry_and_by_the_area_weighted_formula() {
     assert!(rel(apart, 2.0 * 0.25 / 1.25) < 1e-14, "{apart}");
     // Overlapping unequal discs, the chord between the centres, beyond the smaller one's
     // centre, and disc 2 the larger: against inclusion–exclusion with the textbook lens.
-    for (s, r1, r2) in [(0.8, 1.0, 0.5), (1.2, 1.0, 0.5), (0.4, 1.0, 0.7), (0.9, 0.6, 1.0)] {
+    for (s, r1, r2) in [
+        (0.8, 1.0, 0.5),
+        (1.2, 1.0, 0.5),
+        (0.4, 1.0, 0.7),
+        (0.9, 0.6, 1.0),
+    ] {
         let x = disc_union_centroid(s, r1, r2);
         let expected = centroid_by_inclusion_exclusion(s, r1, r2);
         println!("s {s}, r {r1} {r2}: centroid {x:.15} vs {expected:.15}");
@@ -296,9 +326,24 @@ fn the_coupled_step_takes_the_chosen_area_and_the_silhouette_of_the_current_orie
     let drag = |area: f64, w: Vector3<f64>| drag_force(&FRESH, &geometry(area), &w);
     let stream = Vector3::new(0.3, 0.0, 0.0);
     let cases = [
-        (Vector3::x(), Vector3::zeros(), CompositeDragArea::Projected, drag(min, stream)),
-        (Vector3::z(), Vector3::zeros(), CompositeDragArea::Projected, drag(max, stream)),
-        (Vector3::y(), Vector3::zeros(), CompositeDragArea::Projected, drag(max, stream)),
+        (
+            Vector3::x(),
+            Vector3::zeros(),
+            CompositeDragArea::Projected,
+            drag(min, stream),
+        ),
+        (
+            Vector3::z(),
+            Vector3::zeros(),
+            CompositeDragArea::Projected,
+            drag(max, stream),
+        ),
+        (
+            Vector3::y(),
+            Vector3::zeros(),
+            CompositeDragArea::Projected,
+            drag(max, stream),
+        ),
         // A grain moving with the stream and sinking: w = (0, 0, 0.2), along a z axis.
         (
             Vector3::z(),
@@ -307,8 +352,18 @@ fn the_coupled_step_takes_the_chosen_area_and_the_silhouette_of_the_current_orie
             drag(min, Vector3::new(0.0, 0.0, 0.2)),
         ),
         // The constant choices whatever the orientation.
-        (Vector3::x(), Vector3::zeros(), CompositeDragArea::Max, drag(max, stream)),
-        (Vector3::z(), Vector3::zeros(), CompositeDragArea::Min, drag(min, stream)),
+        (
+            Vector3::x(),
+            Vector3::zeros(),
+            CompositeDragArea::Max,
+            drag(max, stream),
+        ),
+        (
+            Vector3::z(),
+            Vector3::zeros(),
+            CompositeDragArea::Min,
+            drag(min, stream),
+        ),
         (
             Vector3::x(),
             Vector3::zeros(),
@@ -366,8 +421,20 @@ fn per_slab_drag_takes_each_slabs_own_silhouette() {
     let expected = drag_force(&FRESH, &with(min), &Vector3::new(0.2, 0.0, 0.0)) * 0.25
         + drag_force(&FRESH, &with(max), &Vector3::new(0.0, 0.5, 0.0)) * 0.75;
     // A weighted sum of two drags and a division: 1e-14.
-    assert!((got - expected).norm() < 1e-14 * expected.norm(), "{got:?} vs {expected:?}");
+    assert!(
+        (got - expected).norm() < 1e-14 * expected.norm(),
+        "{got:?} vs {expected:?}"
+    );
     // Without the silhouette both slabs take the constant (mean) area: a different drag.
-    let constant_area = per_slab_drag(&FRESH, &base, &per_slab, 0.0, &weights, [&ux, &uy], &rest, None);
+    let constant_area = per_slab_drag(
+        &FRESH,
+        &base,
+        &per_slab,
+        0.0,
+        &weights,
+        [&ux, &uy],
+        &rest,
+        None,
+    );
     assert!((constant_area - expected).norm() > 1e-3 * expected.norm());
 }

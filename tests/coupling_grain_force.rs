@@ -253,7 +253,16 @@ fn drag_per_slab_is_the_volume_weighted_sum_of_slab_drags() {
     let (ux, uy) = ([0.0, 0.2, 0.6], [0.0; 3]);
     let weights = [(1, 1.0e-10), (2, 3.0e-10)];
     let rest = Vector3::zeros();
-    let drag = per_slab_drag(&FRESH, &s, &per_slab, 0.0, &weights, [&ux, &uy], &rest, None);
+    let drag = per_slab_drag(
+        &FRESH,
+        &s,
+        &per_slab,
+        0.0,
+        &weights,
+        [&ux, &uy],
+        &rest,
+        None,
+    );
     let x = |u: f64| drag_force(&FRESH, &s, &Vector3::new(u, 0.0, 0.0)).x;
     let expected = 0.25 * x(0.2) + 0.75 * x(0.6);
     assert!(

@@ -9,14 +9,15 @@ use nalgebra::Vector3;
 use quickcheck::{Arbitrary, Gen, QuickCheck, TestResult};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use surfdem::bed::bed_file::{self, BedBody, BedComposite};
-use surfdem::shape::composite::Composite;
 use surfdem::engine::Engine;
 use surfdem::scene::file::{
-    AccelerationSource, AddedMass, BedCompositeShape, BedSection, CompositeDragArea, CompositeShape, DistributionSection, DomainSection,
-    DtPolicy, EffectsSection, FixedSection, FluidSection, FluidStart, FluidTop, ForcingSection,
-    GrainEntry, HalfSineWave, HinderedDrag, MaterialSection, MixingOrigin, RunSection, SceneFile,
-    SeriesFile, SeriesWave, SettleSection, SteadyGradient, Stepper,
+    AccelerationSource, AddedMass, BedCompositeShape, BedSection, CompositeDragArea,
+    CompositeShape, DistributionSection, DomainSection, DtPolicy, EffectsSection, FixedSection,
+    FluidSection, FluidStart, FluidTop, ForcingSection, GrainEntry, HalfSineWave, HinderedDrag,
+    MaterialSection, MixingOrigin, RunSection, SceneFile, SeriesFile, SeriesWave, SettleSection,
+    SteadyGradient, Stepper,
 };
+use surfdem::shape::composite::Composite;
 
 /// Number of random cases per property: enough to hit subnormals, −0 and 17-digit values
 /// many times over, and a few hundred milliseconds at opt-level 1.
@@ -87,8 +88,8 @@ impl Arbitrary for Bed {
                 let fixed = bool::arbitrary(g);
                 // R1 = d/2 must stay a normal number > 0.
                 let diameter = positive(g).max(4.0 * f64::MIN_POSITIVE);
-                let composite = (composites && !fixed && bool::arbitrary(g))
-                    .then(|| composite(g, diameter));
+                let composite =
+                    (composites && !fixed && bool::arbitrary(g)).then(|| composite(g, diameter));
                 BedBody {
                     fixed,
                     diameter,
@@ -118,7 +119,11 @@ fn bits(s: &BedBody) -> (bool, [u64; 4], Option<[u64; 6]>) {
         let q = k.orientation.quaternion();
         [k.ratio, k.shape.gamma2, q.w, q.i, q.j, q.k].map(f64::to_bits)
     });
-    (s.fixed, [s.diameter, c.x, c.y, c.z].map(f64::to_bits), composite)
+    (
+        s.fixed,
+        [s.diameter, c.x, c.y, c.z].map(f64::to_bits),
+        composite,
+    )
 }
 
 fn bed_round_trip(bed: Bed) -> TestResult {

@@ -94,12 +94,18 @@ fn bad_scenes_give_one_clear_line_each() {
         ),
         (
             "area weight with another drag area",
-            base.replace("slabs = 20", "slabs = 20\ncomposite_drag_area = \"projected\"\narea_weight = 0.3"),
+            base.replace(
+                "slabs = 20",
+                "slabs = 20\ncomposite_drag_area = \"projected\"\narea_weight = 0.3",
+            ),
             None,
         ),
         (
             "unknown drag area",
-            base.replace("slabs = 20", "slabs = 20\ncomposite_drag_area = \"average\""),
+            base.replace(
+                "slabs = 20",
+                "slabs = 20\ncomposite_drag_area = \"average\"",
+            ),
             None,
         ),
         (

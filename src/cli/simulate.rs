@@ -159,7 +159,5 @@ pub fn settle(args: &SettleArgs) -> Result<Value, CliError> {
     let mut text = Vec::new();
     bed_file::write(&mut text, &bed).map_err(io)?;
     crate::io::write_atomic(&args.out, text).map_err(io)?;
-    Ok(
-        json!({ "bed_file": args.out.display().to_string(), "bodies": bed.len(), "settle": report }),
-    )
+    Ok(json!({ "bed_file": args.out.display().to_string(), "bodies": bed.len(), "settle": report }))
 }

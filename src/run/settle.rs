@@ -175,7 +175,10 @@ pub fn settle(
 /// `scene` with its bodies replaced by the settled bed (at rest).
 pub fn with_bed(scene: &Scene, bed: &[BedBody]) -> Scene {
     let mut out = scene.clone();
-    out.bodies = bed.iter().map(|b| saved_body(b, Vector3::zeros())).collect();
+    out.bodies = bed
+        .iter()
+        .map(|b| saved_body(b, Vector3::zeros()))
+        .collect();
     out.settle = None;
     out
 }

@@ -199,7 +199,11 @@ fn check_bed_file(
         super::limits::limit("grains.position_m"),
     );
     if !count.contains(bodies.len() as f64) {
-        return bad(format!("{} bodies: allowed {}", bodies.len(), count.range()));
+        return bad(format!(
+            "{} bodies: allowed {}",
+            bodies.len(),
+            count.range()
+        ));
     }
     for (k, b) in bodies.iter().enumerate() {
         if !d.contains(b.diameter) {
@@ -388,9 +392,10 @@ fn generated_bed(
         bed.lattice_jitter,
     )?;
     let composite = match &bed.composite {
-        Some(c) => Some(GrainShape::new(c).map_err(|e| {
-            s.error("bed.composite", format!("bed.composite: {e}"))
-        })?),
+        Some(c) => Some(
+            GrainShape::new(c)
+                .map_err(|e| s.error("bed.composite", format!("bed.composite: {e}")))?,
+        ),
         None => None,
     };
     // A lattice cell holds the largest grain whatever its orientation.

@@ -4,8 +4,8 @@
 //! key with an annotated example.
 
 pub use crate::coupling::closures::{AddedMass, HinderedDrag};
-pub use crate::coupling::grain_force::CompositeDragArea;
 pub use crate::coupling::coupled::MixingOrigin;
+pub use crate::coupling::grain_force::CompositeDragArea;
 pub use crate::engine::{DtPolicy, Stepper};
 use serde::{Deserialize, Serialize};
 
