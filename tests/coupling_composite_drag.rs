@@ -128,12 +128,7 @@ fn mean_projected_area_against_a_closed_form_and_mpmath() {
         (1.4, 1.0, 0.5, 3.661_210_275_289_818),
         (0.3, 1.0, 0.9, 3.339_454_027_226_316_2),
         (0.3, 0.9, 1.0, 3.339_454_027_226_316_2),
-        (
-            centre_distance(&seed),
-            1.0,
-            0.5,
-            3.451_494_628_223_976_7,
-        ),
+        (centre_distance(&seed), 1.0, 0.5, 3.451_494_628_223_976_7),
     ];
     for (d, r1, r2, reference) in cases {
         let mean = ball_pair_mean_projected_area(d, r1, r2);

@@ -18,8 +18,9 @@
 //! of [`CoupledWorld::with_drag_area`] (default A = A_min + w (A_max − A_min), w =
 //! [`DEFAULT_AREA_WEIGHT`] unless set by [`CoupledWorld::with_area_weight`]; a constant
 //! fixed at set-up, or under `Projected` the silhouette along the relative velocity at
-//! the start of each step) and D = the equal-volume diameter ([`FluidGeometry::ball_pair`]);
-//! the fluid force acts at the CM and exerts no torque (seed §3.2.3: no rotational drag). The slabs carry only horizontal momentum, so the
+//! the start of each step) and D = the equal-volume diameter
+//! ([`FluidGeometry::ball_pair`]); the fluid force acts at the CM and exerts no torque
+//! (seed §3.2.3: no rotational drag). The slabs carry only horizontal momentum, so the
 //! vertical part of a grain's reaction has no slab to act on and is not applied (a 1-D
 //! fluid, seed §3.2.2).
 
