@@ -403,16 +403,11 @@ fn per_slab_drag_takes_each_slabs_own_silhouette() {
     let (ux, uy) = ([0.0, 0.2, 0.0], [0.0, 0.0, 0.5]);
     let weights = [(1, 1.0e-10), (2, 3.0e-10)];
     let rest = Vector3::zeros();
-    let got = per_slab_drag(
-        &FRESH,
-        &base,
-        &per_slab,
-        0.0,
-        &weights,
-        [&ux, &uy],
-        &rest,
-        Some(&silhouette),
-    );
+    let drag = |outline: Option<&Silhouette>| {
+        let u = [&ux[..], &uy[..]];
+        per_slab_drag(&FRESH, &base, &per_slab, 0.0, &weights, u, &rest, outline)
+    };
+    let got = drag(Some(&silhouette));
     let expected = drag_force(&FRESH, &with(min), &Vector3::new(0.2, 0.0, 0.0)) * 0.25
         + drag_force(&FRESH, &with(max), &Vector3::new(0.0, 0.5, 0.0)) * 0.75;
     // A weighted sum of two drags and a division: 1e-14.
@@ -421,15 +416,6 @@ fn per_slab_drag_takes_each_slabs_own_silhouette() {
         "{got:?} vs {expected:?}"
     );
     // Without the silhouette both slabs take the constant (mean) area: a different drag.
-    let constant_area = per_slab_drag(
-        &FRESH,
-        &base,
-        &per_slab,
-        0.0,
-        &weights,
-        [&ux, &uy],
-        &rest,
-        None,
-    );
+    let constant_area = drag(None);
     assert!((constant_area - expected).norm() > 1e-3 * expected.norm());
 }
