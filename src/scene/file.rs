@@ -5,6 +5,7 @@
 
 pub use crate::coupling::closures::{AddedMass, HinderedDrag};
 pub use crate::coupling::coupled::MixingOrigin;
+pub use crate::coupling::grain_force::CompositeDragArea;
 pub use crate::engine::{DtPolicy, Stepper};
 use serde::{Deserialize, Serialize};
 
@@ -165,9 +166,14 @@ pub struct FluidSection {
     /// θ of the implicit slab step (½ Crank–Nicolson … 1 backward Euler).
     #[serde(default = "default_theta")]
     pub theta: f64,
-    /// w in a composite's drag area A_min + w (A_max − A_min) (seed §5.6.1).
-    #[serde(default = "default_area_weight")]
-    pub area_weight: f64,
+    /// Which drag area a composite takes (seed §5.6.1; spec/coupling.md, "Composite drag
+    /// area"): "blend" (default), "min", "max", "mean" or "projected".
+    #[serde(default)]
+    pub composite_drag_area: CompositeDragArea,
+    /// w in the blend's A_min + w (A_max − A_min) (seed §5.6.1); default
+    /// `DEFAULT_AREA_WEIGHT`, and only with `composite_drag_area = "blend"`.
+    #[serde(default)]
+    pub area_weight: Option<f64>,
     /// Du_f/Dt in eq 3.12's fluid-acceleration and added-mass terms (spec/coupling.md).
     #[serde(default = "default_acceleration_source")]
     pub fluid_acceleration_at_grains: AccelerationSource,
@@ -225,9 +231,6 @@ pub enum AccelerationSource {
 
 fn default_drag_multiplier() -> f64 {
     1.0
-}
-fn default_area_weight() -> f64 {
-    crate::coupling::grain_force::DEFAULT_AREA_WEIGHT
 }
 fn default_acceleration_source() -> AccelerationSource {
     AccelerationSource::FreeStream
@@ -336,6 +339,9 @@ pub struct BedSection {
     /// Number of mobile grains to generate.
     pub grains: Option<usize>,
     pub distribution: Option<DistributionSection>,
+    /// Generate composites of this shape instead of spheres, each with an equal-volume
+    /// diameter drawn from `distribution` and an axis uniform on the sphere (spec/bed.md).
+    pub composite: Option<BedCompositeShape>,
     pub fixed: Option<FixedSection>,
     #[serde(default = "default_gap")]
     pub lattice_gap: f64,
@@ -353,6 +359,17 @@ fn default_gap() -> f64 {
 }
 fn default_jitter() -> f64 {
     0.5
+}
+
+/// `[bed] composite`: the shape of every generated grain (seed §5.2), its size set by the
+/// size distribution's equal-volume diameter.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BedCompositeShape {
+    /// R2:R1 in (0, 1].
+    pub ratio: f64,
+    /// γ2 in [0, π] (rad).
+    pub gamma2_rad: f64,
 }
 
 /// `[bed.distribution.<kind>]`.
