@@ -2,7 +2,9 @@
 //! spec/coupling.md "Composite particles"): union volume per slab, projected area and
 //! diameter from the elements, settling, and the coupled momentum budget.
 mod coupling_support;
-use coupling_support::{constant, down, free_flight_config, step_with_budget, unsteady, FRESH};
+use coupling_support::{
+    constant, down, free_flight_config, slab_bounds as bounds, step_with_budget, unsteady, FRESH,
+};
 use nalgebra::{UnitQuaternion, Vector3};
 use proptest::prelude::*;
 use std::f64::consts::PI;
@@ -38,22 +40,6 @@ fn slabs(p: &BallPair, h: f64, n: usize) -> Vec<(usize, f64)> {
         out.push((i, v));
     });
     out
-}
-
-/// Slab i's bounds with the bottom/top convention (volume below 0 in slab 0, above the
-/// top in the top slab).
-fn bounds(i: usize, h: f64, n: usize) -> (f64, f64) {
-    let a = if i == 0 {
-        f64::NEG_INFINITY
-    } else {
-        i as f64 * h
-    };
-    let b = if i == n - 1 {
-        f64::INFINITY
-    } else {
-        (i + 1) as f64 * h
-    };
-    (a, b)
 }
 
 proptest! {

@@ -4,6 +4,8 @@
 //! tanh-sinh of the exact cross-section, `tests/data/composite_slab_volumes.py`) and an
 //! adaptive Gauss–Kronrod quadrature written here. spec/coupling.md, "Composite
 //! particles".
+
+mod coupling_support;
 use proptest::prelude::*;
 use std::f64::consts::PI;
 use surfdem::coupling::slab_volume::{ball_pair_volume, BallPair};
@@ -291,16 +293,7 @@ fn eq_5_2_tangent_nested_and_coincident_spheres() {
     let slabs_of = |balls: &[(f64, f64)]| -> Vec<f64> {
         (0..n)
             .map(|i| {
-                let a = if i == 0 {
-                    f64::NEG_INFINITY
-                } else {
-                    i as f64 * h
-                };
-                let b = if i == n - 1 {
-                    f64::INFINITY
-                } else {
-                    (i + 1) as f64 * h
-                };
+                let (a, b) = coupling_support::slab_bounds(i, h, n);
                 balls
                     .iter()
                     .map(|&(r, z)| cap(r, z, b) - cap(r, z, a))

@@ -115,3 +115,19 @@ pub fn step_with_budget(
     }
     (fluid_volume, worst)
 }
+
+/// Slab i's bounds with the bottom/top convention (volume below 0 in slab 0, above the
+/// top in the top slab), for slabs of thickness `h` numbered 0..n.
+pub fn slab_bounds(i: usize, h: f64, n: usize) -> (f64, f64) {
+    let a = if i == 0 {
+        f64::NEG_INFINITY
+    } else {
+        i as f64 * h
+    };
+    let b = if i == n - 1 {
+        f64::INFINITY
+    } else {
+        (i + 1) as f64 * h
+    };
+    (a, b)
+}
