@@ -480,14 +480,13 @@ impl CoupledWorld {
             let terms = self.state.terms;
             let mut force = fluid_force(terms, &fluid, &gravity, &shape, &velocity, &at, &closures);
             if terms.drag && closures.drag_per_slab {
-                let (n, u) = (n_at_grain, [u[0], u[1]]);
                 force.add_drag(per_slab_drag(
                     &fluid,
                     &shape,
                     &closures,
-                    n,
+                    n_at_grain,
                     weights,
-                    u,
+                    [u[0], u[1]],
                     &velocity,
                     outline.as_ref(),
                 ));

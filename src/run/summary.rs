@@ -127,18 +127,21 @@ pub fn period_stats_of_folder(
         "q_y_kg_m_s",
     ];
     let path = dir.join("flux.csv");
-    let c = crate::io::columns::read(&path, &names)?;
     // The sorting columns came later (issue 35): a run made before them reads as NaN.
-    let header = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let sorting = if header
-        .lines()
-        .next()
-        .is_some_and(|h| h.contains(",sorting_index,"))
-    {
-        crate::io::columns::read(&path, &["sorting_index", "sheet_median_diameter_m"])?
-    } else {
-        vec![vec![f64::NAN; c[0].len()]; 2]
-    };
+    let flux_error = |e: std::io::Error| format!("{}: {e}", path.display());
+    let mut header = String::new();
+    std::io::BufRead::read_line(
+        &mut std::io::BufReader::new(std::fs::File::open(&path).map_err(flux_error)?),
+        &mut header,
+    )
+    .map_err(flux_error)?;
+    let sorted = header.contains(",sorting_index,");
+    let mut wanted = names.to_vec();
+    if sorted {
+        wanted.extend(["sorting_index", "sheet_median_diameter_m"]);
+    }
+    let c = crate::io::columns::read(&path, &wanted)?;
+    let recorded = |k: usize, i: usize| if sorted { c[k][i] } else { f64::NAN };
     let samples: Vec<Sample> = (0..c[0].len())
         .map(|i| Sample {
             t: c[0][i],
@@ -146,8 +149,8 @@ pub fn period_stats_of_folder(
             a: c[2][i],
             q: c[3][i],
             q_y: c[4][i],
-            sorting: sorting[0][i],
-            sheet_d50: sorting[1][i],
+            sorting: recorded(5, i),
+            sheet_d50: recorded(6, i),
         })
         .collect();
     Ok(Some(period_stats(&samples, dt_out, period)))
