@@ -12,6 +12,7 @@ pub mod constants;
 pub mod contact;
 pub mod coupling;
 pub mod engine;
+pub mod figure;
 pub mod fluid;
 pub mod forcing;
 pub mod io;

@@ -5,6 +5,7 @@
 mod bench;
 mod campaign;
 mod composite;
+mod figure;
 mod formula;
 mod plot;
 mod repose;
@@ -49,6 +50,8 @@ enum Command {
     Bench(bench::Args),
     /// Run a sweep of scenes N at a time, resumably: runs/, manifest.csv, results.csv in --out.
     Campaign(campaign::Args),
+    /// A figure folder's tables from its committed runs (figure.toml), pasted into VALIDATION.md.
+    Figure(figure::Args),
 }
 
 /// A user-facing failure: printed as `surfdem: <message>` and exit code 2.
@@ -87,6 +90,7 @@ pub fn main() -> ExitCode {
         Command::ReposeTable(args) => repose_table::run(&args).map(Output::Text),
         Command::Bench(args) => bench::run(&args).map(Output::Json),
         Command::Campaign(args) => campaign::run(&args).map(Output::Json),
+        Command::Figure(args) => figure::run(&args).map(Output::Json),
     };
     match result {
         Ok(output) => {

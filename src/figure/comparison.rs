@@ -1,0 +1,244 @@
+//! A comparison table: each row one campaign folder's summary at one or more values of its
+//! swept key, set against the nearest baseline row above it (VALIDATION.md, "Transport
+//! level": the protocol table and the screening table).
+//!
+//! A row's value at x is the mean over seeds of its y column and the 95 % half-width
+//! (`campaign::summarise::grouped`, as `campaign --summarise` gives them). Its ratio to the
+//! baseline is r = m / m₀, with a half-width from first-order propagation of the two
+//! independent relative half-widths, r √((c/m)² + (c₀/m₀)²): a row of one run has no
+//! half-width of its own, so its interval is the baseline's scatter alone. A row's wall
+//! time is the mean `wall_s` of its finished runs at x (manifest.csv; one core a run).
+
+use super::format::{fixed, significant};
+use super::spec::{Cell, ComparisonSpec, RowSpec};
+use super::FigureError;
+use crate::campaign::summarise::{grouped, Point, Query};
+use std::path::Path;
+
+/// The cell written where a value is missing.
+const MISSING: &str = "—";
+
+/// One row's summary: its points by x.
+struct Summary {
+    points: Vec<Point>,
+}
+
+impl Summary {
+    fn at(&self, x: &str) -> Option<&Point> {
+        self.points.iter().find(|p| p.x == x)
+    }
+}
+
+/// The table as Markdown, from the campaign folders under `dir` (where figure.toml is).
+/// A row whose folder has no results.csv yet, or no finished run, is left out.
+pub fn render(dir: &Path, spec: &ComparisonSpec) -> Result<String, FigureError> {
+    let mut out = String::new();
+    out.push_str(&markdown_row(&spec.header));
+    out.push_str(&format!("|{}\n", "---|".repeat(spec.header.len())));
+    let mut baseline: Option<Summary> = None;
+    let mut baseline_row: Option<&RowSpec> = None;
+    for spec_row in &spec.rows {
+        let row = &spec_row.inheriting(if spec_row.baseline {
+            None
+        } else {
+            baseline_row
+        });
+        let summary = summarise(dir, row)?;
+        let shown = summary.as_ref().is_some_and(|s| !s.points.is_empty());
+        if shown {
+            let s = summary.as_ref().expect("shown rows have a summary");
+            let reference = if row.baseline {
+                None
+            } else {
+                baseline.as_ref()
+            };
+            let cells: Result<Vec<String>, FigureError> = spec
+                .columns
+                .iter()
+                .map(|c| cell(dir, row, c, s, reference))
+                .collect();
+            out.push_str(&markdown_row(&cells?));
+        }
+        if row.baseline {
+            baseline = summary;
+            baseline_row = Some(spec_row);
+        }
+    }
+    Ok(out)
+}
+
+/// `| a | b |` and a line break.
+fn markdown_row(cells: &[String]) -> String {
+    format!("| {} |\n", cells.join(" | "))
+}
+
+/// The row's summary, or `None` when its folder has no results.csv.
+fn summarise(dir: &Path, row: &RowSpec) -> Result<Option<Summary>, FigureError> {
+    let folder = dir.join(&row.runs);
+    if !folder.join("results.csv").is_file() {
+        return Ok(None);
+    }
+    let (x, y) = (key(dir, row, "x", &row.x)?, key(dir, row, "y", &row.y)?);
+    let dirs = [folder.as_path()];
+    let q = Query {
+        dirs: &dirs,
+        x,
+        y,
+        group: None,
+        period: row.period,
+    };
+    let groups = grouped(&q).map_err(|e| FigureError::Runs {
+        file: e.file,
+        message: e.message,
+    })?;
+    let points = groups.into_iter().flat_map(|(_, p)| p).collect();
+    Ok(Some(Summary { points }))
+}
+
+/// The row's `name` key, which it or its baseline must set.
+fn key<'a>(
+    dir: &Path,
+    row: &RowSpec,
+    name: &str,
+    value: &'a Option<String>,
+) -> Result<&'a str, FigureError> {
+    value.as_deref().ok_or_else(|| FigureError::Spec {
+        file: dir.join(super::FIGURE_FILE).display().to_string(),
+        message: format!(
+            "row {:?}: no `{name}`, and no baseline above it sets one",
+            row.label
+        ),
+    })
+}
+
+/// One cell of `row`: its label, case, or value, ratio or wall time at the cell's x (or the
+/// row's `at`). `reference` is the baseline's summary (`None` on a baseline row).
+fn cell<'a>(
+    dir: &Path,
+    row: &'a RowSpec,
+    c: &'a Cell,
+    s: &Summary,
+    reference: Option<&Summary>,
+) -> Result<String, FigureError> {
+    let x = |own: &'a Option<String>| column_x(dir, row, own);
+    Ok(match c {
+        Cell::Label => row.label.clone(),
+        Cell::Case => row.case.clone().unwrap_or_default(),
+        Cell::Value(own) => s.at(x(own)?).map_or(MISSING.into(), value),
+        Cell::Ratio(own) => {
+            let x = x(own)?;
+            match (row.baseline, s.at(x), reference.and_then(|r| r.at(x))) {
+                (true, Some(_), _) => "1".into(),
+                (false, Some(p), Some(b)) => {
+                    let (r, half) = ratio(p, b);
+                    format!("×{} ± {}", fixed(r, 3), fixed(half, 3))
+                }
+                _ => MISSING.into(),
+            }
+        }
+        Cell::Wall(own) => wall(&dir.join(&row.runs), key(dir, row, "x", &row.x)?, x(own)?)?
+            .map_or(MISSING.into(), |w| fixed(w, 0)),
+    })
+}
+
+/// A column's own x value, else the row's `at`.
+fn column_x<'a>(
+    dir: &Path,
+    row: &'a RowSpec,
+    own: &'a Option<String>,
+) -> Result<&'a str, FigureError> {
+    match own {
+        Some(v) => Ok(v.as_str()),
+        None => key(dir, row, "at", &row.at),
+    }
+}
+
+/// `m ± c (n = k)`, m to 4 and c to 2 significant digits; `m (n = 1)` for one run.
+fn value(p: &Point) -> String {
+    let n = p.values.len();
+    match p.ci95 {
+        Some(c) => format!(
+            "{} ± {} (n = {n})",
+            significant(p.mean, 4),
+            significant(c, 2)
+        ),
+        None => format!("{} (n = {n})", significant(p.mean, 4)),
+    }
+}
+
+/// r = m / m₀ and its 95 % half-width r √((c/m)² + (c₀/m₀)²) (a missing half-width, one
+/// run, counts as 0; so does a zero mean's relative width).
+pub fn ratio(p: &Point, baseline: &Point) -> (f64, f64) {
+    let relative = |q: &Point| match (q.ci95, q.mean) {
+        (Some(c), m) if m != 0.0 => c / m,
+        _ => 0.0,
+    };
+    let r = p.mean / baseline.mean;
+    (r, r * relative(p).hypot(relative(baseline)))
+}
+
+/// The mean `wall_s` of the finished runs of `folder` (manifest.csv) whose `x` column reads
+/// `value`; `None` when there is none.
+fn wall(folder: &Path, x: &str, value: &str) -> Result<Option<f64>, FigureError> {
+    let path = folder.join("manifest.csv");
+    let err = |m: String| FigureError::Runs {
+        file: path.display().to_string(),
+        message: m,
+    };
+    let mut reader = csv::Reader::from_path(&path).map_err(|e| err(e.to_string()))?;
+    let header = reader.headers().map_err(|e| err(e.to_string()))?.clone();
+    let col = |name: &str| {
+        header
+            .iter()
+            .position(|h| h == name)
+            .ok_or_else(|| err(format!("no column {name:?}")))
+    };
+    let (cx, cstatus, cwall) = (col(x)?, col("status")?, col("wall_s")?);
+    let mut walls = Vec::new();
+    for rec in reader.records() {
+        let rec = rec.map_err(|e| err(e.to_string()))?;
+        if &rec[cstatus] == "done" && &rec[cx] == value {
+            let w: f64 = rec[cwall]
+                .parse()
+                .map_err(|_| err(format!("wall_s {:?} is not a number", &rec[cwall])))?;
+            walls.push(w);
+        }
+    }
+    Ok((!walls.is_empty()).then(|| walls.iter().sum::<f64>() / walls.len() as f64))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn point(mean: f64, ci95: Option<f64>, n: usize) -> Point {
+        Point {
+            x: "1".into(),
+            values: vec![mean; n],
+            runs: vec![String::new(); n],
+            mean,
+            ci95,
+        }
+    }
+
+    /// By hand: r = 0.9 / 0.75 = 1.2; relative widths 0.09/0.9 = 0.1 and 0.075/0.75 = 0.1,
+    /// so the half-width is 1.2 × √0.02 = 0.16971 (to 5 digits).
+    #[test]
+    fn ratio_combines_relative_widths_in_quadrature() {
+        let (r, h) = ratio(&point(0.9, Some(0.09), 3), &point(0.75, Some(0.075), 3));
+        assert!((r - 1.2).abs() < 1e-15);
+        assert!((h - 1.2 * 0.02_f64.sqrt()).abs() < 1e-15, "{h}");
+        // One run: only the baseline's width, 1.2 × 0.1.
+        let (_, h1) = ratio(&point(0.9, None, 1), &point(0.75, Some(0.075), 3));
+        assert!((h1 - 0.12).abs() < 1e-15, "{h1}");
+    }
+
+    #[test]
+    fn value_cells_give_the_interval_and_n() {
+        assert_eq!(
+            value(&point(0.83834, Some(0.05073), 3)),
+            "0.8383 ± 0.051 (n = 3)"
+        );
+        assert_eq!(value(&point(1.0612, None, 1)), "1.061 (n = 1)");
+    }
+}

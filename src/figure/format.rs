@@ -1,0 +1,77 @@
+//! Number formats of the report's tables: fixed decimals, and significant digits in the
+//! style of C's and Python's `%g` (the format the figure scripts wrote before this module,
+//! so that the tables regenerate byte for byte).
+
+/// `x` to `digits` significant digits, `%g` style: fixed notation when the decimal
+/// exponent e of the rounded value satisfies −4 ≤ e < digits, else `d.ddde±XX`; trailing
+/// zeros of the fraction (and a bare point) removed. Rounding is Rust's correctly rounded
+/// `{:e}`, the same as C's and Python's on IEEE doubles.
+pub fn significant(x: f64, digits: usize) -> String {
+    let digits = digits.max(1);
+    if !x.is_finite() {
+        return x.to_string();
+    }
+    let sci = format!("{:.*e}", digits - 1, x);
+    let (mantissa, exponent) = sci.split_once('e').expect("{:e} always writes an exponent");
+    let e: i32 = exponent.parse().expect("{:e} writes an integer exponent");
+    if -4 <= e && e < digits as i32 {
+        let decimals = (digits as i32 - 1 - e) as usize;
+        trim_fraction(&format!("{x:.decimals$}")).to_string()
+    } else {
+        let sign = if e < 0 { '-' } else { '+' };
+        format!("{}e{sign}{:02}", trim_fraction(mantissa), e.abs())
+    }
+}
+
+/// `s` without the trailing zeros of its fraction, and without the point if nothing is left
+/// after it.
+fn trim_fraction(s: &str) -> &str {
+    if s.contains('.') {
+        s.trim_end_matches('0').trim_end_matches('.')
+    } else {
+        s
+    }
+}
+
+/// `x` with `decimals` digits after the point (correctly rounded).
+pub fn fixed(x: f64, decimals: usize) -> String {
+    format!("{x:.decimals$}")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Python's `format(x, ".Ng")` of each value, printed by Python 3.11 on this machine.
+    #[test]
+    fn significant_matches_percent_g() {
+        let cases: &[(f64, usize, &str)] = &[
+            (0.8383_f64, 4, "0.8383"),
+            (0.050_735, 2, "0.051"),
+            (0.847_04, 4, "0.847"),
+            (1.0612, 4, "1.061"),
+            (0.044_18, 4, "0.04418"),
+            (0.003_71, 2, "0.0037"),
+            (0.000_012_34, 2, "1.2e-05"),
+            (123_456.0, 4, "1.235e+05"),
+            (1234.0, 4, "1234"),
+            (1.0, 4, "1"),
+            (0.0, 4, "0"),
+            (-0.2224, 2, "-0.22"),
+            (9.9996, 4, "10"),
+            (0.000_1, 3, "0.0001"),
+        ];
+        for &(x, n, want) in cases {
+            assert_eq!(significant(x, n), want, "{x} to {n} significant digits");
+        }
+    }
+
+    #[test]
+    fn fixed_rounds_to_the_decimals() {
+        // Python's f"{x:.Nf}": 1.0995 is 1.09949999… in binary, and exact ties go to even.
+        assert_eq!(fixed(1.0995, 3), "1.099");
+        assert_eq!(fixed(0.5, 0), "0");
+        assert_eq!(fixed(2.5, 0), "2");
+        assert_eq!(fixed(764.6, 0), "765");
+    }
+}
