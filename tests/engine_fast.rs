@@ -10,7 +10,7 @@
 
 mod scene_support;
 
-use surfdem::engine::{Engine, World};
+use surfdem::engine::{Engine, Threads, World};
 
 const EVERY: u64 = 500;
 
@@ -202,4 +202,89 @@ fn fast_equals_reference_with_an_inert_fluid() {
     }
     assert!(!scene.contains("drag = true"));
     same_run_outputs("fast_inert_fluid", &scene);
+}
+
+/// Steps `world` (fast engine) on 1, 2 and 3 threads for `steps` steps and requires equal
+/// state bits every `EVERY` steps: the pair stage's chunks (of 64 pairs at least, so
+/// four or more here, split unevenly over the threads) must add each body's pair
+/// results in pair-list order.
+fn same_bits_on_threads(world: World, steps: u64) {
+    let mut worlds: Vec<World> = [1, 2, 3]
+        .into_iter()
+        .map(|n| {
+            let mut w = world.clone();
+            w.set_threads(Threads::new(n).unwrap());
+            assert_eq!(w.threads().count(), n);
+            w
+        })
+        .collect();
+    for block in 0..steps / EVERY {
+        worlds.iter_mut().for_each(|w| w.run(EVERY));
+        let bits = state_bits(&worlds[0]);
+        for w in &worlds[1..] {
+            assert!(
+                state_bits(w) == bits,
+                "{} threads differ from one after {} steps",
+                w.threads().count(),
+                (block + 1) * EVERY
+            );
+        }
+    }
+    let max = worlds[0].stats().max_overlap_fraction.to_bits();
+    assert!(worlds
+        .iter()
+        .all(|w| w.stats().max_overlap_fraction.to_bits() == max));
+}
+
+#[test]
+fn threads_give_the_bits_of_one_thread_on_avalanching_beds() {
+    for bed in [scene_support::Bed::Spheres, scene_support::Bed::Composites] {
+        let w = dry_bed(bed, 60.0, "velocity_verlet");
+        assert!(w.contacts().len() > 3 * 64, "{} pairs", w.contacts().len());
+        same_bits_on_threads(w, 3_000);
+    }
+}
+
+#[test]
+fn threads_out_of_range_are_refused() {
+    for n in [0, 65] {
+        assert_eq!(
+            Threads::new(n).unwrap_err().to_string(),
+            format!("threads = {n} is out of range: allowed 1 to 64")
+        );
+    }
+    assert!(
+        Threads::new(1).unwrap().pool().is_none(),
+        "one thread builds no pool"
+    );
+}
+
+/// `surfdem run` of coupled transport with `[run] threads` = 1, 2 and 3: every output
+/// file and the final-state hash are the same bytes.
+#[test]
+fn threads_give_the_bytes_of_one_thread_in_coupled_transport() {
+    use scene_support::*;
+    let scene = settled_scene(90.0, 5.0, Bed::Spheres, MATERIAL)
+        .replace("duration_s = 0.01", "duration_s = 0.002");
+    let dir = scratch("threads_coupled");
+    let mut hashes = Vec::new();
+    for n in [1, 2, 3] {
+        let text = scene.replacen("[run]\n", &format!("[run]\nthreads = {n}\n"), 1);
+        std::fs::write(dir.join(format!("t{n}.toml")), text).unwrap();
+        let s = ok(
+            &dir,
+            &[
+                "run",
+                &format!("t{n}.toml"),
+                "--out",
+                &format!("t{n}"),
+                "--quiet",
+            ],
+        );
+        hashes.push(s["final_state_hash"].as_str().unwrap().to_string());
+    }
+    assert!(hashes.iter().all(|h| *h == hashes[0]), "{hashes:?}");
+    for n in ["t2", "t3"] {
+        assert_same_files(&dir.join("t1"), &dir.join(n), &["flux.csv", "profiles.csv"]);
+    }
 }

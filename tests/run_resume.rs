@@ -4,11 +4,12 @@ mod scene_support;
 use scene_support::*;
 
 /// Runs `dir/s.toml` whole (into `whole/`) and stopped after `stop` steps then resumed
-/// (into `part/`), both with --trace, calling `between` on the stopped folder before
-/// resuming; returns (whole, stopped, resumed) summaries.
-fn whole_and_resumed(
+/// (into `part/`, with the options `resume_with`), both with --trace, calling `between`
+/// on the stopped folder before resuming; returns (whole, stopped, resumed) summaries.
+fn whole_and_resumed_with(
     dir: &std::path::Path,
     stop: &str,
+    resume_with: &[&str],
     between: impl Fn(&std::path::Path),
 ) -> [serde_json::Value; 3] {
     let run = |out: &str, extra: &[&str]| {
@@ -19,8 +20,19 @@ fn whole_and_resumed(
     let whole = run("whole", &[]);
     let stopped = run("part", &["--stop-after", stop]);
     between(&dir.join("part"));
-    let resumed = ok(dir, &["run", "--resume", "part", "--quiet"]);
+    let mut args = vec!["run", "--resume", "part", "--quiet"];
+    args.extend_from_slice(resume_with);
+    let resumed = ok(dir, &args);
     [whole, stopped, resumed]
+}
+
+/// [`whole_and_resumed_with`] and no options.
+fn whole_and_resumed(
+    dir: &std::path::Path,
+    stop: &str,
+    between: impl Fn(&std::path::Path),
+) -> [serde_json::Value; 3] {
+    whole_and_resumed_with(dir, stop, &[], between)
 }
 
 /// The whole and the resumed run (see [`whole_and_resumed`]) ended in the same state and
@@ -247,6 +259,32 @@ fn resume_with_live_contact_history_equals_uninterrupted() {
         &whole,
         &resumed,
         &["flux.csv", "profiles.csv", "trace.csv"],
+    );
+}
+
+/// The live-contact scene above stopped after 1 ms on one thread and resumed on two
+/// (`--threads 2`; the thread count is not state, spec/fast-path.md "Threads"): the
+/// outputs and the final state equal those of the unbroken run on one thread.
+#[test]
+fn resume_on_two_threads_equals_an_unbroken_run_on_one() {
+    let dir = scratch("resume_threads");
+    let text = settled_scene(90.0, 0.0, Bed::Spheres, MATERIAL)
+        .replace("duration_s = 0.01", "duration_s = 0.004");
+    std::fs::write(dir.join("s.toml"), text).unwrap();
+    let [whole, _, resumed] = whole_and_resumed_with(&dir, "2000", &["--threads", "2"], |_| ());
+    assert_same_outputs(
+        &dir,
+        &whole,
+        &resumed,
+        &["flux.csv", "profiles.csv", "trace.csv"],
+    );
+    let e = error(
+        &dir,
+        &["run", "--resume", "part", "--quiet", "--threads", "0"],
+    );
+    assert!(
+        e.contains("--threads 0 is out of range: allowed an integer from 1 to 64"),
+        "{e}"
     );
 }
 

@@ -40,6 +40,11 @@ fn bad_scenes_give_one_clear_line_each() {
             None,
         ),
         (
+            "no threads",
+            base.replace("seed = 7", "seed = 7\nthreads = 0"),
+            None,
+        ),
+        (
             "zero size",
             base.replace("lx_m = 0.006", "lx_m = 0.0"),
             None,

@@ -34,6 +34,10 @@ pub struct Args {
     /// "fast" for a bed).
     #[arg(long)]
     pub engine: Option<String>,
+    /// Worker threads of the step, 1 to 64 (default: the scene's `run.threads`, or 1
+    /// for a bed); every count gives the same bits (spec/fast-path.md, "Threads").
+    #[arg(long)]
+    pub threads: Option<usize>,
 }
 
 /// What is being timed: a model (its forcing inside it).
@@ -105,6 +109,7 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
     if args.steps == 0 {
         return Err(CliError::flag_out_of_range("steps", 0, "an integer >= 1"));
     }
+    super::simulate::check_threads(args.threads)?;
     let mut subject = match (&args.scene, &args.bed) {
         (None, Some(bed)) => bed_subject(bed)?,
         (Some(scene), None) => scene_subject(scene)?,
@@ -117,6 +122,13 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
     if let Some(e) = engine {
         subject.model.set_engine(e);
     }
+    if let Some(t) = args.threads {
+        subject
+            .model
+            .set_threads(t)
+            .map_err(|e| CliError(e.to_string()))?;
+    }
+    let threads = subject.model.world().map_or(1, |w| w.threads().count());
     let engine = subject
         .model
         .world()
@@ -139,6 +151,7 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
     let heap_bytes = subject.model.heap_bytes();
     Ok(json!({
         "engine": ENGINES.iter().find(|(_, e)| *e == engine).map(|(n, _)| *n),
+        "threads": threads,
         "kind": subject.kind,
         "source": subject.source.display().to_string(),
         "grains": grains,

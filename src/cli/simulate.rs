@@ -30,6 +30,10 @@ pub struct RunArgs {
     /// Stop after this many steps, leaving a checkpoint (testing resume).
     #[arg(long, hide = true)]
     pub stop_after: Option<u64>,
+    /// Worker threads of the step, 1 to 64, instead of the scene's `run.threads` (also
+    /// with --resume); every count gives the same bits.
+    #[arg(long)]
+    pub threads: Option<usize>,
 }
 
 #[derive(clap::Args)]
@@ -48,6 +52,18 @@ pub struct SettleArgs {
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
+}
+
+/// `--threads`, if given, is within `Threads::RANGE`.
+pub(super) fn check_threads(threads: Option<usize>) -> Result<(), CliError> {
+    match threads {
+        Some(t) if !crate::engine::Threads::RANGE.contains(&t) => Err(CliError::flag_out_of_range(
+            "threads",
+            t,
+            "an integer from 1 to 64",
+        )),
+        _ => Ok(()),
+    }
 }
 
 pub(super) fn load(path: &std::path::Path) -> Result<Scene, CliError> {
@@ -70,7 +86,9 @@ pub fn run(args: &RunArgs) -> Result<Value, CliError> {
         trace: args.trace,
         vtk: args.vtk,
         stop_after: args.stop_after,
+        threads: args.threads,
     };
+    check_threads(args.threads)?;
     let err = |e: run::RunError| CliError(e.to_string());
     match (&args.resume, &args.scene, &args.out) {
         (Some(dir), _, _) => Ok(brief(run::resume(dir, options).map_err(err)?, dir)),

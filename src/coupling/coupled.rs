@@ -92,7 +92,7 @@ impl MixingOrigin {
 }
 
 /// One mobile grain's share of the current step.
-#[derive(Clone, Copy)]
+#[derive(Clone, Copy, Default)]
 struct GrainStep {
     body: usize,
     /// Σ of the slab volumes (the weights' denominator, equal to V up to round-off).
@@ -101,6 +101,101 @@ struct GrainStep {
     force: FluidForce,
     /// Force on the fluid, known once the engine has stepped.
     reaction: Vector3<f64>,
+}
+
+/// Grains in a task at least when step (c) runs on several threads.
+const GRAINS_PER_TASK: usize = 64;
+
+/// What step (c) reads: the same for every grain.
+struct GrainContext<'a> {
+    fluid: crate::fluid::column::FluidProperties,
+    gravity: Vector3<f64>,
+    bodies: &'a Bodies,
+    elements: &'a Elements,
+    column: &'a SlabColumn,
+    shapes: &'a [FluidGeometry],
+    slab_weights: &'a [(usize, f64)],
+    weight_start: &'a [usize],
+    a_inf: Vector3<f64>,
+    terms: ForceTerms,
+    closures: Closures,
+    projected: bool,
+    fluid_acceleration: FluidAcceleration,
+}
+
+impl GrainContext<'_> {
+    /// Eq 3.12's force on the grain of `g` (its body fixed at set-up).
+    fn update(&self, g: &mut GrainStep) {
+        let (b, bodies, column) = (g.body, self.bodies, self.column);
+        let (u, a) = (
+            [column.velocity(0), column.velocity(1)],
+            [column.acceleration(0), column.acceleration(1)],
+        );
+        let weights = &self.slab_weights[self.weight_start[b]..self.weight_start[b + 1]];
+        let (mut slab_volume, mut u_sum, mut a_sum) = (0.0, [0.0; 2], [0.0; 2]);
+        for &(i, v) in weights {
+            slab_volume += v;
+            u_sum = [u_sum[0] + v * u[0][i], u_sum[1] + v * u[1][i]];
+            a_sum = [a_sum[0] + v * a[0][i], a_sum[1] + v * a[1][i]];
+        }
+        let closures = &self.closures;
+        let n_at_grain = if closures.needs_concentration() {
+            let concentration = column.concentration();
+            weights
+                .iter()
+                .map(|&(i, v)| v * concentration[i])
+                .sum::<f64>()
+                / slab_volume
+        } else {
+            0.0
+        };
+        let at = FluidAtGrain {
+            velocity: Vector3::new(u_sum[0], u_sum[1], 0.0) / slab_volume,
+            acceleration: match self.fluid_acceleration {
+                FluidAcceleration::FreeStream => self.a_inf,
+                FluidAcceleration::Slabs => Vector3::new(a_sum[0], a_sum[1], 0.0) / slab_volume,
+            },
+            pressure_acceleration: self.a_inf,
+            concentration: n_at_grain,
+        };
+        let velocity = bodies.velocity[b];
+        // A composite's silhouette along the relative velocity, under `Projected` only.
+        let outline = (self.projected && bodies.kind[b] == BodyKind::Composite)
+            .then(|| silhouette(bodies, self.elements, b));
+        let shape = match &outline {
+            Some(o) => self.shapes[b].facing(o, &(at.velocity - velocity)),
+            None => self.shapes[b],
+        };
+        let (terms, fluid) = (self.terms, &self.fluid);
+        let mut force = fluid_force(
+            terms,
+            fluid,
+            &self.gravity,
+            &shape,
+            &velocity,
+            &at,
+            closures,
+        );
+        if terms.drag && closures.drag_per_slab {
+            force.add_drag(per_slab_drag(
+                fluid,
+                &shape,
+                closures,
+                n_at_grain,
+                weights,
+                [u[0], u[1]],
+                &velocity,
+                outline.as_ref(),
+            ));
+        }
+        *g = GrainStep {
+            body: b,
+            slab_volume,
+            velocity,
+            force,
+            reaction: Vector3::zeros(),
+        };
+    }
 }
 
 /// A [`World`] and a [`SlabColumn`] exchanging the forces of eq 3.12 under the
@@ -117,7 +212,7 @@ pub struct CoupledWorld {
     /// the weights of step (c) and (e) come from the same numbers.
     slab_weights: Vec<(usize, f64)>,
     weight_start: Vec<usize>,
-    /// Per-step scratch, one entry per mobile body (capacity fixed at set-up).
+    /// Per-step scratch, one entry per mobile body in body order (set up once).
     grains: Vec<GrainStep>,
 }
 
@@ -419,85 +514,40 @@ impl CoupledWorld {
 
     /// Step (c): eq 3.12's force on every mobile grain from the volume-weighted slab
     /// velocity and acceleration (weights of the concentration update that starts the
-    /// step), with pressure acceleration `a_inf`.
+    /// step), with pressure acceleration `a_inf`. Each grain writes only its own entry,
+    /// so on several threads (`World::set_threads`) the grains are split among them.
     fn grain_forces(&mut self, a_inf: Vector3<f64>) {
-        let fluid = self.state.column.properties();
-        let gravity = self
-            .state
-            .world
-            .config()
-            .effects
-            .gravity
-            .unwrap_or_else(Vector3::zeros);
-        let (bodies, elements) = (self.state.world.bodies(), self.state.world.elements());
-        let projected = self.state.drag_area == CompositeDragArea::Projected;
-        let column = &self.state.column;
-        let closures = self.state.closures;
-        let needs_n = closures.needs_concentration();
-        let concentration = column.concentration();
-        let (u, a) = (
-            [column.velocity(0), column.velocity(1)],
-            [column.acceleration(0), column.acceleration(1)],
-        );
-        self.grains.clear();
-        for b in 0..bodies.kind.len() {
-            if bodies.kind[b] == BodyKind::Fixed {
-                continue;
-            }
-            let weights = &self.slab_weights[self.weight_start[b]..self.weight_start[b + 1]];
-            let (mut slab_volume, mut u_sum, mut a_sum) = (0.0, [0.0; 2], [0.0; 2]);
-            for &(i, v) in weights {
-                slab_volume += v;
-                u_sum = [u_sum[0] + v * u[0][i], u_sum[1] + v * u[1][i]];
-                a_sum = [a_sum[0] + v * a[0][i], a_sum[1] + v * a[1][i]];
-            }
-            let n_at_grain = if needs_n {
-                weights
-                    .iter()
-                    .map(|&(i, v)| v * concentration[i])
-                    .sum::<f64>()
-                    / slab_volume
-            } else {
-                0.0
-            };
-            let at = FluidAtGrain {
-                velocity: Vector3::new(u_sum[0], u_sum[1], 0.0) / slab_volume,
-                acceleration: match self.state.fluid_acceleration {
-                    FluidAcceleration::FreeStream => a_inf,
-                    FluidAcceleration::Slabs => Vector3::new(a_sum[0], a_sum[1], 0.0) / slab_volume,
-                },
-                pressure_acceleration: a_inf,
-                concentration: n_at_grain,
-            };
-            let velocity = bodies.velocity[b];
-            // A composite's silhouette along the relative velocity, under `Projected` only.
-            let outline = (projected && bodies.kind[b] == BodyKind::Composite)
-                .then(|| silhouette(bodies, elements, b));
-            let shape = match &outline {
-                Some(o) => self.shapes[b].facing(o, &(at.velocity - velocity)),
-                None => self.shapes[b],
-            };
-            let terms = self.state.terms;
-            let mut force = fluid_force(terms, &fluid, &gravity, &shape, &velocity, &at, &closures);
-            if terms.drag && closures.drag_per_slab {
-                force.add_drag(per_slab_drag(
-                    &fluid,
-                    &shape,
-                    &closures,
-                    n_at_grain,
-                    weights,
-                    [u[0], u[1]],
-                    &velocity,
-                    outline.as_ref(),
-                ));
-            }
-            self.grains.push(GrainStep {
-                body: b,
-                slab_volume,
-                velocity,
-                force,
-                reaction: Vector3::zeros(),
-            });
+        let s = &self.state;
+        let cx = GrainContext {
+            fluid: s.column.properties(),
+            gravity: s
+                .world
+                .config()
+                .effects
+                .gravity
+                .unwrap_or_else(Vector3::zeros),
+            bodies: s.world.bodies(),
+            elements: s.world.elements(),
+            column: &s.column,
+            shapes: &self.shapes,
+            slab_weights: &self.slab_weights,
+            weight_start: &self.weight_start,
+            a_inf,
+            terms: s.terms,
+            closures: s.closures,
+            projected: s.drag_area == CompositeDragArea::Projected,
+            fluid_acceleration: s.fluid_acceleration,
+        };
+        let grains = &mut self.grains;
+        match s.world.threads().pool() {
+            None => grains.iter_mut().for_each(|g| cx.update(g)),
+            Some(pool) => pool.install(|| {
+                use rayon::prelude::*;
+                grains
+                    .par_iter_mut()
+                    .with_min_len(GRAINS_PER_TASK)
+                    .for_each(|g| cx.update(g))
+            }),
         }
     }
 
@@ -551,14 +601,20 @@ impl From<CoupledState> for CoupledWorld {
     /// Resumes from `state` (the world's external arrays already enabled).
     fn from(state: CoupledState) -> CoupledWorld {
         let kinds = &state.world.bodies().kind;
-        let mobile = kinds.iter().filter(|&&k| k != BodyKind::Fixed).count();
+        let grains = (0..kinds.len())
+            .filter(|&b| kinds[b] != BodyKind::Fixed)
+            .map(|body| GrainStep {
+                body,
+                ..GrainStep::default()
+            })
+            .collect();
         let n_bodies = kinds.len();
         let mut coupled = CoupledWorld {
             state,
             shapes: Vec::with_capacity(n_bodies),
             slab_weights: Vec::new(),
             weight_start: Vec::with_capacity(n_bodies + 1),
-            grains: Vec::with_capacity(mobile),
+            grains,
         };
         // The next step starts by recomputing the concentrations from the positions;
         // doing it here gives the same numbers.

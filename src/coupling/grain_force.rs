@@ -272,7 +272,7 @@ pub struct FluidAtGrain {
 }
 
 /// The fluid's action on a grain and what the grain gives back.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct FluidForce {
     /// Explicit force on the grain, N.
     pub on_grain: Vector3<f64>,

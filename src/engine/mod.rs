@@ -13,11 +13,13 @@
 mod fast;
 mod forces;
 mod steppers;
+mod threads;
 pub mod timestep;
 
 pub use crate::contact::ContactModel;
 pub use fast::Engine;
 pub use steppers::Stepper;
+pub use threads::Threads;
 pub use timestep::{DtCheck, DtPolicy, TimeStepReport};
 
 use crate::contact::list::ContactList;
@@ -49,6 +51,10 @@ pub enum EngineError {
     BadTimeStep(f64),
     #[error("the world has no particles")]
     Empty,
+    #[error("threads = {0} is out of range: allowed 1 to 64")]
+    BadThreads(usize),
+    #[error("cannot start {0} threads: {1}")]
+    ThreadPool(usize, String),
 }
 
 /// Parts of the step a scene turns on. What is off is not run.
@@ -139,6 +145,10 @@ pub struct World {
     /// The fast engine's pass-1 results (empty for the reference).
     #[serde(skip)]
     fast: fast::Scratch,
+    /// The worker threads of the step (none for one thread, the default); not state
+    /// (every count gives the same bits).
+    #[serde(skip)]
+    threads: Threads,
 }
 
 crate::memory::heap_bytes_of_fields!(PlaneContacts: a_max, xi, force, torque);
@@ -230,6 +240,7 @@ impl World {
             stats: Stats::default(),
             engine: Engine::default(),
             fast: fast::Scratch::default(),
+            threads: Threads::default(),
         };
         world.compute_forces(0.0);
         if config.stepper == Stepper::Gear {
@@ -297,6 +308,18 @@ impl World {
 
     pub fn engine(&self) -> Engine {
         self.engine
+    }
+
+    /// Steps on `threads` from the next step on (spec/fast-path.md, "Threads"): the fast
+    /// engine's pair stage and the fluid coupling's per-grain stages split their work
+    /// over them; the state, and so every later state, is the same bit for bit with any
+    /// count. One thread (the default) builds no pool and runs the single-threaded code.
+    pub fn set_threads(&mut self, threads: Threads) {
+        self.threads = threads;
+    }
+
+    pub fn threads(&self) -> &Threads {
+        &self.threads
     }
 
     /// Forces a neighbour-list rebuild at the next force evaluation (history is kept).

@@ -53,6 +53,8 @@ pub struct RunOptions {
     pub vtk: bool,
     /// Stop (as if killed) after this many steps, leaving the checkpoint: for tests.
     pub stop_after: Option<u64>,
+    /// Worker threads, instead of the scene's `run.threads` (the same bits either way).
+    pub threads: Option<usize>,
 }
 
 /// Steps of `dt` between outputs every `interval` seconds (at least one).
@@ -95,6 +97,10 @@ pub(crate) fn progress_bar(total: u64, quiet: bool, label: &str) -> indicatif::P
 /// Runs `scene` into `out` (a new run) and returns the summary JSON.
 pub fn run(scene: &Scene, out: &Path, options: RunOptions) -> Result<serde_json::Value, RunError> {
     outputs::prepare_folder(out)?;
+    let scene = &Scene {
+        threads: options.threads.unwrap_or(scene.threads),
+        ..scene.clone()
+    };
     let (scene, settle) = match &scene.settle {
         Some(spec) => {
             let (bed, report) = settle::settle(scene, spec, options.quiet)?;
@@ -120,8 +126,15 @@ pub fn resume(out: &Path, options: RunOptions) -> Result<serde_json::Value, RunE
         lengths,
         ..
     } = cp;
-    // The engine choice is the scene's, not part of the state.
+    // The engine and thread count are the scene's (or --threads), not part of the state.
     model.set_engine(scene.engine);
+    model
+        .set_threads(options.threads.unwrap_or(scene.threads))
+        .map_err(|e| {
+            scene
+                .loaded
+                .error("run.threads", format!("run.threads: {e}"))
+        })?;
     let options = RunOptions {
         trace: run.trace,
         vtk: run.vtk,

@@ -63,6 +63,8 @@ pub struct Scene {
     pub dt_limit: Option<f64>,
     pub stepper: Stepper,
     pub engine: Engine,
+    /// Worker threads of the step (`run.threads`).
+    pub threads: usize,
     pub dt_check: DtCheck,
     pub duration: f64,
     /// Largest contact overlap a run tolerates, fraction of the smaller diameter.
@@ -97,6 +99,7 @@ impl Scene {
         let gravity = Vector3::new(g[0], g[1], g[2]);
         let (column, forcing) = fluid(s, &f)?;
         let duration = within(s, "run.duration_s", "run.duration_s", f.run.duration_s)?;
+        within(s, "run.threads", "run.threads", f.run.threads as f64)?;
         let overlap_limit = within(
             s,
             "run.overlap_limit",
@@ -156,6 +159,7 @@ impl Scene {
             dt_limit,
             stepper: f.run.stepper,
             engine: f.run.engine,
+            threads: f.run.threads,
             dt_check,
             duration,
             overlap_limit,

@@ -57,6 +57,14 @@ pub struct RunSection {
     /// for `World::new`) or "reference"; both give the same bits (spec/engine.md).
     #[serde(default)]
     pub engine: crate::engine::Engine,
+    /// Worker threads of the step (spec/fast-path.md, "Threads"); every count gives the
+    /// same bits. Not state: a resumed run takes its scene's (or `--threads`).
+    #[serde(default = "default_threads")]
+    pub threads: usize,
+}
+
+fn default_threads() -> usize {
+    1
 }
 
 fn default_stepper() -> Stepper {

@@ -64,6 +64,7 @@ pub const LIMITS: &[Limit] = &[
     open("run.profile_interval_s", 0.0, 86_400.0, "s", DAY),
     open("run.checkpoint_interval_s", 0.0, 86_400.0, "s", DAY),
     open("run.trace_interval_s", 0.0, 86_400.0, "s", DAY),
+    closed("run.threads", 1.0, 64.0, "", "worker threads of one scene's step, the same bits for every count; more than the cores only slows it"),
     open("domain.lx_m", 0.0, 1.0, "m", "1 m of 1 mm grains is 10⁶ grains a layer: beyond memory at any useful depth"),
     open("domain.ly_m", 0.0, 1.0, "m", "as lx_m"),
     open("material.density_kg_m3", 0.0, 25_000.0, "kg/m³", "denser than any mineral"),

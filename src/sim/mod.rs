@@ -112,6 +112,11 @@ impl Model {
             }
         };
         model.set_engine(scene.engine);
+        model.set_threads(scene.threads).map_err(|e| {
+            scene
+                .loaded
+                .error("run.threads", format!("run.threads: {e}"))
+        })?;
         Ok(model)
     }
 
@@ -135,6 +140,18 @@ impl Model {
             Model::Coupled(c) => c.set_engine(engine),
             Model::Fluid(_) => {}
         }
+    }
+
+    /// Steps the grains on `threads` worker threads ([`World::set_threads`]; a
+    /// fluid-only model has no grains and ignores it).
+    pub fn set_threads(&mut self, threads: usize) -> Result<(), EngineError> {
+        let threads = crate::engine::Threads::new(threads)?;
+        match self {
+            Model::Grains(w) => w.set_threads(threads),
+            Model::Coupled(c) => c.world_mut().set_threads(threads),
+            Model::Fluid(_) => {}
+        }
+        Ok(())
     }
 
     /// Simulated time (s).

@@ -1,0 +1,49 @@
+//! Threads for one world's step (spec/fast-path.md, "Threads"): a rayon pool built once,
+//! by [`Threads::new`], and shared by the stages that split their work over it. One
+//! thread is no pool at all: every stage then runs its single-threaded code and rayon is
+//! never called. Each parallel stage writes only its own pairs' or grains' outputs and
+//! sums them in the single-threaded order, so every thread count gives the same bits.
+
+use super::EngineError;
+use std::sync::Arc;
+
+/// The worker threads of one world (and the fluid coupling around it); not state.
+#[derive(Clone, Debug, Default)]
+pub struct Threads {
+    /// None for one thread.
+    pool: Option<Arc<rayon::ThreadPool>>,
+}
+
+impl Threads {
+    /// The allowed counts (`[run] threads`, `--threads`).
+    pub const RANGE: std::ops::RangeInclusive<usize> = 1..=64;
+
+    /// `n` worker threads (1 to 64); 1 builds no pool.
+    pub fn new(n: usize) -> Result<Threads, EngineError> {
+        if !Self::RANGE.contains(&n) {
+            return Err(EngineError::BadThreads(n));
+        }
+        let pool = (n > 1)
+            .then(|| {
+                rayon::ThreadPoolBuilder::new()
+                    .num_threads(n)
+                    .thread_name(|k| format!("surfdem-step-{k}"))
+                    .build()
+                    .map_err(|e| EngineError::ThreadPool(n, e.to_string()))
+            })
+            .transpose()?;
+        Ok(Threads {
+            pool: pool.map(Arc::new),
+        })
+    }
+
+    /// Number of threads (1 without a pool).
+    pub fn count(&self) -> usize {
+        self.pool.as_ref().map_or(1, |p| p.current_num_threads())
+    }
+
+    /// The pool, None for one thread.
+    pub fn pool(&self) -> Option<&rayon::ThreadPool> {
+        self.pool.as_deref()
+    }
+}
