@@ -124,6 +124,27 @@ fn transport_eq_2_1_phi_90_composites() {
     );
 }
 
+/// The φ = 90° snapshots on spheres and on composites with `[run] threads = 2`: the same
+/// text, final-state hash included, as the committed one-thread snapshots.
+#[test]
+fn transport_eq_2_1_phi_90_on_two_threads() {
+    for (name, bed) in [
+        ("transport_eq_2_1_phi_90", Bed::Spheres),
+        ("transport_eq_2_1_phi_90_composites", Bed::Composites),
+    ] {
+        let mut scene =
+            settled_scene(90.0, 0.0, bed, MATERIAL).replacen("[run]\n", "[run]\nthreads = 2\n", 1);
+        if let Bed::Composites = bed {
+            scene = scene
+                .replace("duration_s = 0.01", "duration_s = 0.004")
+                .replace("output_interval_s = 0.002", "output_interval_s = 0.001");
+        }
+        assert!(scene.contains("threads = 2"));
+        let text = render(&format!("{name}_threads"), &scene);
+        assert_eq!(text, committed(name), "{name} on two threads");
+    }
+}
+
 /// The body of a committed snapshot (after insta's `---` header).
 fn committed(name: &str) -> String {
     let snap = read(&Path::new(ROOT).join(format!("golden/{name}.snap")));

@@ -140,13 +140,9 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
             subject.source.display()
         )));
     }
-    for _ in 0..args.warmup {
-        subject.model.step();
-    }
+    subject.model.run(args.warmup);
     let start = Instant::now();
-    for _ in 0..args.steps {
-        subject.model.step();
-    }
+    subject.model.run(args.steps);
     let wall_s = start.elapsed().as_secs_f64();
     let heap_bytes = subject.model.heap_bytes();
     Ok(json!({

@@ -453,6 +453,12 @@ impl CoupledWorld {
 
     /// Advances grains and fluid by one engine time step (see the module docs).
     pub fn step(&mut self) {
+        let threads = self.state.world.threads().clone();
+        threads.enter(|| self.step_here());
+    }
+
+    /// One step on the calling thread (in the world's pool, if any).
+    fn step_here(&mut self) {
         let dt = self.state.world.config().dt;
         let a_inf = self
             .state
@@ -505,11 +511,10 @@ impl CoupledWorld {
         }
     }
 
-    /// Advances `n` steps.
+    /// Advances `n` steps (entering the world's thread pool once).
     pub fn run(&mut self, n: u64) {
-        for _ in 0..n {
-            self.step();
-        }
+        let threads = self.state.world.threads().clone();
+        threads.enter(|| (0..n).for_each(|_| self.step_here()));
     }
 
     /// Step (c): eq 3.12's force on every mobile grain from the volume-weighted slab

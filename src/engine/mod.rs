@@ -251,6 +251,11 @@ impl World {
 
     /// Advances one time step.
     pub fn step(&mut self) {
+        self.threads.clone().enter(|| self.step_here());
+    }
+
+    /// One step on the calling thread (in the pool, if any).
+    fn step_here(&mut self) {
         match self.config.stepper {
             Stepper::VelocityVerlet => self.verlet_step(),
             Stepper::Gear => self.gear_step(),
@@ -258,11 +263,11 @@ impl World {
         self.stats.steps += 1;
     }
 
-    /// Advances `n` steps.
+    /// Advances `n` steps (entering the thread pool once).
     pub fn run(&mut self, n: u64) {
-        for _ in 0..n {
-            self.step();
-        }
+        self.threads
+            .clone()
+            .enter(|| (0..n).for_each(|_| self.step_here()));
     }
 
     /// Allocates the per-body external force and added mass (both zero). From then

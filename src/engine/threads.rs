@@ -46,4 +46,15 @@ impl Threads {
     pub fn pool(&self) -> Option<&rayon::ThreadPool> {
         self.pool.as_deref()
     }
+
+    /// Runs `f` on the pool (the calling thread waits), or on the calling thread when
+    /// there is none. Entering the pool once for a whole step, or for many, makes each
+    /// stage's split a `rayon::join` among its threads rather than a hand-over from
+    /// outside (a wake-up and a wait per stage); a stage's own `install` then runs in place.
+    pub fn enter<R: Send>(&self, f: impl FnOnce() -> R + Send) -> R {
+        match &self.pool {
+            None => f(),
+            Some(pool) => pool.install(f),
+        }
+    }
 }

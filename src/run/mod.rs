@@ -112,7 +112,10 @@ pub fn run(scene: &Scene, out: &Path, options: RunOptions) -> Result<serde_json:
     let outputs = Outputs::create(out, &model, options)?;
     std::fs::write(out.join("scene.toml"), &scene.loaded.text).map_err(|e| RunError::io(out, e))?;
     let run = RunState::start(settle, options);
-    drive(&scene, model, run, outputs, out, options, false)
+    // The whole run on the grains' thread pool, if any: each step's stages then split
+    // among its threads without a hand-over per step (`Threads::enter`).
+    let threads = model.threads();
+    threads.enter(|| drive(&scene, model, run, outputs, out, options, false))
 }
 
 /// Continues the run checkpointed in `out`.
@@ -142,7 +145,8 @@ pub fn resume(out: &Path, options: RunOptions) -> Result<serde_json::Value, RunE
     };
     let vtk = run.vtk.then(|| run.vtk_frames.clone());
     let outputs = Outputs::reopen(out, &model, &lengths, run.trace, vtk)?;
-    drive(&scene, model, run, outputs, out, options, true)
+    let threads = model.threads();
+    threads.enter(|| drive(&scene, model, run, outputs, out, options, true))
 }
 
 fn drive(

@@ -133,6 +133,15 @@ impl Model {
         }
     }
 
+    /// Advances `n` steps (the grains' thread pool, if any, entered once).
+    pub fn run(&mut self, n: u64) {
+        match self {
+            Model::Grains(w) => w.run(n),
+            Model::Coupled(c) => c.run(n),
+            Model::Fluid(_) => (0..n).for_each(|_| self.step()),
+        }
+    }
+
     /// Chooses the grains' engine (a fluid-only model has none).
     pub fn set_engine(&mut self, engine: crate::engine::Engine) {
         match self {
@@ -152,6 +161,12 @@ impl Model {
             Model::Fluid(_) => {}
         }
         Ok(())
+    }
+
+    /// The grains' worker threads (one, no pool, for a fluid-only model).
+    pub fn threads(&self) -> crate::engine::Threads {
+        self.world()
+            .map_or_else(Default::default, |w| w.threads().clone())
     }
 
     /// Simulated time (s).
