@@ -174,6 +174,7 @@ fn run_section(g: &mut Gen) -> RunSection {
         // to or read from a scene file, so the property covers 0..=i64::MAX.
         seed: u64::arbitrary(g) >> 1,
         engine: *g.choose(&[Engine::Reference, Engine::Fast]).unwrap(),
+        threads: usize::arbitrary(g) % 64 + 1,
     }
 }
 

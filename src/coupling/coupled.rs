@@ -104,7 +104,7 @@ struct GrainStep {
 }
 
 /// Grains in a task at least when step (c) runs on several threads.
-const GRAINS_PER_TASK: usize = 64;
+const GRAINS_PER_TASK: usize = 16;
 
 /// What step (c) reads: the same for every grain.
 struct GrainContext<'a> {

@@ -8,7 +8,7 @@
 //! by Euler's equations for composites) and on the quaternion.
 
 use super::{External, World};
-use crate::particle::BodyKind;
+use crate::particle::{Bodies, BodyKind};
 use crate::rigid_body::{angular_velocity_space, euler_rhs, free_rotation_step, quaternion_rate};
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use std::ops::{Add, Mul};
@@ -22,6 +22,9 @@ pub enum Stepper {
     /// Gear predictor–corrector (5-value translation, 4-value rotation).
     Gear,
 }
+
+/// Bodies in a task at least when a kick runs on several threads.
+const BODIES_PER_TASK: usize = 32;
 
 /// Gear corrector, 2nd-order ODE, 5 values, velocity-dependent forces (Allen & Tildesley).
 const GEAR5: [f64; 5] = [3.0 / 16.0, 251.0 / 360.0, 1.0, 11.0 / 18.0, 1.0 / 6.0];
@@ -120,26 +123,57 @@ impl World {
     }
 
     /// Half kick: v += F/m dt/2 (see `translational_drive`); L += τ dt/2 (ω follows from L).
+    /// Each body's kick reads and writes only that body, so on several threads
+    /// (`World::set_threads`) the bodies are split among them.
     fn kick(&mut self, half_dt: f64) {
-        let external = self.external.as_ref();
-        let b = &mut self.bodies;
-        for k in 0..b.mass.len() {
-            if b.kind[k] == BodyKind::Fixed {
-                continue;
+        let (external, rotation) = (self.external.as_ref(), self.config.effects.rotation);
+        let (force, torque) = (&self.force, &self.torque);
+        let Bodies {
+            velocity,
+            omega,
+            angular_momentum,
+            orientation,
+            mass,
+            inv_mass,
+            inertia,
+            kind,
+            ..
+        } = &mut self.bodies;
+        let kick_one = |(k, ((v, l), w)): (
+            usize,
+            ((&mut Vector3<f64>, &mut Vector3<f64>), &mut Vector3<f64>),
+        )| {
+            if kind[k] == BodyKind::Fixed {
+                return;
             }
-            let (f, inv_m) =
-                translational_drive(external, k, self.force[k], b.mass[k], b.inv_mass[k]);
-            b.velocity[k] += f * (inv_m * half_dt);
-            if !self.config.effects.rotation {
-                continue;
+            let (f, inv_m) = translational_drive(external, k, force[k], mass[k], inv_mass[k]);
+            *v += f * (inv_m * half_dt);
+            if !rotation {
+                return;
             }
-            b.angular_momentum[k] += self.torque[k] * half_dt;
-            b.omega[k] = match b.kind[k] {
-                BodyKind::Composite => {
-                    angular_velocity_space(&b.orientation[k], &b.angular_momentum[k], &b.inertia[k])
-                }
-                _ => b.angular_momentum[k] / b.inertia[k].x,
+            *l += torque[k] * half_dt;
+            *w = match kind[k] {
+                BodyKind::Composite => angular_velocity_space(&orientation[k], l, &inertia[k]),
+                _ => *l / inertia[k].x,
             };
+        };
+        match self.threads.pool() {
+            None => velocity
+                .iter_mut()
+                .zip(angular_momentum.iter_mut())
+                .zip(omega.iter_mut())
+                .enumerate()
+                .for_each(kick_one),
+            Some(pool) => pool.install(|| {
+                use rayon::prelude::*;
+                velocity
+                    .par_iter_mut()
+                    .zip(angular_momentum.par_iter_mut())
+                    .zip(omega.par_iter_mut())
+                    .enumerate()
+                    .with_min_len(BODIES_PER_TASK)
+                    .for_each(kick_one)
+            }),
         }
     }
 
