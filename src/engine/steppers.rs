@@ -23,6 +23,12 @@ pub enum Stepper {
     Gear,
 }
 
+/// A body's v, L and ω, as a kick writes them.
+type KickedBody<'a> = (
+    (&'a mut Vector3<f64>, &'a mut Vector3<f64>),
+    &'a mut Vector3<f64>,
+);
+
 /// Bodies in a task at least when a kick runs on several threads.
 const BODIES_PER_TASK: usize = 32;
 
@@ -139,10 +145,7 @@ impl World {
             kind,
             ..
         } = &mut self.bodies;
-        let kick_one = |(k, ((v, l), w)): (
-            usize,
-            ((&mut Vector3<f64>, &mut Vector3<f64>), &mut Vector3<f64>),
-        )| {
+        let kick_one = |(k, ((v, l), w)): (usize, KickedBody)| {
             if kind[k] == BodyKind::Fixed {
                 return;
             }
