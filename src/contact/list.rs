@@ -16,8 +16,9 @@ pub struct ContactList {
     /// Accumulated tangential displacement (m); zero when apart.
     pub xi: Vec<Vector3<f64>>,
     /// Force on element i (N); element j receives −force. This and the two torques are
-    /// the reference engine's per-pair results, written by its pair stage only (the fast
-    /// engine adds each pair's result to the bodies directly, spec/fast-path.md).
+    /// the per-pair results of the reference engine's pair stage and of the fast engine
+    /// on several threads (for touching pairs only); the fast engine on one thread adds
+    /// each pair's result to the bodies directly (spec/fast-path.md).
     pub force: Vec<Vector3<f64>>,
     /// Torque on the body of i (N m), about its CM.
     pub torque_i: Vec<Vector3<f64>>,

@@ -20,6 +20,11 @@
 //!   is −0.0; the plane stage, added for every element as in the reference, turns such
 //!   a −0.0 into +0.0 in both engines (spec/fast-path.md).
 //!
+//! - **Threads** (`World::set_threads`): chunks of the pair list run both passes in
+//!   parallel, storing each touching pair's result in the contact list's per-pair
+//!   arrays; one thread then adds them to the bodies chunk by chunk, in pair-list order,
+//!   the same additions in the same order (spec/fast-path.md, "Threads").
+//!
 //! The result is bit-identical to the reference (`tests/engine_fast.rs`).
 
 use super::World;
