@@ -53,6 +53,8 @@ pub struct RunOptions {
     pub vtk: bool,
     /// Stop (as if killed) after this many steps, leaving the checkpoint: for tests.
     pub stop_after: Option<u64>,
+    /// Worker threads, instead of the scene's `run.threads` (the same bits either way).
+    pub threads: Option<usize>,
 }
 
 /// Steps of `dt` between outputs every `interval` seconds (at least one).
@@ -95,6 +97,10 @@ pub(crate) fn progress_bar(total: u64, quiet: bool, label: &str) -> indicatif::P
 /// Runs `scene` into `out` (a new run) and returns the summary JSON.
 pub fn run(scene: &Scene, out: &Path, options: RunOptions) -> Result<serde_json::Value, RunError> {
     outputs::prepare_folder(out)?;
+    let scene = &Scene {
+        threads: options.threads.unwrap_or(scene.threads),
+        ..scene.clone()
+    };
     let (scene, settle) = match &scene.settle {
         Some(spec) => {
             let (bed, report) = settle::settle(scene, spec, options.quiet)?;
@@ -106,7 +112,10 @@ pub fn run(scene: &Scene, out: &Path, options: RunOptions) -> Result<serde_json:
     let outputs = Outputs::create(out, &model, options)?;
     std::fs::write(out.join("scene.toml"), &scene.loaded.text).map_err(|e| RunError::io(out, e))?;
     let run = RunState::start(settle, options);
-    drive(&scene, model, run, outputs, out, options, false)
+    // The whole run on the grains' thread pool, if any: each step's stages then split
+    // among its threads without a hand-over per step (`Threads::enter`).
+    let threads = model.threads();
+    threads.enter(|| drive(&scene, model, run, outputs, out, options, false))
 }
 
 /// Continues the run checkpointed in `out`.
@@ -120,8 +129,15 @@ pub fn resume(out: &Path, options: RunOptions) -> Result<serde_json::Value, RunE
         lengths,
         ..
     } = cp;
-    // The engine choice is the scene's, not part of the state.
+    // The engine and thread count are the scene's (or --threads), not part of the state.
     model.set_engine(scene.engine);
+    model
+        .set_threads(options.threads.unwrap_or(scene.threads))
+        .map_err(|e| {
+            scene
+                .loaded
+                .error("run.threads", format!("run.threads: {e}"))
+        })?;
     let options = RunOptions {
         trace: run.trace,
         vtk: run.vtk,
@@ -129,7 +145,8 @@ pub fn resume(out: &Path, options: RunOptions) -> Result<serde_json::Value, RunE
     };
     let vtk = run.vtk.then(|| run.vtk_frames.clone());
     let outputs = Outputs::reopen(out, &model, &lengths, run.trace, vtk)?;
-    drive(&scene, model, run, outputs, out, options, true)
+    let threads = model.threads();
+    threads.enter(|| drive(&scene, model, run, outputs, out, options, true))
 }
 
 fn drive(

@@ -112,6 +112,11 @@ impl Model {
             }
         };
         model.set_engine(scene.engine);
+        model.set_threads(scene.threads).map_err(|e| {
+            scene
+                .loaded
+                .error("run.threads", format!("run.threads: {e}"))
+        })?;
         Ok(model)
     }
 
@@ -128,6 +133,15 @@ impl Model {
         }
     }
 
+    /// Advances `n` steps (the grains' thread pool, if any, entered once).
+    pub fn run(&mut self, n: u64) {
+        match self {
+            Model::Grains(w) => w.run(n),
+            Model::Coupled(c) => c.run(n),
+            Model::Fluid(_) => (0..n).for_each(|_| self.step()),
+        }
+    }
+
     /// Chooses the grains' engine (a fluid-only model has none).
     pub fn set_engine(&mut self, engine: crate::engine::Engine) {
         match self {
@@ -135,6 +149,24 @@ impl Model {
             Model::Coupled(c) => c.set_engine(engine),
             Model::Fluid(_) => {}
         }
+    }
+
+    /// Steps the grains on `threads` worker threads ([`World::set_threads`]; a
+    /// fluid-only model has no grains and ignores it).
+    pub fn set_threads(&mut self, threads: usize) -> Result<(), EngineError> {
+        let threads = crate::engine::Threads::new(threads)?;
+        match self {
+            Model::Grains(w) => w.set_threads(threads),
+            Model::Coupled(c) => c.world_mut().set_threads(threads),
+            Model::Fluid(_) => {}
+        }
+        Ok(())
+    }
+
+    /// The grains' worker threads (one, no pool, for a fluid-only model).
+    pub fn threads(&self) -> crate::engine::Threads {
+        self.world()
+            .map_or_else(Default::default, |w| w.threads().clone())
     }
 
     /// Simulated time (s).
