@@ -2,14 +2,21 @@
 //! style of C's and Python's `%g` (the format the figure scripts wrote before this module,
 //! so that the tables regenerate byte for byte).
 
-/// `x` to `digits` significant digits, `%g` style: fixed notation when the decimal
+/// `x` to `digits` significant digits, `%g` style (also the repose tables', spec/repose.md): fixed notation when the decimal
 /// exponent e of the rounded value satisfies −4 ≤ e < digits, else `d.ddde±XX`; trailing
 /// zeros of the fraction (and a bare point) removed. Rounding is Rust's correctly rounded
 /// `{:e}`, the same as C's and Python's on IEEE doubles.
 pub fn significant(x: f64, digits: usize) -> String {
     let digits = digits.max(1);
     if !x.is_finite() {
-        return x.to_string();
+        let word = if x.is_nan() {
+            "nan"
+        } else if x > 0.0 {
+            "inf"
+        } else {
+            "-inf"
+        };
+        return word.to_string();
     }
     let sci = format!("{:.*e}", digits - 1, x);
     let (mantissa, exponent) = sci.split_once('e').expect("{:e} always writes an exponent");
@@ -60,6 +67,20 @@ mod tests {
             (-0.2224, 2, "-0.22"),
             (9.9996, 4, "10"),
             (0.000_1, 3, "0.0001"),
+            (23.0, 6, "23"),
+            (24.5, 6, "24.5"),
+            (-0.0, 6, "-0"),
+            (1e-5, 6, "1e-05"),
+            (1.5e-4, 6, "0.00015"),
+            (123_456.0, 6, "123456"),
+            (1_234_567.0, 6, "1.23457e+06"),
+            (999_999.5, 6, "1e+06"),
+            (0.1 + 0.2, 6, "0.3"),
+            (0.003_512, 2, "0.0035"),
+            (0.0115, 2, "0.011"),
+            (150.0, 2, "1.5e+02"),
+            (f64::NAN, 4, "nan"),
+            (f64::NEG_INFINITY, 4, "-inf"),
         ];
         for &(x, n, want) in cases {
             assert_eq!(significant(x, n), want, "{x} to {n} significant digits");

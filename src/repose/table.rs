@@ -15,6 +15,7 @@
 
 use super::failure::{self, critical_angle, displacement_angle, stop_angle, Hold};
 use super::report::mean_sd;
+use crate::figure::format::significant;
 use serde::de::DeserializeOwned;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
@@ -139,7 +140,7 @@ pub fn agreement(root: &Path, names: &[String]) -> Result<String, TableError> {
     let mut out = String::from("| rule against the reported one | runs compared | runs with the same angle | mean difference (°) | largest (°) |\n|---|---|---|---|---|\n");
     for (rule, d) in &differences {
         let (mean, largest) = match (mean_sd(d).0, largest_magnitude(d)) {
-            (Some(m), Some(l)) => (format!("{m:.2}"), general(l, 6)),
+            (Some(m), Some(l)) => (format!("{m:.2}"), significant(l, 6)),
             _ => ("—".to_string(), "—".to_string()),
         };
         let same = d.iter().filter(|&&x| x == 0.0).count();
@@ -466,7 +467,7 @@ fn stops_row(name: &str, rules: &Rules, shape: &Shape) -> Vec<String> {
     let pairs = reported
         .iter()
         .zip(&stops[0])
-        .filter_map(|(a, b)| a.map(|a| format!("{} → {}", general(a, 6), angle_text(*b))));
+        .filter_map(|(a, b)| a.map(|a| format!("{} → {}", significant(a, 6), angle_text(*b))));
     cells.push(list(pairs));
     cells
 }
@@ -502,11 +503,11 @@ fn cost_row(
         scene.text("steps_per_collision", None)?.to_string(),
         format!(
             "{}°, {}°, {} s",
-            general(start, 6),
-            general(step, 6),
-            general(hold_s, 6)
+            significant(start, 6),
+            significant(step, 6),
+            significant(hold_s, 6)
         ),
-        general(step / hold_s, 6),
+        significant(step / hold_s, 6),
         shape_name(shape),
         runs.len().to_string(),
         mean_sd_cell(&reported),
@@ -543,7 +544,7 @@ fn overlap_cell(runs: &[&RunRow]) -> String {
     } else {
         format!(" ({} of {} runs)", recorded.len(), runs.len())
     };
-    general(largest, 2) + &tail
+    significant(largest, 2) + &tail
 }
 
 /// "mean ± sample sd" of the angles that exist, to 0.1° (one angle: itself, none: "—"),
@@ -577,75 +578,10 @@ fn largest_magnitude(values: &[f64]) -> Option<f64> {
 
 /// An angle as in the per-run lists, "—" for none.
 fn angle_text(angle: Option<f64>) -> String {
-    angle.map_or("—".to_string(), |a| general(a, 6))
+    angle.map_or("—".to_string(), |a| significant(a, 6))
 }
 
 /// The items joined by ", ".
 fn list(items: impl Iterator<Item = String>) -> String {
     items.collect::<Vec<_>>().join(", ")
-}
-
-/// `x` to `significant` digits as Python's `format(x, ".{significant}g")`: fixed notation
-/// for decimal exponents from −4 to `significant` − 1, scientific (`1.5e-05`) otherwise,
-/// trailing zeros and a trailing point removed.
-fn general(x: f64, significant: usize) -> String {
-    if !x.is_finite() {
-        return if x.is_nan() {
-            "nan"
-        } else if x > 0.0 {
-            "inf"
-        } else {
-            "-inf"
-        }
-        .to_string();
-    }
-    let scientific = format!("{:.*e}", significant - 1, x);
-    let (mantissa, exponent) = scientific.split_once('e').expect("`{:e}` writes an e");
-    let exponent: i32 = exponent.parse().expect("`{:e}` writes an integer exponent");
-    if (-4..significant as i32).contains(&exponent) {
-        let decimals = (significant as i32 - 1 - exponent) as usize;
-        strip_zeros(&format!("{x:.decimals$}")).to_string()
-    } else {
-        let sign = if exponent < 0 { '-' } else { '+' };
-        format!("{}e{sign}{:02}", strip_zeros(mantissa), exponent.abs())
-    }
-}
-
-/// A decimal without its trailing zeros and point (an integer as it is).
-fn strip_zeros(s: &str) -> &str {
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.')
-    } else {
-        s
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::general;
-
-    #[test]
-    fn general_format_is_pythons() {
-        // Python: [f"{x:g}" for x in ...] and f"{x:.2g}".
-        let cases = [
-            (23.0, "23"),
-            (24.5, "24.5"),
-            (0.25, "0.25"),
-            (-12.0, "-12"),
-            (0.0, "0"),
-            (-0.0, "-0"),
-            (1e-5, "1e-05"),
-            (1.5e-4, "0.00015"),
-            (123456.0, "123456"),
-            (1234567.0, "1.23457e+06"),
-            (999999.5, "1e+06"),
-            (0.1 + 0.2, "0.3"),
-        ];
-        for (x, want) in cases {
-            assert_eq!(general(x, 6), want, "{x}");
-        }
-        assert_eq!(general(0.003512, 2), "0.0035");
-        assert_eq!(general(0.0115, 2), "0.011");
-        assert_eq!(general(150.0, 2), "1.5e+02");
-    }
 }
