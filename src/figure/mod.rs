@@ -7,6 +7,7 @@ pub mod comparison;
 pub mod format;
 pub mod report;
 pub mod spec;
+pub mod sweep;
 
 use std::path::{Path, PathBuf};
 
@@ -41,11 +42,15 @@ pub fn load(dir: &Path) -> Result<spec::FigureFile, FigureError> {
 /// Every table of the figure in `dir`: its path and its Markdown.
 pub fn tables(dir: &Path) -> Result<Vec<(PathBuf, String)>, FigureError> {
     let figure = load(dir)?;
-    figure
+    let comparisons = figure
         .comparison
         .iter()
-        .map(|c| Ok((dir.join(&c.file), comparison::render(dir, c)?)))
-        .collect()
+        .map(|c| Ok((dir.join(&c.file), comparison::render(dir, c)?)));
+    let sweeps = figure
+        .sweep
+        .iter()
+        .map(|t| Ok((dir.join(&t.file), sweep::render(dir, t)?)));
+    comparisons.chain(sweeps).collect()
 }
 
 /// Writes every table of the figure in `dir`, and returns their paths.

@@ -10,6 +10,127 @@ pub struct FigureFile {
     /// The comparison tables ([`super::comparison`]).
     #[serde(default)]
     pub comparison: Vec<ComparisonSpec>,
+    /// The sweep tables ([`super::sweep`]).
+    #[serde(default)]
+    pub sweep: Vec<SweepSpec>,
+}
+
+/// One sweep table: a row per value of `x` in the pooled folders `runs`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepSpec {
+    /// The Markdown file it writes, relative to figure.toml.
+    pub file: String,
+    /// Campaign `--out` folders, pooled (a run name in two of them is refused).
+    pub runs: Vec<String>,
+    /// The swept key; its values must be numbers.
+    pub x: String,
+    /// What the x cell appends to the value (e.g. "°").
+    #[serde(default)]
+    pub x_suffix: String,
+    /// The results.csv column summarised over seeds.
+    pub y: String,
+    /// One period, else the non-transient ones.
+    pub period: Option<usize>,
+    /// The x of the flat case the ratios divide by.
+    #[serde(default)]
+    pub flat: f64,
+    /// The closed-form stand-in at each x, for the columns that use it.
+    pub reference: Option<Reference>,
+    pub header: Vec<String>,
+    pub columns: Vec<SweepColumn>,
+}
+
+/// A closed-form stand-in, every constant stated.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(tag = "law", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Reference {
+    /// Ribberink (1998) with Swart's f_w over a half-sine pulse (spec/transport-laws.md),
+    /// θc moved by eq 4.13 at the along-flow slope −x degrees (onshore pulse).
+    KingPulseOnSlope {
+        u_max_m_s: f64,
+        period_s: f64,
+        /// k_s / D.
+        roughness_ratio: f64,
+        diameter_m: f64,
+        grain_density_kg_m3: f64,
+        fluid_density_kg_m3: f64,
+        gravity_m_s2: f64,
+        repose_deg: f64,
+        theta_c0: f64,
+    },
+}
+
+/// A sweep column: `CELL:DECIMALS` (the x cell takes no decimals).
+#[derive(Debug, Clone, PartialEq, Eq, Deserialize)]
+#[serde(try_from = "String")]
+pub struct SweepColumn {
+    pub cell: SweepCell,
+    pub decimals: usize,
+}
+
+/// What a sweep column holds.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SweepCell {
+    /// The swept value as results.csv spells it.
+    X,
+    /// `m ± c (n)`, fixed decimals.
+    MeanCiN,
+    /// The stand-in's θc.
+    ThetaC,
+    /// The stand-in's value.
+    Reference,
+    /// The mean over the stand-in.
+    OverReference,
+    /// The mean over the flat case's mean.
+    OverFlat,
+    /// Per seed over the flat run of the same seed: mean ± 95 % half-width.
+    PairedOverFlat,
+    /// The stand-in over its flat value.
+    ReferenceOverFlat,
+}
+
+impl TryFrom<String> for SweepColumn {
+    type Error = String;
+
+    fn try_from(s: String) -> Result<Self, String> {
+        const CELLS: [(&str, SweepCell); 8] = [
+            ("x", SweepCell::X),
+            ("mean_ci_n", SweepCell::MeanCiN),
+            ("theta_c", SweepCell::ThetaC),
+            ("reference", SweepCell::Reference),
+            ("over_reference", SweepCell::OverReference),
+            ("over_flat", SweepCell::OverFlat),
+            ("paired_over_flat", SweepCell::PairedOverFlat),
+            ("reference_over_flat", SweepCell::ReferenceOverFlat),
+        ];
+        let (name, decimals) = match s.split_once(':') {
+            Some((n, d)) => (n, Some(d)),
+            None => (s.as_str(), None),
+        };
+        let allowed = || CELLS.map(|c| c.0).join(", ");
+        let cell = CELLS
+            .iter()
+            .find(|c| c.0 == name)
+            .map(|c| c.1)
+            .ok_or_else(|| {
+                format!(
+                    "column {s:?}: allowed {} (all but x with :DECIMALS)",
+                    allowed()
+                )
+            })?;
+        let decimals = match (cell, decimals) {
+            (SweepCell::X, None) => 0,
+            (SweepCell::X, Some(_)) => return Err(format!("column {s:?}: x takes no decimals")),
+            (_, None) => return Err(format!("column {s:?}: give its decimals, e.g. {name}:3")),
+            (_, Some(d)) => d
+                .parse::<usize>()
+                .ok()
+                .filter(|d| *d <= 12)
+                .ok_or_else(|| format!("column {s:?}: decimals must be 0 to 12"))?,
+        };
+        Ok(SweepColumn { cell, decimals })
+    }
 }
 
 /// One comparison table.

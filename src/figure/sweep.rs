@@ -1,0 +1,253 @@
+//! A sweep table: one row per value of a campaign's swept key, the mean over seeds beside a
+//! closed-form stand-in at the same x, and ratios to the flat case (x = `flat`) of the
+//! means and per seed (seed Fig. 4.2 bottom: King's pulse over a sloping bed).
+//!
+//! The per-seed ratio pairs each run with the run at x = `flat` of the same seed, which
+//! shares its bed: the mean and 95 % half-width over seeds of those ratios take out the
+//! bed-to-bed scatter that a ratio of two means carries (spec/figures.md).
+
+use super::format::fixed;
+use super::spec::{Reference, SweepCell, SweepColumn, SweepSpec};
+use super::FigureError;
+use crate::campaign::summarise::{grouped, Point, Query};
+use crate::observe::stats::mean_ci;
+use crate::theory::bed_frame::Slope;
+use crate::theory::input::SubmergedGrain;
+use crate::theory::quasi_steady::HalfSinePulse;
+use crate::theory::shields::critical_shields_ratio;
+use crate::theory::transport_laws::BedloadLaw;
+use std::path::Path;
+
+const MISSING: &str = "—";
+
+/// The stand-in at x: its θc and its transport.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Stand {
+    pub theta_c: f64,
+    pub value: f64,
+}
+
+/// The stand-in at `x` (degrees of along-flow slope for the King pulse).
+pub fn stand_in(reference: &Reference, x: f64) -> Result<Stand, String> {
+    match *reference {
+        Reference::KingPulseOnSlope {
+            u_max_m_s,
+            period_s,
+            roughness_ratio,
+            diameter_m,
+            grain_density_kg_m3,
+            fluid_density_kg_m3,
+            gravity_m_s2,
+            repose_deg,
+            theta_c0,
+        } => {
+            // Eq 4.13 is written for offshore flow (β > 0 lowers θc); an onshore pulse over
+            // β takes θc at −β, so an uphill pulse raises it.
+            let slope = Slope::from_degrees(0.0, -x).map_err(|e| e.to_string())?;
+            let ratio = critical_shields_ratio(&slope, repose_deg.to_radians())
+                .map_err(|e| e.to_string())?;
+            let theta_c = ratio * theta_c0;
+            let grain = SubmergedGrain::new(
+                diameter_m,
+                grain_density_kg_m3,
+                fluid_density_kg_m3,
+                gravity_m_s2,
+            )
+            .map_err(|e| e.to_string())?;
+            let pulse = HalfSinePulse::new(u_max_m_s, period_s, roughness_ratio * diameter_m)
+                .map_err(|e| e.to_string())?;
+            let value = pulse
+                .transport(BedloadLaw::Ribberink1998 { theta_c }, grain)
+                .map_err(|e| e.to_string())?
+                .transport_kg_m;
+            Ok(Stand { theta_c, value })
+        }
+    }
+}
+
+/// Per seed, each run's value over the value of the run at the flat x with the same seed
+/// (runs named `…seed=N`, as campaigns name them); runs whose seed has no flat run drop out.
+pub fn paired_over_flat(point: &Point, flat: &Point) -> Vec<f64> {
+    let seed = |name: &str| name.rsplit_once("seed=").map(|(_, s)| s.to_string());
+    point
+        .runs
+        .iter()
+        .zip(&point.values)
+        .filter_map(|(name, v)| {
+            let s = seed(name)?;
+            let k = flat
+                .runs
+                .iter()
+                .position(|f| seed(f).as_deref() == Some(s.as_str()))?;
+            Some(v / flat.values[k])
+        })
+        .collect()
+}
+
+/// The table as Markdown from the pooled campaign folders under `dir`.
+pub fn render(dir: &Path, spec: &SweepSpec) -> Result<String, FigureError> {
+    let spec_err = |m: String| FigureError::Spec {
+        file: dir.join(super::FIGURE_FILE).display().to_string(),
+        message: m,
+    };
+    let folders: Vec<_> = spec.runs.iter().map(|r| dir.join(r)).collect();
+    let dirs: Vec<&Path> = folders.iter().map(|p| p.as_path()).collect();
+    let q = Query {
+        dirs: &dirs,
+        x: &spec.x,
+        y: &spec.y,
+        group: None,
+        period: spec.period,
+    };
+    let points: Vec<Point> = grouped(&q)
+        .map_err(|e| FigureError::Runs {
+            file: e.file,
+            message: e.message,
+        })?
+        .into_iter()
+        .flat_map(|(_, p)| p)
+        .collect();
+    let number = |p: &Point| {
+        p.x.parse::<f64>()
+            .map_err(|_| spec_err(format!("{} = {:?} is not a number", spec.x, p.x)))
+    };
+    let flat = points
+        .iter()
+        .find(|p| p.x.parse::<f64>().ok() == Some(spec.flat));
+    let stand_flat = spec
+        .reference
+        .as_ref()
+        .map(|r| stand_in(r, spec.flat).map_err(spec_err))
+        .transpose()?;
+    let mut out = format!(
+        "| {} |\n|{}\n",
+        spec.header.join(" | "),
+        "---|".repeat(spec.header.len())
+    );
+    for p in &points {
+        let x = number(p)?;
+        let stand = spec
+            .reference
+            .as_ref()
+            .map(|r| stand_in(r, x).map_err(spec_err))
+            .transpose()?;
+        let cells: Result<Vec<String>, FigureError> = spec
+            .columns
+            .iter()
+            .map(|c| {
+                cell(c, p, flat, stand, stand_flat, &spec.x_suffix).ok_or_else(|| {
+                    spec_err(format!("column {:?} needs a [sweep.reference]", c.cell))
+                })
+            })
+            .collect();
+        out.push_str(&format!("| {} |\n", cells?.join(" | ")));
+    }
+    Ok(out)
+}
+
+/// One cell; `None` when the column needs a stand-in and the table has none.
+fn cell(
+    c: &SweepColumn,
+    p: &Point,
+    flat: Option<&Point>,
+    stand: Option<Stand>,
+    stand_flat: Option<Stand>,
+    suffix: &str,
+) -> Option<String> {
+    let d = c.decimals;
+    Some(match c.cell {
+        SweepCell::X => format!("{}{suffix}", p.x),
+        SweepCell::MeanCiN => match p.ci95 {
+            Some(ci) => format!(
+                "{} ± {} ({})",
+                fixed(p.mean, d),
+                fixed(ci, d),
+                p.values.len()
+            ),
+            None => format!("{} ({})", fixed(p.mean, d), p.values.len()),
+        },
+        SweepCell::ThetaC => fixed(stand?.theta_c, d),
+        SweepCell::Reference => fixed(stand?.value, d),
+        SweepCell::OverReference => fixed(p.mean / stand?.value, d),
+        SweepCell::OverFlat => flat.map_or(MISSING.into(), |f| fixed(p.mean / f.mean, d)),
+        SweepCell::PairedOverFlat => {
+            let ratios = flat.map(|f| paired_over_flat(p, f)).unwrap_or_default();
+            if ratios.is_empty() {
+                MISSING.into()
+            } else {
+                match mean_ci(&ratios) {
+                    (m, Some(ci)) => format!("{} ± {}", fixed(m, d), fixed(ci, d)),
+                    (m, None) => fixed(m, d),
+                }
+            }
+        }
+        SweepCell::ReferenceOverFlat => fixed(stand?.value / stand_flat?.value, d),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn point(x: &str, runs: &[(&str, f64)]) -> Point {
+        let values: Vec<f64> = runs.iter().map(|r| r.1).collect();
+        let (mean, ci95) = mean_ci(&values);
+        Point {
+            x: x.into(),
+            runs: runs.iter().map(|r| r.0.to_string()).collect(),
+            values,
+            mean,
+            ci95,
+        }
+    }
+
+    /// By hand: seeds 1 and 3 have flat runs (2.0 and 4.0), seed 2 has none; the ratios
+    /// are 3/2 and 2/4, in the point's run order.
+    #[test]
+    fn pairs_each_run_with_the_flat_run_of_its_seed() {
+        let p = point(
+            "5",
+            &[
+                ("beta_deg=5,seed=1", 3.0),
+                ("beta_deg=5,seed=2", 9.0),
+                ("beta_deg=5,seed=3", 2.0),
+            ],
+        );
+        let flat = point(
+            "0",
+            &[("beta_deg=0,seed=3", 4.0), ("beta_deg=0,seed=1", 2.0)],
+        );
+        assert_eq!(paired_over_flat(&p, &flat), vec![1.5, 0.5]);
+    }
+
+    /// The flat bed's stand-in is the pulse with θc0 itself; a slope the pulse runs down
+    /// (x < 0, θc of eq 4.13 at +10°) lowers θc and raises the transport, uphill the reverse.
+    #[test]
+    fn the_king_stand_in_moves_theta_c_as_eq_4_13_at_minus_beta() {
+        let r = Reference::KingPulseOnSlope {
+            u_max_m_s: 1.1,
+            period_s: 5.0,
+            roughness_ratio: 2.5,
+            diameter_m: 0.0011,
+            grain_density_kg_m3: 2650.0,
+            fluid_density_kg_m3: 1024.76,
+            gravity_m_s2: 9.81,
+            repose_deg: 26.0,
+            theta_c0: 0.05,
+        };
+        let flat = stand_in(&r, 0.0).unwrap();
+        assert_eq!(flat.theta_c, 0.05);
+        let (down, up) = (stand_in(&r, -10.0).unwrap(), stand_in(&r, 10.0).unwrap());
+        // Eq 4.13 at α = 0: θc/θc0 = cos β (1 − tan β / tan Φ) for flow down a slope β > 0
+        // (written here at −x).
+        let b = 10f64.to_radians();
+        let want = b.cos() * (1.0 - b.tan() / 26f64.to_radians().tan());
+        assert!(
+            (down.theta_c / 0.05 - want).abs() < 1e-12,
+            "{}",
+            down.theta_c
+        );
+        assert!(down.value > flat.value && flat.value > up.value);
+        assert!(up.theta_c > 0.05);
+    }
+}
