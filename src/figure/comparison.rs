@@ -9,14 +9,11 @@
 //! half-width of its own, so its interval is the baseline's scatter alone. A row's wall
 //! time is the mean `wall_s` of its finished runs at x (manifest.csv; one core a run).
 
-use super::format::{fixed, significant};
+use super::format::{fixed, markdown_table, significant, MISSING};
 use super::spec::{Cell, ComparisonSpec, RowSpec};
 use super::FigureError;
 use crate::campaign::summarise::{grouped, Point, Query};
 use std::path::Path;
-
-/// The cell written where a value is missing.
-const MISSING: &str = "—";
 
 /// One row's summary: its points by x.
 struct Summary {
@@ -32,9 +29,7 @@ impl Summary {
 /// The table as Markdown, from the campaign folders under `dir` (where figure.toml is).
 /// A row whose folder has no results.csv yet, or no finished run, is left out.
 pub fn render(dir: &Path, spec: &ComparisonSpec) -> Result<String, FigureError> {
-    let mut out = String::new();
-    out.push_str(&markdown_row(&spec.header));
-    out.push_str(&format!("|{}\n", "---|".repeat(spec.header.len())));
+    let mut rows = Vec::new();
     let mut baseline: Option<Summary> = None;
     let mut baseline_row: Option<&RowSpec> = None;
     for spec_row in &spec.rows {
@@ -57,19 +52,14 @@ pub fn render(dir: &Path, spec: &ComparisonSpec) -> Result<String, FigureError> 
                 .iter()
                 .map(|c| cell(dir, row, c, s, reference))
                 .collect();
-            out.push_str(&markdown_row(&cells?));
+            rows.push(cells?);
         }
         if row.baseline {
             baseline = summary;
             baseline_row = Some(spec_row);
         }
     }
-    Ok(out)
-}
-
-/// `| a | b |` and a line break.
-fn markdown_row(cells: &[String]) -> String {
-    format!("| {} |\n", cells.join(" | "))
+    Ok(markdown_table(&spec.header, &rows))
 }
 
 /// The row's summary, or `None` when its folder has no results.csv.

@@ -1,4 +1,4 @@
-//! Number formats of the report's tables: fixed decimals, and significant digits in the
+//! The report's tables as text: Markdown rows, fixed decimals, and significant digits in the
 //! style of C's and Python's `%g` (the format the figure scripts wrote before this module,
 //! so that the tables regenerate byte for byte).
 
@@ -38,6 +38,19 @@ fn trim_fraction(s: &str) -> &str {
     } else {
         s
     }
+}
+
+/// The cell written where a value is missing.
+pub const MISSING: &str = "—";
+
+/// A Markdown table: the head, the `|---|` line, then a line per row.
+pub fn markdown_table(header: &[String], rows: &[Vec<String>]) -> String {
+    let line = |cells: &[String]| format!("| {} |\n", cells.join(" | "));
+    let mut out = line(header) + "|" + &"---|".repeat(header.len()) + "\n";
+    for row in rows {
+        out.push_str(&line(row));
+    }
+    out
 }
 
 /// `x` with `decimals` digits after the point (correctly rounded).
@@ -85,6 +98,12 @@ mod tests {
         for &(x, n, want) in cases {
             assert_eq!(significant(x, n), want, "{x} to {n} significant digits");
         }
+    }
+
+    #[test]
+    fn markdown_tables_have_a_head_a_rule_and_rows() {
+        let t = markdown_table(&["a".into(), "b".into()], &[vec!["1".into(), "2".into()]]);
+        assert_eq!(t, "| a | b |\n|---|---|\n| 1 | 2 |\n");
     }
 
     #[test]

@@ -6,7 +6,7 @@
 //! shares its bed: the mean and 95 % half-width over seeds of those ratios take out the
 //! bed-to-bed scatter that a ratio of two means carries (spec/figures.md).
 
-use super::format::fixed;
+use super::format::{fixed, markdown_table, MISSING};
 use super::spec::{Reference, SweepCell, SweepColumn, SweepSpec};
 use super::FigureError;
 use crate::campaign::summarise::{grouped, Point, Query};
@@ -17,8 +17,6 @@ use crate::theory::quasi_steady::HalfSinePulse;
 use crate::theory::shields::critical_shields_ratio;
 use crate::theory::transport_laws::BedloadLaw;
 use std::path::Path;
-
-const MISSING: &str = "—";
 
 /// The stand-in at x: its θc and its transport.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -119,11 +117,7 @@ pub fn render(dir: &Path, spec: &SweepSpec) -> Result<String, FigureError> {
         .as_ref()
         .map(|r| stand_in(r, spec.flat).map_err(spec_err))
         .transpose()?;
-    let mut out = format!(
-        "| {} |\n|{}\n",
-        spec.header.join(" | "),
-        "---|".repeat(spec.header.len())
-    );
+    let mut rows = Vec::new();
     for p in &points {
         let x = number(p)?;
         let stand = spec
@@ -140,9 +134,9 @@ pub fn render(dir: &Path, spec: &SweepSpec) -> Result<String, FigureError> {
                 })
             })
             .collect();
-        out.push_str(&format!("| {} |\n", cells?.join(" | ")));
+        rows.push(cells?);
     }
-    Ok(out)
+    Ok(markdown_table(&spec.header, &rows))
 }
 
 /// One cell; `None` when the column needs a stand-in and the table has none.
