@@ -419,3 +419,175 @@ fn per_slab_drag_takes_each_slabs_own_silhouette() {
     let constant_area = drag(None);
     assert!((constant_area - expected).norm() > 1e-3 * expected.norm());
 }
+
+/// The seed's natural-sand composite (§5.5.1: R2:R1 = 0.5, γ2 = 5π/8) of R1 = 0.5 mm.
+fn natural_sand() -> Composite {
+    Composite::new(0.5e-3, 0.5, 5.0 * PI / 8.0).unwrap()
+}
+
+/// The centroid of the silhouette of balls at `c1`, `c2` (radii r1, r2) seen along `f`, by
+/// a midpoint rule over a grid in the plane normal to `f`, written without
+/// `disc_union_centroid`: the first moment of the union of the two projected discs over
+/// its area, in 3-D (the plane through the origin).
+fn silhouette_centroid_by_grid(
+    c1: Vector3<f64>,
+    c2: Vector3<f64>,
+    r: [f64; 2],
+    f: Vector3<f64>,
+    cells: usize,
+) -> Vector3<f64> {
+    let n = f.normalize();
+    let e1 = n.cross(&Vector3::new(0.3, 0.7, 0.2)).normalize();
+    let e2 = n.cross(&e1);
+    let project = |c: Vector3<f64>| [c.dot(&e1), c.dot(&e2)];
+    let (p1, p2) = (project(c1), project(c2));
+    let half = (c1.norm() + c2.norm() + r[0] + r[1]) * 1.01;
+    let h = 2.0 * half / cells as f64;
+    let (mut area, mut moment) = (0.0, [0.0; 2]);
+    for i in 0..cells {
+        let x = -half + (i as f64 + 0.5) * h;
+        for j in 0..cells {
+            let y = -half + (j as f64 + 0.5) * h;
+            let inside = |p: [f64; 2], r: f64| (x - p[0]).powi(2) + (y - p[1]).powi(2) < r * r;
+            if inside(p1, r[0]) || inside(p2, r[1]) {
+                area += 1.0;
+                moment = [moment[0] + x, moment[1] + y];
+            }
+        }
+    }
+    e1 * (moment[0] / area) + e2 * (moment[1] / area)
+}
+
+#[test]
+fn drag_torque_acts_at_the_silhouette_centroid() {
+    // Silhouette::drag_torque = (c1 − CM + f (c2 − c1)) × F, the point projecting onto the
+    // centroid of the discs' union seen along F.
+    let c = natural_sand();
+    let [z1, z2] = c.sphere_centres_from_cm();
+    let r = [c.r1, c.r2];
+    let d = (z2 - z1).abs();
+    let vertical = Silhouette {
+        axis: Vector3::new(0.0, 0.0, z2 - z1),
+        radii: r,
+    };
+    let arm1 = Vector3::new(0.0, 0.0, z1);
+    let fx = 3.0e-6;
+    // Axis across the flow: the discs d apart; by inclusion–exclusion with the textbook
+    // segment centroids the point is at z1 + x (z2 − z1)/d, the torque (0, z F, 0).
+    let x = centroid_by_inclusion_exclusion(d, r[0], r[1]);
+    let z = z1 + x * (z2 - z1) / d;
+    let tau = vertical.drag_torque(&arm1, &Vector3::new(fx, 0.0, 0.0));
+    println!("across: z {z:e} (CM 0, z1 {z1:e}, z2 {z2:e}), torque {tau:?}");
+    // Two closed forms of the centroid, each a few ulps (1e-13 of s above): 1e-12.
+    assert!(
+        rel(tau.y, z * fx) < 1e-12 && tau.x == 0.0 && tau.z == 0.0,
+        "{tau:?}"
+    );
+    // The area centroid weights the balls by r², the CM by r³, so the drag acts on the
+    // small ball's side of the CM: a drag along +x turns the small ball's end downstream.
+    assert!(z.signum() == z2.signum() && z.abs() < z2.abs(), "z {z:e}");
+    // Along the axis the force passes through both centres: no torque.
+    let along = vertical.drag_torque(&arm1, &Vector3::new(0.0, 0.0, fx));
+    assert_eq!(along, Vector3::zeros());
+    assert_eq!(
+        vertical.drag_torque(&arm1, &Vector3::zeros()),
+        Vector3::zeros()
+    );
+    // Linear in F, and normal to it.
+    let f = Vector3::new(1.0e-6, -2.0e-6, 0.5e-6);
+    let (t1, t2) = (
+        vertical.drag_torque(&arm1, &f),
+        vertical.drag_torque(&arm1, &(f * 2.0)),
+    );
+    assert!((t2 - t1 * 2.0).norm() < 1e-15 * t1.norm(), "{t1:?} {t2:?}");
+    assert!(t1.dot(&f).abs() < 1e-14 * t1.norm() * f.norm());
+    // Equal balls with the CM midway: the centroid is the CM whatever the direction.
+    let e = equal_balls_r_apart(0.5e-3);
+    let [e1, e2] = e.sphere_centres_from_cm();
+    let axis = Vector3::new(0.3, -0.5, 0.8).normalize();
+    let equal = Silhouette {
+        axis: axis * (e2 - e1),
+        radii: [e.r1, e.r2],
+    };
+    let t = equal.drag_torque(&(axis * e1), &f);
+    // Round-off of an arm of ~r times F: 1e-15 of r |F|.
+    assert!(t.norm() < 1e-15 * e.r1 * f.norm(), "{t:?}");
+    // An oblique pose against the grid centroid: (centroid) × F. 4000² cells of h = 0.65
+    // µm: the pixelated boundary moves the centroid by a small fraction of a cell, so the
+    // torques may differ by 0.05 h |F| (measured 0.004 h). The arm of the torque is ~17
+    // µm: a drag at the CM, or at the balls' midpoint, misses by hundreds of cells.
+    let q = UnitQuaternion::from_euler_angles(0.4, -0.9, 0.3);
+    let (a1, a2) = (
+        q * Vector3::new(0.0, 0.0, z1),
+        q * Vector3::new(0.0, 0.0, z2),
+    );
+    let oblique = Silhouette {
+        axis: a2 - a1,
+        radii: r,
+    };
+    let f = Vector3::new(2.0e-6, 0.7e-6, -0.4e-6);
+    let got = oblique.drag_torque(&a1, &f);
+    let expected = silhouette_centroid_by_grid(a1, a2, r, f, 4000).cross(&f);
+    println!("oblique: torque {got:?} vs grid {expected:?}");
+    let h = 2.0 * (a1.norm() + a2.norm() + r[0] + r[1]) * 1.01 / 4000.0;
+    let miss = (got - expected).norm() / (h * f.norm());
+    println!("oblique: miss {miss:.4} cells");
+    assert!(miss < 0.05, "{got:?} vs {expected:?}: {miss} cells");
+}
+
+/// One composite of `c` (axis along `axis`) at rest in a 0.3 m/s stream along x, drag
+/// only, rotation on, no gravity, one velocity-Verlet step, the drag torque on or off:
+/// (F, τ) read back as (Δv m/dt, ΔL/dt), and the arm of ball 1 and the silhouette.
+fn one_step_torque(c: &Composite, axis: Vector3<f64>, on: bool) -> [Vector3<f64>; 2] {
+    let q = UnitQuaternion::rotation_between(&Vector3::z(), &axis).unwrap();
+    let mut p = ParticleSet::new();
+    let at = Vector3::new(0.005, 0.005, 0.01);
+    p.add_composite_shape(c, QUARTZ_DENSITY, at, Vector3::zeros(), Vector3::zeros(), q)
+        .unwrap();
+    let dt = 1e-5;
+    let world = World::new(free_flight_config(dt, None, 0.01, true), p).unwrap();
+    let mass = world.bodies().mass[0];
+    let column = SlabColumn::new(20, 1e-3, FRESH, None, 1.0).unwrap();
+    let drag_only = ForceTerms {
+        drag: true,
+        ..ForceTerms::NONE
+    };
+    let mut coupled = CoupledWorld::new(world, column, drag_only, constant([0.0; 2]))
+        .unwrap()
+        .with_drag_area(CompositeDragArea::Projected)
+        .with_drag_torque(on);
+    coupled.column_mut().velocity_mut(0).fill(0.3);
+    coupled.step();
+    let w = coupled.world();
+    [
+        w.velocity(0) * (mass / dt),
+        w.bodies().angular_momentum[0] / dt,
+    ]
+}
+
+#[test]
+fn the_coupled_step_turns_a_composite_by_its_drag_torque_only_when_asked() {
+    // Velocity Verlet holds the external torque over the step, L += τ dt/2 twice, so from
+    // rest ΔL/dt = τ = drag_torque(q z1 ẑ, F), F eq 3.13's drag of the silhouette: the
+    // read-back carries the round-off of ΔL/dt and Δv m/dt, 1e-9 as above.
+    let c = natural_sand();
+    let [z1, z2] = c.sphere_centres_from_cm();
+    for axis in [Vector3::z(), Vector3::new(1.0, 0.5, 2.0).normalize()] {
+        let [force, torque] = one_step_torque(&c, axis, true);
+        let silhouette = Silhouette {
+            axis: axis * (z2 - z1),
+            radii: [c.r1, c.r2],
+        };
+        let expected = silhouette.drag_torque(&(axis * z1), &force);
+        println!("axis {axis:?}: F {force:?}, τ {torque:?}, expected {expected:?}");
+        assert!(expected.norm() > 0.0);
+        assert!(
+            (torque - expected).norm() < 1e-9 * expected.norm(),
+            "{torque:?} vs {expected:?}"
+        );
+        // Off, the seed's §3.2.3: the same force to the bit, and no spin at all.
+        let [force_off, torque_off] = one_step_torque(&c, axis, false);
+        assert_eq!(force_off, force);
+        assert_eq!(torque_off, Vector3::zeros());
+    }
+}

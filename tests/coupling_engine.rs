@@ -305,6 +305,79 @@ fn zero_external_force_and_mass_step_bit_identically_to_the_plain_engine() {
     }
 }
 
+#[test]
+fn external_torque_gives_angular_momentum_tau_t_on_both_steppers() {
+    // A free composite and a free sphere spinning, no gravity, no contacts, a constant
+    // external torque τ: dL/dt = τ, so L(t) = L0 + τ t whatever the body turns to. Velocity
+    // Verlet adds τ dt/2 twice a step: round-off only (1e-12). Gear integrates ω (Euler's
+    // equations in the body frame for the composite) from derivatives set up before the
+    // torque was set (as for any force switched on after set-up, `World::set_gravity`):
+    // its corrector absorbs the jump within the first steps, leaving a lag of about half
+    // a step's τ dt (measured 0.5 dt / t = 5e-4), so less than one step's: 1/steps.
+    // Zero torque, enabled, must change no bit (L + 0 = L).
+    let composite =
+        surfdem::shape::composite::Composite::new(0.5e-3, 0.5, 1.9634954084936207).unwrap();
+    let tau = Vector3::new(2.0e-9, -1.0e-9, 3.0e-9);
+    for stepper in [Stepper::VelocityVerlet, Stepper::Gear] {
+        let mut cfg = free_flight_config(1e-5, None, 0.01, true);
+        cfg.stepper = stepper;
+        let mut p = ParticleSet::new();
+        let q = nalgebra::UnitQuaternion::from_euler_angles(0.3, 1.1, -0.4);
+        let spin = Vector3::new(5.0, -3.0, 8.0);
+        p.add_composite_shape(
+            &composite,
+            QUARTZ_DENSITY,
+            Vector3::new(0.005, 0.005, 0.005),
+            Vector3::zeros(),
+            spin,
+            q,
+        )
+        .unwrap();
+        p.add_sphere(
+            Vector3::new(0.002, 0.002, 0.005),
+            Vector3::zeros(),
+            spin,
+            0.5e-3,
+            QUARTZ_DENSITY,
+        )
+        .unwrap();
+        let mut plain = World::new(cfg, p.clone()).unwrap();
+        let mut hooked = World::new(cfg, p.clone()).unwrap();
+        hooked.enable_external_torque();
+        assert!(plain.external_torque_mut().is_none());
+        let mut turned = World::new(cfg, p).unwrap();
+        let l0 = turned.bodies().angular_momentum.clone();
+        turned.enable_external_torque();
+        turned.external_torque_mut().unwrap().fill(tau);
+        let steps = 1000;
+        for _ in 0..steps {
+            plain.step();
+            hooked.step();
+            turned.step();
+        }
+        let t = steps as f64 * 1e-5;
+        let tolerance = match stepper {
+            Stepper::VelocityVerlet => 1e-12,
+            Stepper::Gear => 1.0 / steps as f64,
+        };
+        for (b, l0) in l0.iter().enumerate() {
+            assert_eq!(plain.omega(b), hooked.omega(b), "{stepper:?}, body {b}");
+            assert_eq!(
+                plain.orientation(b),
+                hooked.orientation(b),
+                "{stepper:?}, body {b}"
+            );
+            let l = turned.bodies().angular_momentum[b] - l0;
+            println!("{stepper:?}, body {b}: L − L0 {l:?} vs τ t {:?}", tau * t);
+            let error = (l - tau * t).norm() / (tau * t).norm();
+            assert!(
+                error < tolerance,
+                "{stepper:?}, body {b}: {l:?}, error {error:e}"
+            );
+        }
+    }
+}
+
 /// Eq 3.11's origin under each reading of "where N exceeds N_z" (spec/fluid.md): slabs of
 /// 1 mm with N = 0.6, 0.5, 0.3, 0.1 and N_z = 0.4: the highest slab above N_z is slab 1, so
 /// z0 = 2 mm (its top), 1.5 mm (its centre), or 1.5 + (0.5 − 0.4)/(0.5 − 0.3) = 2.0 mm on

@@ -224,6 +224,7 @@ fn fluid(g: &mut Gen) -> FluidSection {
             ])
             .unwrap(),
         area_weight: maybe(g, finite),
+        composite_drag_torque: bool::arbitrary(g),
         drag_multiplier: finite(g),
         hindered_drag: *g
             .choose(&[HinderedDrag::None, HinderedDrag::DiFelice])

@@ -106,6 +106,18 @@ fn bad_scenes_give_one_clear_line_each() {
             None,
         ),
         (
+            "drag torque without drag",
+            base.replace("slabs = 20", "slabs = 20\ncomposite_drag_torque = true")
+                .replace("drag = true", "drag = false"),
+            None,
+        ),
+        (
+            "drag torque without rotation",
+            base.replace("slabs = 20", "slabs = 20\ncomposite_drag_torque = true")
+                .replace("rotation = true", "rotation = false"),
+            None,
+        ),
+        (
             "unknown drag area",
             base.replace(
                 "slabs = 20",

@@ -20,7 +20,8 @@
 //! fixed at set-up, or under `Projected` the silhouette along the relative velocity at
 //! the start of each step) and D = the equal-volume diameter
 //! ([`FluidGeometry::ball_pair`]); the fluid force acts at the CM and exerts no torque
-//! (seed §3.2.3: no rotational drag). The slabs carry only horizontal momentum, so the
+//! (seed §3.2.3: no rotational drag), unless [`CoupledWorld::with_drag_torque`] puts a
+//! composite's drag at its silhouette's centroid. The slabs carry only horizontal momentum, so the
 //! vertical part of a grain's reaction has no slab to act on and is not applied (a 1-D
 //! fluid, seed §3.2.2).
 
@@ -99,6 +100,8 @@ struct GrainStep {
     slab_volume: f64,
     velocity: Vector3<f64>,
     force: FluidForce,
+    /// The drag's torque about the CM (zero unless `drag_torque`).
+    torque: Vector3<f64>,
     /// Force on the fluid, known once the engine has stepped.
     reaction: Vector3<f64>,
 }
@@ -120,6 +123,7 @@ struct GrainContext<'a> {
     terms: ForceTerms,
     closures: Closures,
     projected: bool,
+    drag_torque: bool,
     fluid_acceleration: FluidAcceleration,
 }
 
@@ -159,12 +163,14 @@ impl GrainContext<'_> {
             concentration: n_at_grain,
         };
         let velocity = bodies.velocity[b];
-        // A composite's silhouette along the relative velocity, under `Projected` only.
-        let outline = (self.projected && bodies.kind[b] == BodyKind::Composite)
+        // A composite's silhouette: along the relative velocity under `Projected`, and
+        // where its drag acts under `drag_torque`.
+        let composite = bodies.kind[b] == BodyKind::Composite;
+        let outline = (composite && (self.projected || self.drag_torque))
             .then(|| silhouette(bodies, self.elements, b));
-        let shape = match &outline {
-            Some(o) => self.shapes[b].facing(o, &(at.velocity - velocity)),
-            None => self.shapes[b],
+        let shape = match (&outline, self.projected) {
+            (Some(o), true) => self.shapes[b].facing(o, &(at.velocity - velocity)),
+            _ => self.shapes[b],
         };
         let (terms, fluid) = (self.terms, &self.fluid);
         let mut force = fluid_force(
@@ -185,14 +191,22 @@ impl GrainContext<'_> {
                 weights,
                 [u[0], u[1]],
                 &velocity,
-                outline.as_ref(),
+                outline.as_ref().filter(|_| self.projected),
             ));
         }
+        let torque = match outline.as_ref().filter(|_| self.drag_torque) {
+            Some(o) => o.drag_torque(
+                &self.elements.arm[bodies.first_element[b] as usize],
+                &force.drag,
+            ),
+            None => Vector3::zeros(),
+        };
         *g = GrainStep {
             body: b,
             slab_volume,
             velocity,
             force,
+            torque,
             reaction: Vector3::zeros(),
         };
     }
@@ -289,6 +303,7 @@ impl CoupledWorld {
             fluid_acceleration: FluidAcceleration::FreeStream,
             area_weight: DEFAULT_AREA_WEIGHT,
             drag_area: CompositeDragArea::Blend,
+            drag_torque: false,
             closures: Closures::SEED,
             mixing_origin_rule: MixingOrigin::SlabTop,
         };
@@ -313,6 +328,18 @@ impl CoupledWorld {
     pub fn with_drag_area(mut self, area: CompositeDragArea) -> CoupledWorld {
         self.state.drag_area = area;
         self.update_shapes();
+        self
+    }
+
+    /// Puts a composite's drag at the centroid of its silhouette seen along the drag, not at
+    /// its CM, so that it exerts the torque of [`Silhouette::drag_torque`] (spec/coupling.md,
+    /// "Drag torque"). Off (the default, the seed's §3.2.3) there is no fluid torque and the
+    /// engine carries no torque array. Spheres are unaffected.
+    pub fn with_drag_torque(mut self, on: bool) -> CoupledWorld {
+        self.state.drag_torque = on;
+        if on {
+            self.state.world.enable_external_torque();
+        }
         self
     }
 
@@ -485,6 +512,9 @@ impl CoupledWorld {
             force[g.body] = g.force.on_grain;
             added_mass[g.body] = g.force.added_mass;
         }
+        if let Some(torque) = self.state.world.external_torque_mut() {
+            self.grains.iter().for_each(|g| torque[g.body] = g.torque);
+        }
         self.state.world.step();
         for g in &mut self.grains {
             let du_dt = (self.state.world.velocity(g.body) - g.velocity) / dt;
@@ -505,6 +535,9 @@ impl CoupledWorld {
             .expect("CoupledWorld::new enables the external arrays");
         force.fill(Vector3::zeros());
         added_mass.fill(0.0);
+        if let Some(torque) = self.state.world.external_torque_mut() {
+            torque.fill(Vector3::zeros());
+        }
         self.state.world.step();
         for c in 0..2 {
             self.state.column.grain_force_mut(c).fill(0.0);
@@ -541,6 +574,7 @@ impl CoupledWorld {
             terms: s.terms,
             closures: s.closures,
             projected: s.drag_area == CompositeDragArea::Projected,
+            drag_torque: s.drag_torque,
             fluid_acceleration: s.fluid_acceleration,
         };
         let grains = &mut self.grains;
@@ -591,6 +625,8 @@ struct CoupledState {
     area_weight: f64,
     /// Which drag area a composite takes (seed §5.6.1).
     drag_area: CompositeDragArea,
+    /// Whether a composite's drag acts at its silhouette's centroid (a torque) or its CM.
+    drag_torque: bool,
     closures: Closures,
     mixing_origin_rule: MixingOrigin,
 }

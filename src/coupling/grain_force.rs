@@ -232,6 +232,25 @@ impl Silhouette {
         let s = self.axis.cross(w).norm() / speed;
         Some(disc_union_area(s, self.radii[0], self.radii[1]))
     }
+
+    /// The torque (N m) about the CM of `force` acting at the centroid of the silhouette
+    /// seen along it (spec/coupling.md, "Drag torque"): the point c1 + f (c2 − c1) that
+    /// projects onto the discs' union centroid, f = [`disc_union_centroid`] / s with s the
+    /// discs' distance, and `first_arm` = c1 − CM. Where s = 0 the axis is parallel to the
+    /// force and every f gives the same torque; f = 0 is taken. No force, no torque.
+    pub fn drag_torque(&self, first_arm: &Vector3<f64>, force: &Vector3<f64>) -> Vector3<f64> {
+        let magnitude = force.norm();
+        if magnitude == 0.0 {
+            return Vector3::zeros();
+        }
+        let s = self.axis.cross(force).norm() / magnitude;
+        let f = if s > 0.0 {
+            disc_union_centroid(s, self.radii[0], self.radii[1]) / s
+        } else {
+            0.0
+        };
+        (first_arm + self.axis * f).cross(force)
+    }
 }
 
 /// Distance (m) from disc 1's centre, along the line towards disc 2's, of the centroid of
@@ -241,7 +260,7 @@ impl Silhouette {
 /// and disc 2's part on either side of the chord; about its own centre each part's first
 /// moment is ∓⅔ y³, y the half-chord, so they cancel and only A2' s remains.) Nested
 /// discs give the larger one's centre. The piece the drag torque of a force at the
-/// silhouette's centroid needs (spec/coupling.md, "Composite drag area").
+/// silhouette's centroid needs ([`Silhouette::drag_torque`]).
 pub fn disc_union_centroid(s: f64, r1: f64, r2: f64) -> f64 {
     if s <= (r1 - r2).abs() {
         return if r1 >= r2 { 0.0 } else { s };
@@ -280,6 +299,8 @@ pub struct FluidForce {
     pub added_mass: f64,
     /// Part of the reaction that does not depend on the grain's acceleration, N.
     reaction_explicit: Vector3<f64>,
+    /// The drag part of `on_grain` (N), for a drag torque.
+    pub drag: Vector3<f64>,
 }
 
 impl FluidForce {
@@ -296,6 +317,7 @@ impl FluidForce {
     pub fn add_drag(&mut self, drag: Vector3<f64>) {
         self.on_grain += drag;
         self.reaction_explicit -= drag;
+        self.drag += drag;
     }
 }
 
@@ -382,15 +404,15 @@ pub fn fluid_force(
     };
     on_grain += at.acceleration * added_mass;
     reaction -= at.acceleration * added_mass;
-    if terms.drag && !closures.drag_per_slab {
-        let w = at.velocity - u_s;
-        let drag = closure_drag(fluid, shape, closures, at.concentration, &w);
-        on_grain += drag;
-        reaction -= drag;
-    }
-    FluidForce {
+    let mut force = FluidForce {
         on_grain,
         added_mass,
         reaction_explicit: reaction,
+        drag: Vector3::zeros(),
+    };
+    if terms.drag && !closures.drag_per_slab {
+        let w = at.velocity - u_s;
+        force.add_drag(closure_drag(fluid, shape, closures, at.concentration, &w));
     }
+    force
 }

@@ -113,12 +113,14 @@ struct PlaneContacts {
     torque: Vec<Vector3<f64>>,
 }
 
-/// Per-body force and added mass supplied from outside the engine (the fluid of
-/// eq 3.12, `coupling::coupled`). Held constant over a step.
+/// Per-body force, added mass and torque supplied from outside the engine (the fluid of
+/// eq 3.12, `coupling::coupled`). Held constant over a step. `torque` is empty unless
+/// [`World::enable_external_torque`] asked for it (a composite's drag acting off its CM).
 #[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 struct External {
     force: Vec<Vector3<f64>>,
     added_mass: Vec<f64>,
+    torque: Vec<Vector3<f64>>,
 }
 
 /// State plus scratch of one simulation.
@@ -280,8 +282,29 @@ impl World {
             self.external = Some(External {
                 force: vec![Vector3::zeros(); n],
                 added_mass: vec![0.0; n],
+                torque: Vec::new(),
             });
         }
+    }
+
+    /// Allocates the per-body external torque (zero; the external force and added mass
+    /// too, if not yet). From then on both steppers add it to the contact torque
+    /// (L += (τ + τ_ext) dt/2). Without this call the torque costs nothing.
+    pub fn enable_external_torque(&mut self) {
+        self.enable_external();
+        let n = self.len();
+        if let Some(x) = self.external.as_mut().filter(|x| x.torque.is_empty()) {
+            x.torque = vec![Vector3::zeros(); n];
+        }
+    }
+
+    /// External torque (N m) per body about its CM, to be set before each step (None
+    /// until [`World::enable_external_torque`]). Entries of fixed bodies are unused.
+    pub fn external_torque_mut(&mut self) -> Option<&mut [Vector3<f64>]> {
+        self.external
+            .as_mut()
+            .filter(|x| !x.torque.is_empty())
+            .map(|x| x.torque.as_mut_slice())
     }
 
     /// External force (N) and added mass (kg) per body, to be set before each

@@ -53,6 +53,16 @@ fn translational_drive(
     }
 }
 
+/// Torque that drives body k's rotation: the contact torque, plus the external torque
+/// when one was enabled (`World::enable_external_torque`).
+#[inline(always)]
+fn rotational_drive(external: Option<&External>, k: usize, torque: Vector3<f64>) -> Vector3<f64> {
+    match external {
+        Some(x) if !x.torque.is_empty() => torque + x.torque[k],
+        _ => torque,
+    }
+}
+
 /// Taylor (Pascal-triangle) prediction of the scaled derivatives r_k = x^(k) dt^k / k!.
 fn predict<T: Copy + Add<Output = T>>(r: &mut [T]) {
     let n = r.len();
@@ -115,12 +125,13 @@ impl World {
     /// in the body frame for a composite) and its rate: τ/I, or Euler's equations.
     fn rotation_rate(&self, k: usize, q: &UnitQuaternion<f64>) -> (Vector3<f64>, Vector3<f64>) {
         let b = &self.bodies;
+        let torque = rotational_drive(self.external.as_ref(), k, self.torque[k]);
         if b.kind[k] == BodyKind::Composite {
             let wb = q.inverse() * b.omega[k];
-            let tb = q.inverse() * self.torque[k];
+            let tb = q.inverse() * torque;
             (wb, euler_rhs(&wb, &tb, &b.inertia[k]))
         } else {
-            (b.omega[k], self.torque[k] / b.inertia[k].x)
+            (b.omega[k], torque / b.inertia[k].x)
         }
     }
 
@@ -128,7 +139,8 @@ impl World {
         self.config.effects.rotation && self.bodies.kind[k] != BodyKind::Fixed
     }
 
-    /// Half kick: v += F/m dt/2 (see `translational_drive`); L += τ dt/2 (ω follows from L).
+    /// Half kick: v += F/m dt/2 (see `translational_drive`); L += τ dt/2 (ω follows from L;
+    /// τ of `rotational_drive`).
     /// Each body's kick reads and writes only that body, so on several threads
     /// (`World::set_threads`) the bodies are split among them.
     fn kick(&mut self, half_dt: f64) {
@@ -154,7 +166,7 @@ impl World {
             if !rotation {
                 return;
             }
-            *l += torque[k] * half_dt;
+            *l += rotational_drive(external, k, torque[k]) * half_dt;
             *w = match kind[k] {
                 BodyKind::Composite => angular_velocity_space(&orientation[k], l, &inertia[k]),
                 _ => *l / inertia[k].x,

@@ -90,8 +90,9 @@ pub const MAGIC: &[u8] = b"surfdem checkpoint\n";
 /// surfdem before 2026-12-18; 2 had no `fluid.top` in the slab column; 3 kept the
 /// forcing in the scene and the run's samples beside the model, not in a `RunState`;
 /// 4's flux samples had no transverse flux q_y; 5's coupled world had no composite drag
-/// area choice).
-pub const FORMAT_VERSION: u32 = 6;
+/// area choice; 6's world had no external torque, nor its coupled world the drag torque
+/// choice).
+pub const FORMAT_VERSION: u32 = 7;
 
 fn fnv1a(bytes: &[u8]) -> u64 {
     bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| {

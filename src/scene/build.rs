@@ -29,6 +29,8 @@ pub struct ColumnSpec {
     pub mixing_threshold: f64,
     pub drag_area: crate::coupling::grain_force::CompositeDragArea,
     pub area_weight: f64,
+    /// A composite's drag at its silhouette's centroid, with its torque (spec/coupling.md).
+    pub drag_torque: bool,
     pub closures: crate::coupling::closures::Closures,
     pub mixing_origin: crate::coupling::coupled::MixingOrigin,
     pub fluid_acceleration: crate::coupling::coupled::FluidAcceleration,
@@ -242,6 +244,17 @@ fn fluid(
         (true, Some(fl)) => Some(column_spec(s, fl, fx.eddy_viscosity)?),
         _ => None,
     };
+    // A drag torque needs a drag to act and rotation to turn; otherwise it would silently
+    // change nothing.
+    if let Some((name, _)) = [("drag", fx.drag), ("rotation", fx.rotation)]
+        .iter()
+        .find(|t| column.is_some_and(|c| c.drag_torque) && !t.1)
+    {
+        return Err(s.error(
+            "fluid.composite_drag_torque",
+            format!("fluid.composite_drag_torque = true needs effects.{name} = true"),
+        ));
+    }
     let forcing = match (fx.fluid, &f.forcing) {
         (true, None) => {
             return Err(s.error(
@@ -373,6 +386,7 @@ fn column_spec(s: &LoadedScene, f: &FluidSection, eddy: bool) -> Result<ColumnSp
         )?,
         drag_area: f.composite_drag_area,
         area_weight: area_weight(s, f)?,
+        drag_torque: f.composite_drag_torque,
         closures: crate::coupling::closures::Closures {
             drag_multiplier: within(
                 s,

@@ -182,6 +182,10 @@ pub struct FluidSection {
     /// `DEFAULT_AREA_WEIGHT`, and only with `composite_drag_area = "blend"`.
     #[serde(default)]
     pub area_weight: Option<f64>,
+    /// A composite's drag acting at its silhouette's centroid, with the torque that gives
+    /// (spec/coupling.md, "Drag torque"); default false: at the CM, no torque (§3.2.3).
+    #[serde(default)]
+    pub composite_drag_torque: bool,
     /// Du_f/Dt in eq 3.12's fluid-acceleration and added-mass terms (spec/coupling.md).
     #[serde(default = "default_acceleration_source")]
     pub fluid_acceleration_at_grains: AccelerationSource,

@@ -93,6 +93,7 @@ impl Model {
                     .and_then(|c| c.with_mixing_threshold(spec.mixing_threshold))
                     .and_then(|c| c.with_area_weight(spec.area_weight))
                     .map(|c| c.with_drag_area(spec.drag_area))
+                    .map(|c| c.with_drag_torque(spec.drag_torque))
                     .and_then(|c| c.with_closures(spec.closures))
                     .map(|c| c.with_mixing_origin(spec.mixing_origin))
                     .map(|c| c.with_fluid_acceleration(spec.fluid_acceleration))
