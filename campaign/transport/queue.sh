@@ -12,7 +12,8 @@
 # DEADLINE=TIME (UTC, e.g. 2026-12-22T13:10:00Z) in the environment, only the runs that can
 # end by then start (`campaign --deadline`, at the speed of each folder's slowest finished
 # run, or RATE particle-steps/s when set), so the session's last hour goes to the short runs
-# further down the list. The log gets a line at each finished run.
+# further down the list. JOBS=N (default 2) runs N at once, e.g. JOBS=1 for two queues side
+# by side, one a core. The log gets a line at each finished run.
 set -euo pipefail
 bin=$1
 here=$(cd "$(dirname "$0")" && pwd)
@@ -23,4 +24,4 @@ limit=()
 [ -z "${DEADLINE:-}" ] || limit=(--deadline "$DEADLINE")
 [ -z "${RATE:-}" ] || limit+=(--rate "$RATE")
 echo "queue: $list ($(date -u +%FT%TZ))"
-exec nice -n 10 "$bin" campaign --queue "$list" --jobs 2 "${limit[@]}"
+exec nice -n 10 "$bin" campaign --queue "$list" --jobs "${JOBS:-2}" "${limit[@]}"
