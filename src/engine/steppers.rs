@@ -23,11 +23,58 @@ pub enum Stepper {
     Gear,
 }
 
-/// A body's v, L and ω, as a kick writes them.
-type KickedBody<'a> = (
-    (&'a mut Vector3<f64>, &'a mut Vector3<f64>),
-    &'a mut Vector3<f64>,
-);
+/// What a half kick reads, the same for every body (`World::kick`).
+struct Kick<'a> {
+    half_dt: f64,
+    rotation: bool,
+    external: Option<&'a External>,
+    force: &'a [Vector3<f64>],
+    torque: &'a [Vector3<f64>],
+    orientation: &'a [UnitQuaternion<f64>],
+    mass: &'a [f64],
+    inv_mass: &'a [f64],
+    inertia: &'a [Vector3<f64>],
+    kind: &'a [BodyKind],
+}
+
+impl Kick<'_> {
+    /// Kicks the bodies `start..start + v.len()`, whose v, L and ω are `v`, `l` and `w`.
+    /// Every array is cut to that range first, so the loop indexes without bounds checks.
+    fn bodies(
+        &self,
+        start: usize,
+        v: &mut [Vector3<f64>],
+        l: &mut [Vector3<f64>],
+        w: &mut [Vector3<f64>],
+    ) {
+        let n = v.len();
+        let range = start..start + n;
+        let (l, w) = (&mut l[..n], &mut w[..n]);
+        let (force, torque, kind) = (
+            &self.force[range.clone()],
+            &self.torque[range.clone()],
+            &self.kind[range.clone()],
+        );
+        let (mass, inv_mass) = (&self.mass[range.clone()], &self.inv_mass[range.clone()]);
+        let (orientation, inertia) = (&self.orientation[range.clone()], &self.inertia[range]);
+        for i in 0..n {
+            if kind[i] == BodyKind::Fixed {
+                continue;
+            }
+            let k = start + i;
+            let (f, inv_m) = translational_drive(self.external, k, force[i], mass[i], inv_mass[i]);
+            v[i] += f * (inv_m * self.half_dt);
+            if !self.rotation {
+                continue;
+            }
+            l[i] += rotational_drive(self.external, k, torque[i]) * self.half_dt;
+            w[i] = match kind[i] {
+                BodyKind::Composite => angular_velocity_space(&orientation[i], &l[i], &inertia[i]),
+                _ => l[i] / inertia[i].x,
+            };
+        }
+    }
+}
 
 /// Bodies in a task at least when a kick runs on several threads.
 const BODIES_PER_TASK: usize = 32;
@@ -140,12 +187,10 @@ impl World {
     }
 
     /// Half kick: v += F/m dt/2 (see `translational_drive`); L += τ dt/2 (ω follows from L;
-    /// τ of `rotational_drive`).
-    /// Each body's kick reads and writes only that body, so on several threads
-    /// (`World::set_threads`) the bodies are split among them.
+    /// τ of `rotational_drive`). Each body's kick reads and writes only that body, so on
+    /// several threads (`World::set_threads`) the bodies are split among them in chunks,
+    /// each kicked by the same [`Kick::bodies`] as the whole on one thread.
     fn kick(&mut self, half_dt: f64) {
-        let (external, rotation) = (self.external.as_ref(), self.config.effects.rotation);
-        let (force, torque) = (&self.force, &self.torque);
         let Bodies {
             velocity,
             omega,
@@ -157,37 +202,29 @@ impl World {
             kind,
             ..
         } = &mut self.bodies;
-        let kick_one = |(k, ((v, l), w)): (usize, KickedBody)| {
-            if kind[k] == BodyKind::Fixed {
-                return;
-            }
-            let (f, inv_m) = translational_drive(external, k, force[k], mass[k], inv_mass[k]);
-            *v += f * (inv_m * half_dt);
-            if !rotation {
-                return;
-            }
-            *l += rotational_drive(external, k, torque[k]) * half_dt;
-            *w = match kind[k] {
-                BodyKind::Composite => angular_velocity_space(&orientation[k], l, &inertia[k]),
-                _ => *l / inertia[k].x,
-            };
+        let kick = Kick {
+            half_dt,
+            rotation: self.config.effects.rotation,
+            external: self.external.as_ref(),
+            force: &self.force,
+            torque: &self.torque,
+            orientation,
+            mass,
+            inv_mass,
+            inertia,
+            kind,
         };
         match self.threads.pool() {
-            None => velocity
-                .iter_mut()
-                .zip(angular_momentum.iter_mut())
-                .zip(omega.iter_mut())
-                .enumerate()
-                .for_each(kick_one),
+            None => kick.bodies(0, velocity, angular_momentum, omega),
             Some(pool) => pool.install(|| {
                 use rayon::prelude::*;
+                let chunk = BODIES_PER_TASK;
                 velocity
-                    .par_iter_mut()
-                    .zip(angular_momentum.par_iter_mut())
-                    .zip(omega.par_iter_mut())
+                    .par_chunks_mut(chunk)
+                    .zip(angular_momentum.par_chunks_mut(chunk))
+                    .zip(omega.par_chunks_mut(chunk))
                     .enumerate()
-                    .with_min_len(BODIES_PER_TASK)
-                    .for_each(kick_one)
+                    .for_each(|(j, ((v, l), w))| kick.bodies(j * chunk, v, l, w))
             }),
         }
     }
