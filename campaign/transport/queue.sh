@@ -12,7 +12,8 @@
 # DEADLINE=TIME (UTC, e.g. 2026-12-22T13:10:00Z) in the environment, only the runs that can
 # end by then start (`campaign --deadline`, at the speed of each folder's slowest finished
 # run, or RATE particle-steps/s when set), so the session's last hour goes to the short runs
-# further down the list. JOBS=N (default 2) runs N at once, e.g. JOBS=1 for two queues side
+# further down the list (RATE: 4.6e6 for seed-scale spheres, 3.0e6 for the quick-start beds,
+# the campaign medians of spec/fast-path.md, "Campaign cost per period"). JOBS=N (default 2) runs N at once, e.g. JOBS=1 for two queues side
 # by side, one a core. The log gets a line at each finished run.
 set -euo pipefail
 bin=$1
