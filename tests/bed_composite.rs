@@ -268,7 +268,9 @@ fn check_bed(csv: &Path, lx: f64) -> BedCheck {
         400,
         h,
     );
-    let probe = dir.join(format!("probe-{}.toml", std::process::id()));
+    // One probe per bed and process: the tests run side by side.
+    let stem = csv.file_stem().unwrap().to_string_lossy();
+    let probe = dir.join(format!("probe-{stem}-{}.toml", std::process::id()));
     std::fs::write(&probe, text).unwrap();
     let scene = Scene::new(surfdem::scene::load(&probe).unwrap());
     std::fs::remove_file(&probe).unwrap();
@@ -288,25 +290,30 @@ fn bundled(name: &str) -> PathBuf {
     Path::new(ROOT).join("scenes/beds").join(name)
 }
 
-#[test]
-fn the_quickstart_sized_composite_bed_matches_its_sphere_counterpart_and_its_spec() {
-    // scenes/beds/composite-quickstart-bed.csv (spec/bed.md, "Composite beds"): 205
-    // composites of the seed's shape on 8 fixed spheres, settled by
-    //   surfdem settle scenes/composite-quickstart-bed.toml --out scenes/beds/composite-quickstart-bed.csv
-    // against scenes/beds/quickstart-bed.csv, measured by the same code.
-    let composite = check_bed(&bundled("composite-quickstart-bed.csv"), 0.01);
-    let spheres = check_bed(&bundled("quickstart-bed.csv"), 0.01);
-    for (name, c) in [("composites", &composite), ("spheres", &spheres)] {
+/// A bundled composite bed against its sphere counterpart (spec/bed.md, "Composite beds"),
+/// both measured by [`check_bed`] in a box `lx` long: `grains` composites of the seed's
+/// shape with King equal-volume sizes, the spheres' depth in medians to `depth_tolerance`,
+/// and every overlap inside a tenth of the seed's 1 %.
+fn check_counterpart(
+    composite_bed: &str,
+    sphere_bed: &str,
+    lx: f64,
+    grains: usize,
+    depth_tolerance: f64,
+) {
+    let composite = check_bed(&bundled(composite_bed), lx);
+    let spheres = check_bed(&bundled(sphere_bed), lx);
+    for (name, c) in [(composite_bed, &composite), (sphere_bed, &spheres)] {
         println!(
             "{name}: {} mobile, median equal-volume diameter {:.4e} m, depth {:.3} medians, largest overlap {:.4} %",
             c.mobile, c.median, c.depth, 100.0 * c.overlap
         );
     }
-    let bed = bed_file::read(&bundled("composite-quickstart-bed.csv")).unwrap();
+    let bed = bed_file::read(&bundled(composite_bed)).unwrap();
     let shapes: Vec<_> = bed.iter().filter_map(|b| b.composite).collect();
     assert_eq!(
         (composite.mobile, shapes.len()),
-        (205, 205),
+        (grains, grains),
         "every mobile body a composite"
     );
     for c in &shapes {
@@ -314,18 +321,50 @@ fn the_quickstart_sized_composite_bed_matches_its_sphere_counterpart_and_its_spe
         let d = nominal(&c.shape);
         assert!((0.7e-3..=1.7e-3).contains(&(d * (1.0 - 1e-12))), "{d}");
     }
-    // The sample median of 205 King sizes: within 4 standard errors (1.25 σ_ln/√n · 1.1 mm
-    // = 14 µm) of 1.1 mm; it is 1.0825 mm.
-    assert!((composite.median - 1.1e-3).abs() < 4.0 * 1.25 * 0.15 / 205f64.sqrt() * 1.1e-3);
-    // The count makes the depth in medians the spheres': one grain moves the surface by
-    // V/(Lx Ly φ d50) ≈ 0.017 medians here, and 200 composites fell 0.08 short; allowed
-    // 0.05 (three grains).
+    // The sample median of n King sizes: within 4 standard errors (1.25 σ_ln/√n · 1.1 mm).
+    let se = 1.25 * 0.15 / (grains as f64).sqrt() * 1.1e-3;
     assert!(
-        (composite.depth - spheres.depth).abs() < 0.05,
+        (composite.median - 1.1e-3).abs() < 4.0 * se,
+        "{}",
+        composite.median
+    );
+    assert!(
+        (composite.depth - spheres.depth).abs() < depth_tolerance,
         "{} vs {}",
         composite.depth,
         spheres.depth
     );
     // Settled gently: every overlap far inside the seed's 1 % (a tenth of it).
     assert!(composite.overlap < 0.001, "{}", composite.overlap);
+}
+
+#[test]
+fn the_quickstart_sized_composite_bed_matches_its_sphere_counterpart_and_its_spec() {
+    // scenes/beds/composite-quickstart-bed.csv: 205 composites on 8 fixed spheres, settled by
+    //   surfdem settle scenes/composite-quickstart-bed.toml --out scenes/beds/composite-quickstart-bed.csv
+    // against scenes/beds/quickstart-bed.csv. Median 1.0825 mm (σ 14 µm). One grain moves
+    // the surface by V/(Lx Ly φ d50) ≈ 0.017 medians here, and 200 composites fell 0.08
+    // short; allowed 0.05 (three grains).
+    check_counterpart(
+        "composite-quickstart-bed.csv",
+        "quickstart-bed.csv",
+        0.01,
+        205,
+        0.05,
+    );
+}
+
+#[test]
+fn the_seed_scale_composite_bed_matches_its_sphere_counterpart_and_its_spec() {
+    // scenes/beds/composite-king-bed.csv: 1035 composites in the seed-scale box, settled by
+    //   surfdem settle scenes/composite-king-bed.toml --out scenes/beds/composite-king-bed.csv
+    // against scenes/beds/seed-scale-bed.csv. One grain moves the surface by ≈ 0.008
+    // medians in this box; allowed 0.05 (six grains).
+    check_counterpart(
+        "composite-king-bed.csv",
+        "seed-scale-bed.csv",
+        0.02,
+        1035,
+        0.05,
+    );
 }
