@@ -42,10 +42,14 @@ pub fn render(dir: &Path, spec: &ComparisonSpec) -> Result<String, FigureError> 
         let shown = summary.as_ref().is_some_and(|s| !s.points.is_empty());
         if shown {
             let s = summary.as_ref().expect("shown rows have a summary");
+            // The baseline's point at the column's x, or else at the baseline's own `at`
+            // (a row may set another `at`: spheres against a composite's "blend").
             let reference = if row.baseline {
                 None
             } else {
-                baseline.as_ref()
+                baseline
+                    .as_ref()
+                    .map(|b| (b, baseline_row.and_then(|r| r.at.as_deref())))
             };
             let cells: Result<Vec<String>, FigureError> = spec
                 .columns
@@ -102,13 +106,14 @@ fn key<'a>(
 }
 
 /// One cell of `row`: its label, case, or value, ratio or wall time at the cell's x (or the
-/// row's `at`). `reference` is the baseline's summary (`None` on a baseline row).
+/// row's `at`). `reference` is the baseline's summary and its `at` (`None` on a baseline
+/// row): a ratio is to the baseline at the cell's x, or else at the baseline's `at`.
 fn cell<'a>(
     dir: &Path,
     row: &'a RowSpec,
     c: &'a Cell,
     s: &Summary,
-    reference: Option<&Summary>,
+    reference: Option<(&Summary, Option<&str>)>,
 ) -> Result<String, FigureError> {
     let x = |own: &'a Option<String>| column_x(dir, row, own);
     Ok(match c {
@@ -116,8 +121,9 @@ fn cell<'a>(
         Cell::Case => row.case.clone().unwrap_or_default(),
         Cell::Value(own) => s.at(x(own)?).map_or(MISSING.into(), value),
         Cell::Ratio(own) => {
-            let x = x(own)?;
-            match (row.baseline, s.at(x), reference.and_then(|r| r.at(x))) {
+            let baseline_point =
+                reference.and_then(|(r, at)| r.at(own.as_deref().or(at).unwrap_or_default()));
+            match (row.baseline, s.at(x(own)?), baseline_point) {
                 (true, Some(_), _) => "1".into(),
                 (false, Some(p), Some(b)) => {
                     let (r, half) = ratio(p, b);
@@ -221,6 +227,55 @@ mod tests {
         // One run: only the baseline's width, 1.2 × 0.1.
         let (_, h1) = ratio(&point(0.9, None, 1), &point(0.75, Some(0.075), 3));
         assert!((h1 - 0.12).abs() < 1e-15, "{h1}");
+    }
+
+    /// A row with its own `at` against a baseline at another: spheres at U_max 1.1 m/s
+    /// (0.9) against composites' "blend" (0.75): 1.2 by hand, the baseline's width 0.1 × 1.2;
+    /// a row at the baseline's own x (inheriting `at`) as before; a column's own x wins.
+    #[test]
+    fn a_ratio_is_to_the_baseline_at_its_own_at_unless_the_column_names_an_x() {
+        let at = |x: &str, mean: f64, ci95: Option<f64>| Point {
+            x: x.into(),
+            ..point(mean, ci95, if ci95.is_some() { 3 } else { 1 })
+        };
+        let row = |at: &str| RowSpec {
+            label: "spheres".into(),
+            case: None,
+            runs: "unused".into(),
+            x: Some("k".into()),
+            y: Some("y".into()),
+            period: None,
+            at: Some(at.into()),
+            baseline: false,
+        };
+        let blend = Summary {
+            points: vec![at("blend", 0.75, Some(0.075)), at("1.1", 0.5, None)],
+        };
+        let spheres = Summary {
+            points: vec![at("1.1", 0.9, None)],
+        };
+        let dir = Path::new(".");
+        let ratio_cell = |row: &RowSpec, own: Option<&str>, s: &Summary| {
+            let c = Cell::Ratio(own.map(String::from));
+            cell(dir, row, &c, s, Some((&blend, Some("blend")))).unwrap()
+        };
+        assert_eq!(ratio_cell(&row("1.1"), None, &spheres), "×1.200 ± 0.120");
+        // The column's own x: both at 1.1 (0.9 / 0.5), the baseline's one run no width.
+        assert_eq!(
+            ratio_cell(&row("1.1"), Some("1.1"), &spheres),
+            "×1.800 ± 0.000"
+        );
+        // No baseline point at the baseline's `at`: missing.
+        let nothing = Summary { points: vec![] };
+        let c = Cell::Ratio(None);
+        let got = cell(
+            dir,
+            &row("1.1"),
+            &c,
+            &spheres,
+            Some((&nothing, Some("blend"))),
+        );
+        assert_eq!(got.unwrap(), MISSING);
     }
 
     #[test]
