@@ -276,20 +276,28 @@ fn one_step_drag(
     v0: Vector3<f64>,
     area: CompositeDragArea,
 ) -> Vector3<f64> {
+    let [force, _] = one_step(c, axis, v0, area, [false, false]);
+    force
+}
+
+/// One composite of `c`, its axis along `axis`, velocity `v0`, in a 0.3 m/s stream along x,
+/// drag only (area `area`), no gravity, one velocity-Verlet step, with `[rotation, torque]`
+/// (the drag torque option): (F, τ) read back as (Δv m/dt, ΔL/dt).
+fn one_step(
+    c: &Composite,
+    axis: Vector3<f64>,
+    v0: Vector3<f64>,
+    area: CompositeDragArea,
+    [rotation, torque]: [bool; 2],
+) -> [Vector3<f64>; 2] {
     let q = UnitQuaternion::rotation_between(&Vector3::z(), &axis)
         .unwrap_or_else(UnitQuaternion::identity);
     let mut p = ParticleSet::new();
-    p.add_composite_shape(
-        c,
-        QUARTZ_DENSITY,
-        Vector3::new(0.005, 0.005, 0.01),
-        v0,
-        Vector3::zeros(),
-        q,
-    )
-    .unwrap();
+    let at = Vector3::new(0.005, 0.005, 0.01);
+    p.add_composite_shape(c, QUARTZ_DENSITY, at, v0, Vector3::zeros(), q)
+        .unwrap();
     let dt = 1e-5;
-    let world = World::new(free_flight_config(dt, None, 0.01, false), p).unwrap();
+    let world = World::new(free_flight_config(dt, None, 0.01, rotation), p).unwrap();
     let mass = world.bodies().mass[0];
     let column = SlabColumn::new(20, 1e-3, FRESH, None, 1.0).unwrap();
     let drag_only = ForceTerms {
@@ -298,10 +306,15 @@ fn one_step_drag(
     };
     let mut coupled = CoupledWorld::new(world, column, drag_only, constant([0.0; 2]))
         .unwrap()
-        .with_drag_area(area);
+        .with_drag_area(area)
+        .with_drag_torque(torque);
     coupled.column_mut().velocity_mut(0).fill(0.3);
     coupled.step();
-    (coupled.world().velocity(0) - v0) * (mass / dt)
+    let w = coupled.world();
+    [
+        (w.velocity(0) - v0) * (mass / dt),
+        w.bodies().angular_momentum[0] / dt,
+    ]
 }
 
 #[test]
@@ -535,36 +548,6 @@ fn drag_torque_acts_at_the_silhouette_centroid() {
     assert!(miss < 0.05, "{got:?} vs {expected:?}: {miss} cells");
 }
 
-/// One composite of `c` (axis along `axis`) at rest in a 0.3 m/s stream along x, drag
-/// only, rotation on, no gravity, one velocity-Verlet step, the drag torque on or off:
-/// (F, τ) read back as (Δv m/dt, ΔL/dt), and the arm of ball 1 and the silhouette.
-fn one_step_torque(c: &Composite, axis: Vector3<f64>, on: bool) -> [Vector3<f64>; 2] {
-    let q = UnitQuaternion::rotation_between(&Vector3::z(), &axis).unwrap();
-    let mut p = ParticleSet::new();
-    let at = Vector3::new(0.005, 0.005, 0.01);
-    p.add_composite_shape(c, QUARTZ_DENSITY, at, Vector3::zeros(), Vector3::zeros(), q)
-        .unwrap();
-    let dt = 1e-5;
-    let world = World::new(free_flight_config(dt, None, 0.01, true), p).unwrap();
-    let mass = world.bodies().mass[0];
-    let column = SlabColumn::new(20, 1e-3, FRESH, None, 1.0).unwrap();
-    let drag_only = ForceTerms {
-        drag: true,
-        ..ForceTerms::NONE
-    };
-    let mut coupled = CoupledWorld::new(world, column, drag_only, constant([0.0; 2]))
-        .unwrap()
-        .with_drag_area(CompositeDragArea::Projected)
-        .with_drag_torque(on);
-    coupled.column_mut().velocity_mut(0).fill(0.3);
-    coupled.step();
-    let w = coupled.world();
-    [
-        w.velocity(0) * (mass / dt),
-        w.bodies().angular_momentum[0] / dt,
-    ]
-}
-
 #[test]
 fn the_coupled_step_turns_a_composite_by_its_drag_torque_only_when_asked() {
     // Velocity Verlet holds the external torque over the step, L += τ dt/2 twice, so from
@@ -572,8 +555,9 @@ fn the_coupled_step_turns_a_composite_by_its_drag_torque_only_when_asked() {
     // read-back carries the round-off of ΔL/dt and Δv m/dt, 1e-9 as above.
     let c = natural_sand();
     let [z1, z2] = c.sphere_centres_from_cm();
+    let (rest, projected) = (Vector3::zeros(), CompositeDragArea::Projected);
     for axis in [Vector3::z(), Vector3::new(1.0, 0.5, 2.0).normalize()] {
-        let [force, torque] = one_step_torque(&c, axis, true);
+        let [force, torque] = one_step(&c, axis, rest, projected, [true, true]);
         let silhouette = Silhouette {
             axis: axis * (z2 - z1),
             radii: [c.r1, c.r2],
@@ -586,7 +570,7 @@ fn the_coupled_step_turns_a_composite_by_its_drag_torque_only_when_asked() {
             "{torque:?} vs {expected:?}"
         );
         // Off, the seed's §3.2.3: the same force to the bit, and no spin at all.
-        let [force_off, torque_off] = one_step_torque(&c, axis, false);
+        let [force_off, torque_off] = one_step(&c, axis, rest, projected, [true, false]);
         assert_eq!(force_off, force);
         assert_eq!(torque_off, Vector3::zeros());
     }
