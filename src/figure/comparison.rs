@@ -125,6 +125,10 @@ fn cell<'a>(
                 reference.and_then(|(r, at)| r.at(own.as_deref().or(at).unwrap_or_default()));
             match (row.baseline, s.at(x(own)?), baseline_point) {
                 (true, Some(_), _) => "1".into(),
+                // Two single runs have no scatter to give the ratio an interval.
+                (false, Some(p), Some(b)) if p.ci95.is_none() && b.ci95.is_none() => {
+                    format!("×{} (one run each)", fixed(p.mean / b.mean, 3))
+                }
                 (false, Some(p), Some(b)) => {
                     let (r, half) = ratio(p, b);
                     format!("×{} ± {}", fixed(r, 3), fixed(half, 3))
@@ -260,11 +264,18 @@ mod tests {
             cell(dir, row, &c, s, Some((&blend, Some("blend")))).unwrap()
         };
         assert_eq!(ratio_cell(&row("1.1"), None, &spheres), "×1.200 ± 0.120");
-        // The column's own x: both at 1.1 (0.9 / 0.5), the baseline's one run no width.
+        // The column's own x: both at 1.1 (0.9 / 0.5), one run each, so no interval.
         assert_eq!(
             ratio_cell(&row("1.1"), Some("1.1"), &spheres),
-            "×1.800 ± 0.000"
+            "×1.800 (one run each)"
         );
+        // Two single runs: no interval.
+        let one = Summary {
+            points: vec![at("blend", 0.75, None)],
+        };
+        let c = Cell::Ratio(None);
+        let got = cell(dir, &row("1.1"), &c, &spheres, Some((&one, Some("blend"))));
+        assert_eq!(got.unwrap(), "×1.200 (one run each)");
         // No baseline point at the baseline's `at`: missing.
         let nothing = Summary { points: vec![] };
         let c = Cell::Ratio(None);
