@@ -95,3 +95,63 @@ fn a_bad_figure_file_names_the_file_and_the_field() {
     let e = figure::tables(&dir).unwrap_err().to_string();
     assert!(e.contains("figure.toml") && e.contains("no `x`"), "{e}");
 }
+
+/// The `[[table]]` kinds refuse a bad kind, key, column or value, naming figure.toml and
+/// the field; a bad seed CSV is refused naming that file.
+#[test]
+fn a_bad_table_kind_names_the_file_and_the_field() {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("figure_bad_table");
+    std::fs::create_dir_all(dir.join("out")).unwrap();
+    std::fs::write(
+        dir.join("out/results.csv"),
+        "name,domain.beta_deg,u,seed,period,transient,q\n\"b=0,seed=1\",0,1,1,1,false,0.5\n",
+    )
+    .unwrap();
+    let from = r#"from = { runs = ["out"], x = "domain.beta_deg" }"#;
+    let cases = [
+        ("[[table]]\nkind = \"pie\"\nfile = \"t.md\"\n".to_string(), "pie"),
+        (
+            format!("[[table]]\nkind = \"grid\"\nfile = \"t.md\"\n{from}\ny = \"q\"\ndecimals = 2\ncorner = \"a\"\ncolumn = \"{{x}}\"\nrows = 1\n"),
+            "rows",
+        ),
+        (
+            format!("[[table]]\nkind = \"slope_crossings\"\nfile = \"t.md\"\n{from}\ny = \"q\"\nheader = [\"a\"]\ncolumns = [\"line@7..-7\"]\n"),
+            "line@7..-7",
+        ),
+        (
+            "[[table]]\nkind = \"slope_crossings\"\nfile = \"t.md\"\nfrom = { runs = [\"out\"], x = \"u\" }\ny = \"q\"\nheader = [\"a\"]\ncolumns = [\"group\"]\n".to_string(),
+            "from.x",
+        ),
+        (
+            format!("[[table]]\nkind = \"points\"\nfile = \"t.md\"\n{from}\ny = \"q\"\nheader = [\"a\"]\ncolumns = [{{ cell = \"mean\", y = \"q\" }}]\n"),
+            "decimals",
+        ),
+        (
+            format!("[[table]]\nkind = \"points\"\nfile = \"t.md\"\n{from}\ny = \"q\"\nheader = [\"a\"]\ncolumns = [{{ cell = \"seed\", quantity = \"q\" }}]\n"),
+            "`seed` file",
+        ),
+        (
+            format!("[[table]]\nkind = \"fit\"\nfile = \"t.md\"\n{from}\ny = \"q\"\nfit = \"eq_9\"\ndecimals = 3\nheader = [\"a\"]\nrows = []\n"),
+            "eq_9",
+        ),
+    ];
+    for (text, named) in cases {
+        std::fs::write(dir.join(FIGURE_FILE), &text).unwrap();
+        let e = figure::tables(&dir).unwrap_err().to_string();
+        assert!(
+            e.contains("figure.toml") && e.contains(named),
+            "{text}: {e}"
+        );
+    }
+    std::fs::write(dir.join("seed.csv"), "section,quantity,x,value\n").unwrap();
+    std::fs::write(
+        dir.join(FIGURE_FILE),
+        format!("[[table]]\nkind = \"points\"\nfile = \"t.md\"\n{from}\ny = \"q\"\nseed = \"seed.csv\"\nheader = [\"a\"]\ncolumns = [{{ cell = \"x\" }}]\n"),
+    )
+    .unwrap();
+    let e = figure::tables(&dir).unwrap_err().to_string();
+    assert!(
+        e.contains("seed.csv") && e.contains("section,quantity,group,x,value"),
+        "{e}"
+    );
+}

@@ -16,7 +16,7 @@
 //! `counted_half_periods`, so a run contributes the mean over its counted half periods.
 
 use super::expand::CampaignError;
-use crate::observe::fit::FitError;
+use crate::observe::fit::{Crossing, Eq318Fit, FitError};
 use crate::observe::stats::{mean_ci, t975};
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -346,39 +346,42 @@ pub fn fit(
             let angle = angle_stem(x).is_some();
             let mut out = Vec::new();
             for (g, points) in groups {
-                let (mut xs, mut ys) = (Vec::new(), Vec::new());
-                for p in points {
-                    let xv = abscissa(p, x, angle).map_err(bad_x)?;
-                    xs.extend(std::iter::repeat_n(xv, p.values.len()));
-                    ys.extend(&p.values);
-                }
+                let c = group_crossing(points, x).map_err(bad_x)?;
+                let brackets: Vec<serde_json::Value> = c
+                    .brackets
+                    .iter()
+                    .map(|b| {
+                        let mut v =
+                            serde_json::json!({"between": [b.between.0, b.between.1], "x0": b.x0});
+                        if angle {
+                            v["x0_deg"] = serde_json::json!(b.x0.atan().to_degrees());
+                        }
+                        v
+                    })
+                    .collect();
                 // A group of a campaign still running may not have 3 runs yet: it is
                 // listed without a line rather than failing the other groups' fits.
-                let brackets = brackets(points, x, angle).map_err(bad_x)?;
-                let c = match crate::observe::fit::zero_crossing(&xs, &ys) {
+                let line = match c.line {
                     Err(e @ FitError::TooFewPoints { .. }) => {
                         let skipped = e.to_string();
-                        out.push(serde_json::json!({"group": g, "n": xs.len(),
+                        out.push(serde_json::json!({"group": g, "n": c.n,
                                                     "skipped": skipped, "brackets": brackets}));
                         continue;
                     }
-                    c => c.map_err(failed)?,
+                    l => l.map_err(failed)?,
                 };
                 let mut v = serde_json::json!({
                     "group": g,
-                    "intercept": c.line.intercept,
-                    "slope": c.line.slope,
-                    "x0": with_ci(c.x0, c.standard_error, c.dof),
-                    "n": xs.len(),
+                    "intercept": line.line.intercept,
+                    "slope": line.line.slope,
+                    "x0": with_ci(line.x0, line.standard_error, line.dof),
+                    "n": c.n,
                     "brackets": brackets,
                 });
                 if angle {
-                    let ci = t975(c.dof).map(|t| t * c.standard_error);
-                    v["x0_deg"] = serde_json::json!(c.x0.atan().to_degrees());
-                    v["x0_deg_interval"] = serde_json::json!(ci.map(|h| [
-                        (c.x0 - h).atan().to_degrees(),
-                        (c.x0 + h).atan().to_degrees()
-                    ]));
+                    v["x0_deg"] = serde_json::json!(line.x0.atan().to_degrees());
+                    v["x0_deg_interval"] = serde_json::json!(crossing_interval(&line)
+                        .map(|(lo, hi)| [lo.atan().to_degrees(), hi.atan().to_degrees()]));
                 }
                 out.push(v);
             }
@@ -387,30 +390,12 @@ pub fn fit(
             )
         }
         FitKind::Eq318 => {
-            // Each run's ⟨u³⟩ and a_spike, joined to its y by the run's name.
-            let by_run = |c: &str| -> Result<BTreeMap<String, f64>, CampaignError> {
-                Ok(grouped(&Query { y: c, ..*q })?
-                    .into_iter()
-                    .flat_map(|(_, ps)| ps)
-                    .flat_map(|p| p.runs.into_iter().zip(p.values))
-                    .collect())
-            };
-            let (u3_of, a_of) = (by_run("mean_u_cubed_m3_s3")?, by_run("a_spike_m_s2")?);
-            let (mut u3, mut a, mut flux) = (Vec::new(), Vec::new(), Vec::new());
-            for p in groups.iter().flat_map(|(_, ps)| ps) {
-                for (run, &value) in p.runs.iter().zip(&p.values) {
-                    if let (Some(&u), Some(&s)) = (u3_of.get(run), a_of.get(run)) {
-                        u3.push(u);
-                        a.push(s);
-                        flux.push(value);
-                    }
-                }
-            }
-            let f = crate::observe::fit::eq_3_18(&u3, &a, &flux).map_err(failed)?;
+            let (f, runs) = eq_3_18_fit(q, groups)?;
+            let f = f.map_err(failed)?;
             Ok(serde_json::json!({
                 "kind": "eq-3.18",
                 "y": y,
-                "runs": flux.len(),
+                "runs": runs,
                 "k": with_ci(f.k, f.standard_errors[0], f.dof),
                 "k_a": with_ci(f.k_a, f.standard_errors[1], f.dof),
                 "a_crit": with_ci(f.a_crit, f.standard_errors[2], f.dof),
@@ -452,6 +437,34 @@ pub fn fit(
     }
 }
 
+/// Eq 3.18 fitted to every run of the points (all groups), each run's y joined by its name
+/// to its `mean_u_cubed_m3_s3` and `a_spike_m_s2` over the same periods; with the number
+/// of runs fitted.
+pub fn eq_3_18_fit(
+    q: &Query,
+    groups: &[(String, Vec<Point>)],
+) -> Result<(Result<Eq318Fit, FitError>, usize), CampaignError> {
+    let by_run = |c: &str| -> Result<BTreeMap<String, f64>, CampaignError> {
+        Ok(grouped(&Query { y: c, ..*q })?
+            .into_iter()
+            .flat_map(|(_, ps)| ps)
+            .flat_map(|p| p.runs.into_iter().zip(p.values))
+            .collect())
+    };
+    let (u3_of, a_of) = (by_run("mean_u_cubed_m3_s3")?, by_run("a_spike_m_s2")?);
+    let (mut u3, mut a, mut flux) = (Vec::new(), Vec::new(), Vec::new());
+    for p in groups.iter().flat_map(|(_, ps)| ps) {
+        for (run, &value) in p.runs.iter().zip(&p.values) {
+            if let (Some(&u), Some(&s)) = (u3_of.get(run), a_of.get(run)) {
+                u3.push(u);
+                a.push(s);
+                flux.push(value);
+            }
+        }
+    }
+    Ok((crate::observe::fit::eq_3_18(&u3, &a, &flux), flux.len()))
+}
+
 /// The stem of an angle key in degrees (its last dotted segment ends in `_deg`): the
 /// seed plots bed slopes against their tangent.
 fn angle_stem(key: &str) -> Option<String> {
@@ -467,10 +480,57 @@ fn abscissa(p: &Point, x: &str, tangent: bool) -> Result<f64, String> {
     Ok(if tangent { v.to_radians().tan() } else { v })
 }
 
+/// One group's zero crossing ([`FitKind::ZeroCrossing`]): the least-squares line through
+/// every run's (x, y), x the tangent of an angle key (`_deg`), and the brackets where the
+/// point means change sign.
+#[derive(Debug, PartialEq)]
+pub struct GroupCrossing {
+    /// The runs fitted.
+    pub n: usize,
+    /// The line and its crossing; an error with fewer than 3 runs or all x equal.
+    pub line: Result<Crossing, FitError>,
+    pub brackets: Vec<Bracket>,
+}
+
+/// A crossing between two neighbouring x values (as results.csv spells them) whose point
+/// means change sign, interpolated linearly in the abscissa (tan x for an angle).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Bracket {
+    pub between: (String, String),
+    pub x0: f64,
+}
+
+/// The zero crossing of one group's points against x (its tangent for an angle key).
+pub fn group_crossing(points: &[Point], x: &str) -> Result<GroupCrossing, String> {
+    let angle = angle_stem(x).is_some();
+    let (mut xs, mut ys) = (Vec::new(), Vec::new());
+    for p in points {
+        let xv = abscissa(p, x, angle)?;
+        xs.extend(std::iter::repeat_n(xv, p.values.len()));
+        ys.extend(&p.values);
+    }
+    Ok(GroupCrossing {
+        n: xs.len(),
+        line: crate::observe::fit::zero_crossing(&xs, &ys),
+        brackets: brackets(points, x, angle)?,
+    })
+}
+
+/// The crossing's 95 % interval x0 ± t(0.975, dof) se; `None` without degrees of freedom.
+pub fn crossing_interval(c: &Crossing) -> Option<(f64, f64)> {
+    t975(c.dof).map(|t| (c.x0 - t * c.standard_error, c.x0 + t * c.standard_error))
+}
+
+/// Whether `key` is an angle in degrees (its last dotted segment ends in `_deg`), which the
+/// crossings fit against its tangent.
+pub fn is_angle(key: &str) -> bool {
+    angle_stem(key).is_some()
+}
+
 /// Where the point means change sign between neighbouring x values (sorted), each
 /// crossing by linear interpolation in the abscissa (tan x for an angle), with the bracket
 /// it lies in: a crossing that assumes no line beyond the two points around it.
-fn brackets(points: &[Point], x: &str, angle: bool) -> Result<Vec<serde_json::Value>, String> {
+fn brackets(points: &[Point], x: &str, angle: bool) -> Result<Vec<Bracket>, String> {
     let mut out = Vec::new();
     for pair in points.windows(2) {
         let (m0, m1) = (pair[0].mean, pair[1].mean);
@@ -478,12 +538,10 @@ fn brackets(points: &[Point], x: &str, angle: bool) -> Result<Vec<serde_json::Va
             continue;
         }
         let (a0, a1) = (abscissa(&pair[0], x, angle)?, abscissa(&pair[1], x, angle)?);
-        let x0 = a0 - m0 * (a1 - a0) / (m1 - m0);
-        let mut b = serde_json::json!({"between": [pair[0].x, pair[1].x], "x0": x0});
-        if angle {
-            b["x0_deg"] = serde_json::json!(x0.atan().to_degrees());
-        }
-        out.push(b);
+        out.push(Bracket {
+            between: (pair[0].x.clone(), pair[1].x.clone()),
+            x0: a0 - m0 * (a1 - a0) / (m1 - m0),
+        });
     }
     Ok(out)
 }

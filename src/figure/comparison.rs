@@ -12,7 +12,7 @@
 use super::format::{fixed, markdown_table, significant, MISSING};
 use super::spec::{Cell, ComparisonSpec, RowSpec};
 use super::FigureError;
-use crate::campaign::summarise::{grouped, Point, Query};
+use crate::campaign::summarise::Point;
 use std::path::Path;
 
 /// One row's summary: its points by x.
@@ -69,18 +69,7 @@ fn summarise(dir: &Path, row: &RowSpec) -> Result<Option<Summary>, FigureError> 
         return Ok(None);
     }
     let (x, y) = (key(dir, row, "x", &row.x)?, key(dir, row, "y", &row.y)?);
-    let dirs = [folder.as_path()];
-    let q = Query {
-        dirs: &dirs,
-        x,
-        y,
-        group: None,
-        period: row.period,
-    };
-    let groups = grouped(&q).map_err(|e| FigureError::Runs {
-        file: e.file,
-        message: e.message,
-    })?;
+    let groups = super::summarise(dir, std::slice::from_ref(&row.runs), x, y, None, row.period)?;
     let points = groups.into_iter().flat_map(|(_, p)| p).collect();
     Ok(Some(Summary { points }))
 }
@@ -92,12 +81,14 @@ fn key<'a>(
     name: &str,
     value: &'a Option<String>,
 ) -> Result<&'a str, FigureError> {
-    value.as_deref().ok_or_else(|| FigureError::Spec {
-        file: dir.join(super::FIGURE_FILE).display().to_string(),
-        message: format!(
-            "row {:?}: no `{name}`, and no baseline above it sets one",
-            row.label
-        ),
+    value.as_deref().ok_or_else(|| {
+        super::spec_error(
+            dir,
+            format!(
+                "row {:?}: no `{name}`, and no baseline above it sets one",
+                row.label
+            ),
+        )
     })
 }
 

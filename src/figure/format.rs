@@ -58,6 +58,22 @@ pub fn fixed(x: f64, decimals: usize) -> String {
     format!("{x:.decimals$}")
 }
 
+/// `m ± c (n)` with `decimals` fixed decimals, `m (n)` without a half-width (one run).
+pub fn mean_ci_n(mean: f64, ci95: Option<f64>, n: usize, decimals: usize) -> String {
+    match ci95 {
+        Some(c) => format!("{} ± {} ({n})", fixed(mean, decimals), fixed(c, decimals)),
+        None => format!("{} ({n})", fixed(mean, decimals)),
+    }
+}
+
+/// `x` rounded to `decimals` decimals as `round(x · 10^d) / 10^d` (half away from zero),
+/// written in the shortest form that reads back the same double, trailing zeros dropped:
+/// jq's `. * 1e4 | round / 1e4` and its number printing, which the figure scripts used.
+pub fn rounded(x: f64, decimals: i32) -> String {
+    let k = 10f64.powi(decimals);
+    format!("{}", (x * k).round() / k)
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -104,6 +120,27 @@ mod tests {
     fn markdown_tables_have_a_head_a_rule_and_rows() {
         let t = markdown_table(&["a".into(), "b".into()], &[vec!["1".into(), "2".into()]]);
         assert_eq!(t, "| a | b |\n|---|---|\n| 1 | 2 |\n");
+    }
+
+    /// jq 1.6's `. * k | round / k` of each value, printed by jq on this machine
+    /// (`jq -n '18.157499116297725 | . * 100 | round / 100'` and so on).
+    #[test]
+    fn rounded_matches_jq() {
+        assert_eq!(rounded(18.157499116297725, 2), "18.16");
+        assert_eq!(rounded(5.999, 1), "6");
+        assert_eq!(rounded(7.20424666985174, 2), "7.2");
+        assert_eq!(rounded(0.75284, 4), "0.7528");
+        assert_eq!(rounded(-2.5, 0), "-3");
+        assert_eq!(rounded(1.2345, 3), "1.235");
+    }
+
+    #[test]
+    fn mean_ci_n_writes_the_interval_only_with_one() {
+        assert_eq!(
+            mean_ci_n(0.09094, Some(0.00479), 3, 4),
+            "0.0909 ± 0.0048 (3)"
+        );
+        assert_eq!(mean_ci_n(0.0114, None, 1, 4), "0.0114 (1)");
     }
 
     #[test]

@@ -4,10 +4,16 @@
 //! writes them; [`report`] pastes them into VALIDATION.md and checks the pasted copies.
 
 pub mod comparison;
+pub mod crossings;
+pub mod fits;
 pub mod format;
+pub mod grid;
+pub mod points;
 pub mod report;
 pub mod spec;
 pub mod sweep;
+
+use crate::campaign::summarise::{grouped, Point, Query};
 
 use std::path::{Path, PathBuf};
 
@@ -50,7 +56,86 @@ pub fn tables(dir: &Path) -> Result<Vec<(PathBuf, String)>, FigureError> {
         .sweep
         .iter()
         .map(|t| Ok((dir.join(&t.file), sweep::render(dir, t)?)));
-    comparisons.chain(sweeps).collect()
+    let others = figure.table.iter().map(|t| {
+        let text = match t {
+            spec::TableSpec::Grid(g) => grid::render(dir, g)?,
+            spec::TableSpec::SlopeCrossings(c) => crossings::render(dir, c)?,
+            spec::TableSpec::Points(p) => points::render(dir, p)?,
+            spec::TableSpec::Fit(f) => fits::render(dir, f)?,
+        };
+        Ok((dir.join(t.file()), text))
+    });
+    let made: Vec<(PathBuf, String)> = comparisons
+        .chain(sweeps)
+        .chain(others)
+        .collect::<Result<_, _>>()?;
+    Ok(joined(made))
+}
+
+/// The tables with those that name one file joined into it by a blank line, in order; an
+/// empty table (a fit with too few runs yet) is left out of its file.
+fn joined(made: Vec<(PathBuf, String)>) -> Vec<(PathBuf, String)> {
+    let mut out: Vec<(PathBuf, String)> = Vec::new();
+    for (path, text) in made {
+        match out.iter_mut().find(|(p, _)| *p == path) {
+            Some(_) if text.is_empty() => {}
+            Some((_, t)) if t.is_empty() => *t = text,
+            Some((_, t)) => {
+                t.push('\n');
+                t.push_str(&text);
+            }
+            None => out.push((path, text)),
+        }
+    }
+    out
+}
+
+/// The points of `y` against `x` (per `group`) from the pooled campaign folders `runs`
+/// under `dir` (`campaign::summarise::grouped`), a folder's error naming its file.
+pub fn summarise(
+    dir: &Path,
+    runs: &[String],
+    x: &str,
+    y: &str,
+    group: Option<&str>,
+    period: Option<usize>,
+) -> Result<Vec<(String, Vec<Point>)>, FigureError> {
+    with_query(
+        dir,
+        runs,
+        Query {
+            dirs: &[],
+            x,
+            y,
+            group,
+            period,
+        },
+        grouped,
+    )
+}
+
+/// `f` of the query `q` over the pooled campaign folders `runs` under `dir` (`q.dirs` is
+/// replaced by them), its error naming the folder's file.
+pub fn with_query<T>(
+    dir: &Path,
+    runs: &[String],
+    q: Query,
+    f: impl FnOnce(&Query) -> Result<T, crate::campaign::expand::CampaignError>,
+) -> Result<T, FigureError> {
+    let folders: Vec<PathBuf> = runs.iter().map(|r| dir.join(r)).collect();
+    let dirs: Vec<&Path> = folders.iter().map(|p| p.as_path()).collect();
+    f(&Query { dirs: &dirs, ..q }).map_err(|e| FigureError::Runs {
+        file: e.file,
+        message: e.message,
+    })
+}
+
+/// An error in `dir`'s figure.toml.
+pub fn spec_error(dir: &Path, message: String) -> FigureError {
+    FigureError::Spec {
+        file: dir.join(FIGURE_FILE).display().to_string(),
+        message,
+    }
 }
 
 /// Writes every table of the figure in `dir`, and returns their paths.
@@ -63,4 +148,30 @@ pub fn write(dir: &Path) -> Result<Vec<PathBuf>, FigureError> {
         })?;
     }
     Ok(made.into_iter().map(|(p, _)| p).collect())
+}
+
+/// Points for the unit tests.
+#[cfg(test)]
+pub(crate) mod testing {
+    use crate::campaign::summarise::Point;
+    use crate::observe::stats::mean_ci;
+
+    /// A point at `x` of named runs `(name, value)`, with their mean and 95 % half-width.
+    pub fn point(x: &str, runs: &[(&str, f64)]) -> Point {
+        let values: Vec<f64> = runs.iter().map(|r| r.1).collect();
+        let (mean, ci95) = mean_ci(&values);
+        Point {
+            x: x.into(),
+            runs: runs.iter().map(|r| r.0.to_string()).collect(),
+            values,
+            mean,
+            ci95,
+        }
+    }
+
+    /// A point at `x` of unnamed runs.
+    pub fn unnamed(x: &str, values: &[f64]) -> Point {
+        let runs: Vec<(&str, f64)> = values.iter().map(|&v| ("", v)).collect();
+        point(x, &runs)
+    }
 }

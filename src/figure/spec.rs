@@ -13,6 +13,248 @@ pub struct FigureFile {
     /// The sweep tables ([`super::sweep`]).
     #[serde(default)]
     pub sweep: Vec<SweepSpec>,
+    /// The other tables, by `kind` ([`TableSpec`]).
+    #[serde(default)]
+    pub table: Vec<TableSpec>,
+}
+
+/// A table of one of the kinds below, tagged by `kind`. Tables that name one file are
+/// joined by a blank line, in the order they are listed.
+#[derive(Debug, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum TableSpec {
+    /// A row per group value, a column per x value: mean ± 95 % half-width (n) of `y`
+    /// ([`super::grid`]).
+    Grid(GridSpec),
+    /// A row per group value: where the line of `y` against tan x (x a slope in degrees)
+    /// crosses zero, over every run or over an x range, and between the slopes whose
+    /// means change sign ([`super::crossings`]).
+    SlopeCrossings(CrossingsSpec),
+    /// A row per point (group and x value) of `y`, its columns typed cells that may read
+    /// other columns at the same point ([`super::points`]).
+    Points(PointsSpec),
+    /// A fit over every run (eq 3.18, or a line's zero crossing), a row per parameter
+    /// with its value ± 95 % half-width and the seed's ([`super::fits`]).
+    Fit(FitSpec),
+}
+
+impl TableSpec {
+    /// The Markdown file it writes, relative to figure.toml.
+    pub fn file(&self) -> &str {
+        match self {
+            TableSpec::Grid(t) => &t.file,
+            TableSpec::SlopeCrossings(t) => &t.file,
+            TableSpec::Points(t) => &t.file,
+            TableSpec::Fit(t) => &t.file,
+        }
+    }
+}
+
+/// Which runs a table reads: pooled campaign folders (relative to figure.toml), the swept
+/// key `x`, optionally a second key `group`, and one period (else the non-transient ones).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Source {
+    pub runs: Vec<String>,
+    pub x: String,
+    pub group: Option<String>,
+    pub period: Option<usize>,
+}
+
+/// A grid table: the corner's head, then a column head per x value (`column` with `{x}`
+/// replaced by the value as results.csv spells it).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GridSpec {
+    pub file: String,
+    pub from: Source,
+    /// The results.csv column summarised over seeds.
+    pub y: String,
+    /// Fixed decimals of the mean and the half-width.
+    pub decimals: usize,
+    /// The head of the group column.
+    pub corner: String,
+    /// What a group cell appends to the value (e.g. "°").
+    #[serde(default)]
+    pub group_suffix: String,
+    /// The head of an x column, `{x}` replaced by the value.
+    pub column: String,
+}
+
+/// A slope-crossings table.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct CrossingsSpec {
+    pub file: String,
+    /// `from.x` must be an angle in degrees (its last dotted segment ends in `_deg`).
+    pub from: Source,
+    pub y: String,
+    #[serde(default)]
+    pub group_suffix: String,
+    pub header: Vec<String>,
+    pub columns: Vec<CrossingCell>,
+}
+
+/// A fit table. `{n}` in a head or a label is the number of runs fitted.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FitSpec {
+    pub file: String,
+    /// Every run is fitted, over all groups.
+    pub from: Source,
+    pub y: String,
+    pub fit: FitLaw,
+    /// Only the runs with LO ≤ x ≤ HI (x in its own units).
+    pub x_range: Option<[f64; 2]>,
+    /// Decimals of the values, rounded and written as jq did (`format::rounded`).
+    pub decimals: i32,
+    /// The seed CSV the rows' `seed` quantities are read from (as in [`PointsSpec`]).
+    pub seed: Option<String>,
+    pub header: Vec<String>,
+    pub rows: Vec<FitRow>,
+}
+
+/// What a fit table fits.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum FitLaw {
+    /// Eq 3.18 (`observe::fit::eq_3_18`): parameters `k`, `k_a`, `a_crit`.
+    #[serde(rename = "eq_3_18")]
+    Eq318,
+    /// The line y = intercept + slope x and its zero crossing (`observe::fit::zero_crossing`):
+    /// parameters `x0` (with its interval), `slope`, `intercept`.
+    ZeroCrossing,
+}
+
+/// A fit table's row: the parameter, its label, and the seed's quantity.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FitRow {
+    pub parameter: String,
+    pub label: String,
+    /// A quantity of the seed CSV with no group and no x; `—` without.
+    pub seed: Option<String>,
+}
+
+/// A points table.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PointsSpec {
+    pub file: String,
+    pub from: Source,
+    /// The results.csv column whose points (group, x) are the rows, in group then x order.
+    pub y: String,
+    /// The x of the flat case the ratios divide by (within the row's group).
+    #[serde(default)]
+    pub flat: f64,
+    /// The seed's values, a CSV relative to figure.toml with the columns `section` (where
+    /// the seed gives it), `quantity`, `group` (empty: every group), `x` and `value`.
+    pub seed: Option<String>,
+    pub header: Vec<String>,
+    pub columns: Vec<PointCell>,
+}
+
+/// A points column, tagged by `cell`. `decimals` are fixed decimals; `magnitude` writes
+/// |v| (an offshore velocity as a speed).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(tag = "cell", rename_all = "snake_case", deny_unknown_fields)]
+pub enum PointCell {
+    /// The group value, with `suffix`.
+    Group {
+        #[serde(default)]
+        suffix: String,
+    },
+    /// The x value, with `suffix`.
+    X {
+        #[serde(default)]
+        suffix: String,
+    },
+    /// The mean over seeds of `y` at the point.
+    Mean {
+        y: String,
+        decimals: usize,
+        #[serde(default)]
+        magnitude: bool,
+    },
+    /// `m ± c (n)` of `y` at the point.
+    MeanCiN {
+        y: String,
+        decimals: usize,
+        #[serde(default)]
+        magnitude: bool,
+    },
+    /// The mean of `y` over the mean at the flat x of the same group.
+    OverFlat { y: String, decimals: usize },
+    /// Per seed, each run's `y` over the flat run of its group and seed: mean ± 95 %
+    /// half-width over seeds.
+    PairedOverFlat { y: String, decimals: usize },
+    /// Eq 4.13's onset: the flat bed's mean `y` (a velocity) times u_c/u_c0 = √(θc/θc0) at
+    /// the along-flow slope x degrees (α = 0), angle of repose `repose_deg`.
+    #[serde(rename = "eq_4_13_onset")]
+    Eq413Onset {
+        y: String,
+        decimals: usize,
+        #[serde(default)]
+        magnitude: bool,
+        repose_deg: f64,
+    },
+    /// Eq 3.18, k ⟨u³⟩ + K_a (a_spike − a_crit)⁺, at the point's mean `u3` and `a_spike`
+    /// columns, with the constants given.
+    #[serde(rename = "eq_3_18")]
+    Eq318 {
+        u3: String,
+        a_spike: String,
+        k: f64,
+        k_a: f64,
+        a_crit: f64,
+        decimals: usize,
+    },
+    /// The seed's `quantity` at the point (the seed CSV), as written there unless
+    /// `decimals` is given.
+    Seed {
+        quantity: String,
+        decimals: Option<usize>,
+        #[serde(default)]
+        magnitude: bool,
+    },
+}
+
+/// A slope-crossings column: `group`; `line` (the line over every run: its crossing in
+/// degrees with the 95 % interval, and n), `line@LO..HI` (the same over the runs with
+/// LO ≤ x ≤ HI degrees); `brackets` (each crossing between neighbouring slopes whose means
+/// change sign, with the two slopes).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(try_from = "String")]
+pub enum CrossingCell {
+    Group,
+    Line(Option<(f64, f64)>),
+    Brackets,
+}
+
+impl TryFrom<String> for CrossingCell {
+    type Error = String;
+
+    fn try_from(s: String) -> Result<Self, String> {
+        let bad = || format!("column {s:?}: allowed group, line, line@LO..HI (degrees), brackets");
+        match s.split_once('@') {
+            None if s == "group" => Ok(CrossingCell::Group),
+            None if s == "line" => Ok(CrossingCell::Line(None)),
+            None if s == "brackets" => Ok(CrossingCell::Brackets),
+            Some(("line", range)) => {
+                let (lo, hi) = range.split_once("..").ok_or_else(bad)?;
+                let (lo, hi) = (
+                    lo.parse::<f64>().map_err(|_| bad())?,
+                    hi.parse::<f64>().map_err(|_| bad())?,
+                );
+                if lo <= hi {
+                    Ok(CrossingCell::Line(Some((lo, hi))))
+                } else {
+                    Err(format!("column {s:?}: LO must not exceed HI"))
+                }
+            }
+            _ => Err(bad()),
+        }
+    }
 }
 
 /// One sweep table: a row per value of `x` in the pooled folders `runs`.
@@ -252,5 +494,19 @@ mod tests {
         assert_eq!(Cell::try_from("ratio".to_string()), Ok(Cell::Ratio(None)));
         assert!(Cell::try_from("label@1".to_string()).is_err());
         assert!(Cell::try_from("mean".to_string()).is_err());
+    }
+
+    #[test]
+    fn crossing_columns_parse_their_range() {
+        let parse = |s: &str| CrossingCell::try_from(s.to_string());
+        assert_eq!(
+            parse("line@-7..7"),
+            Ok(CrossingCell::Line(Some((-7.0, 7.0))))
+        );
+        assert_eq!(parse("line"), Ok(CrossingCell::Line(None)));
+        assert_eq!(parse("brackets"), Ok(CrossingCell::Brackets));
+        assert!(parse("line@7..-7").is_err());
+        assert!(parse("line@-7").is_err());
+        assert!(parse("group@1").is_err());
     }
 }

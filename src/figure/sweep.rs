@@ -6,10 +6,10 @@
 //! shares its bed: the mean and 95 % half-width over seeds of those ratios take out the
 //! bed-to-bed scatter that a ratio of two means carries (spec/figures.md).
 
-use super::format::{fixed, markdown_table, MISSING};
+use super::format::{fixed, markdown_table, mean_ci_n, MISSING};
 use super::spec::{Reference, SweepCell, SweepColumn, SweepSpec};
 use super::FigureError;
-use crate::campaign::summarise::{grouped, Point, Query};
+use crate::campaign::summarise::Point;
 use crate::observe::stats::mean_ci;
 use crate::theory::bed_frame::Slope;
 use crate::theory::input::SubmergedGrain;
@@ -82,29 +82,30 @@ pub fn paired_over_flat(point: &Point, flat: &Point) -> Vec<f64> {
         .collect()
 }
 
+/// `m ± c` (`decimals` fixed) over seeds of [`paired_over_flat`]'s ratios of `point` to
+/// `flat`, `m` for one seed, `—` without a pair.
+pub fn paired_cell(point: Option<&Point>, flat: Option<&Point>, decimals: usize) -> String {
+    let ratios = match (point, flat) {
+        (Some(p), Some(f)) => paired_over_flat(p, f),
+        _ => Vec::new(),
+    };
+    if ratios.is_empty() {
+        return MISSING.into();
+    }
+    match mean_ci(&ratios) {
+        (m, Some(ci)) => format!("{} ± {}", fixed(m, decimals), fixed(ci, decimals)),
+        (m, None) => fixed(m, decimals),
+    }
+}
+
 /// The table as Markdown from the pooled campaign folders under `dir`.
 pub fn render(dir: &Path, spec: &SweepSpec) -> Result<String, FigureError> {
-    let spec_err = |m: String| FigureError::Spec {
-        file: dir.join(super::FIGURE_FILE).display().to_string(),
-        message: m,
-    };
-    let folders: Vec<_> = spec.runs.iter().map(|r| dir.join(r)).collect();
-    let dirs: Vec<&Path> = folders.iter().map(|p| p.as_path()).collect();
-    let q = Query {
-        dirs: &dirs,
-        x: &spec.x,
-        y: &spec.y,
-        group: None,
-        period: spec.period,
-    };
-    let points: Vec<Point> = grouped(&q)
-        .map_err(|e| FigureError::Runs {
-            file: e.file,
-            message: e.message,
-        })?
-        .into_iter()
-        .flat_map(|(_, p)| p)
-        .collect();
+    let spec_err = |m: String| super::spec_error(dir, m);
+    let points: Vec<Point> =
+        super::summarise(dir, &spec.runs, &spec.x, &spec.y, None, spec.period)?
+            .into_iter()
+            .flat_map(|(_, p)| p)
+            .collect();
     let number = |p: &Point| {
         p.x.parse::<f64>()
             .map_err(|_| spec_err(format!("{} = {:?} is not a number", spec.x, p.x)))
@@ -151,30 +152,12 @@ fn cell(
     let d = c.decimals;
     Some(match c.cell {
         SweepCell::X => format!("{}{suffix}", p.x),
-        SweepCell::MeanCiN => match p.ci95 {
-            Some(ci) => format!(
-                "{} ± {} ({})",
-                fixed(p.mean, d),
-                fixed(ci, d),
-                p.values.len()
-            ),
-            None => format!("{} ({})", fixed(p.mean, d), p.values.len()),
-        },
+        SweepCell::MeanCiN => mean_ci_n(p.mean, p.ci95, p.values.len(), d),
         SweepCell::ThetaC => fixed(stand?.theta_c, d),
         SweepCell::Reference => fixed(stand?.value, d),
         SweepCell::OverReference => fixed(p.mean / stand?.value, d),
         SweepCell::OverFlat => flat.map_or(MISSING.into(), |f| fixed(p.mean / f.mean, d)),
-        SweepCell::PairedOverFlat => {
-            let ratios = flat.map(|f| paired_over_flat(p, f)).unwrap_or_default();
-            if ratios.is_empty() {
-                MISSING.into()
-            } else {
-                match mean_ci(&ratios) {
-                    (m, Some(ci)) => format!("{} ± {}", fixed(m, d), fixed(ci, d)),
-                    (m, None) => fixed(m, d),
-                }
-            }
-        }
+        SweepCell::PairedOverFlat => paired_cell(Some(p), flat, d),
         SweepCell::ReferenceOverFlat => fixed(stand?.value / stand_flat?.value, d),
     })
 }
@@ -183,17 +166,7 @@ fn cell(
 mod tests {
     use super::*;
 
-    fn point(x: &str, runs: &[(&str, f64)]) -> Point {
-        let values: Vec<f64> = runs.iter().map(|r| r.1).collect();
-        let (mean, ci95) = mean_ci(&values);
-        Point {
-            x: x.into(),
-            runs: runs.iter().map(|r| r.0.to_string()).collect(),
-            values,
-            mean,
-            ci95,
-        }
-    }
+    use crate::figure::testing::point;
 
     /// By hand: seeds 1 and 3 have flat runs (2.0 and 4.0), seed 2 has none; the ratios
     /// are 3/2 and 2/4, in the point's run order.

@@ -8,8 +8,9 @@
 # crossing interpolated between the two slopes whose means change sign. fit-within-7.json:
 # the same fit over the runs with |β| ≤ 7° only (`--fit-x-range`), where the seed calls the
 # response close to linear (its line extrapolates where no run on that range changes sign).
-# table.md: both as Markdown, for VALIDATION.md. The y label names the runs' κ_l (eq 3.11's
-# mixing_length_constant: 0.41 unless the scenes set it; spec/fluid.md).
+# The y label names the runs' κ_l (eq 3.11's mixing_length_constant: 0.41 unless the scenes
+# set it; spec/fluid.md). table.md (both as Markdown, for VALIDATION.md) is made by `surfdem
+# figure campaign/transport/fig-2.3` from figure.toml (spec/figures.md).
 #   bash campaign/transport/fig-2.3/figure.sh BINARY OUT [DEST]
 # OUT: the --out folder of campaign.toml, or of a sweep of the same keys such as
 # fig-4.6/sawtooth-1.25.toml (running or finished; a β = 0 point must have finished: φ = 0's,
@@ -25,36 +26,6 @@ table_and_fit "$bin" "$out" "$dest" $x $group $y \
   phi_deg,beta_deg,tan_beta,net_flux_mean,net_flux_ci95,n zero-crossing
 "$bin" campaign --summarise "$out" --x $x --group $group --y $y --fit zero-crossing \
   --fit-x-range=-7,7 | jq '.fit' > "$dest/fit-within-7.json"
-# table.md: the summary (mean ± 95 % CI (n) per waveform and slope), then the crossings.
-{
-  betas=$(awk -F, 'NR > 1 { print $2 }' "$dest/summary.csv" | sort -gu | tr '\n' ' ')
-  printf '| φ |'; for b in $betas; do printf ' β = %s° |' "$b"; done; echo
-  printf '|---|'; for b in $betas; do printf -- '---|'; done; echo
-  awk -F, -v betas="$betas" '
-    NR > 1 {
-      v = sprintf("%.4f", $4); if ($5 != "") v = v sprintf(" ± %.4f", $5)
-      cell[$1, $2] = v " (" $6 ")"; if (!($1 in seen)) { seen[$1] = 1; order[++n] = $1 }
-    }
-    END {
-      split(betas, b, " ")
-      for (i = 1; i <= n; i++) {
-        line = "| " order[i] "° |"
-        for (j = 1; j in b; j++) line = line " " ((order[i], b[j]) in cell ? cell[order[i], b[j]] : "—") " |"
-        print line
-      }
-    }' "$dest/summary.csv"
-  echo
-  echo "| φ | line over every run: crossing (95 % interval), n | over \|β\| ≤ 7° | between the slopes whose means change sign |"
-  echo "|---|---|---|---|"
-  jq -r --slurpfile within "$dest/fit-within-7.json" '
-    def r(k): . * k | round / k;
-    def crossing: if .x0_deg then "\(.x0_deg | r(100))° (\(.x0_deg_interval | map(r(10)) |
-      join("° to "))°), n = \(.n)" else "— (n = \(.n))" end;
-    .lines[] | . as $all | ($within[0].lines[] | select(.group == $all.group)) as $in |
-    "| \(.group)° | \($all | crossing) | \($in | crossing) | \(if (.brackets | length) > 0
-      then [.brackets[] | "\(.x0_deg | r(100))° (\(.between | join("° to "))°)"] | join(", ")
-      else "none" end) |"' "$dest/fit.json"
-} > "$dest/table.md"
 flat=$(awk -F, 'NR > 1 && $2 == 0 { print $1, $4 }' "$dest/summary.csv" | sort -g | head -n 1)
 [ -n "$flat" ] || { echo "figure.sh: no finished beta = 0 run in $out" >&2; exit 2; }
 read -r phi0 q0 <<< "$flat"

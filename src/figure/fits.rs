@@ -1,0 +1,197 @@
+//! A fit table: one fit over every run of the folders (no groups), a row per parameter with
+//! its value and 95 % half-width t(0.975, dof) · se, beside the seed's value: eq 3.18's k,
+//! K_a and a_crit (seed Fig. 3.8, `observe::fit::eq_3_18`), or a line's zero crossing and
+//! slope (Fig. 3.7's minimum impulse, `observe::fit::zero_crossing`). These are the fits
+//! `surfdem campaign --summarise --fit` writes as JSON; a `from.group` only orders the runs
+//! (every group's are fitted together). With too few runs for the fit the
+//! table is left out (its file keeps the other tables).
+
+use super::format::{markdown_table, rounded, MISSING};
+use super::points::{seed_constant, seed_file};
+use super::spec::{FitLaw, FitSpec};
+use super::FigureError;
+use crate::campaign::summarise::{eq_3_18_fit, group_crossing, grouped, within, Query};
+use crate::observe::stats::t975;
+use std::path::Path;
+
+/// A fitted parameter: its value and 95 % half-width, where the fit gives one.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Parameter {
+    pub value: f64,
+    pub ci95: Option<f64>,
+}
+
+/// The fit's parameters by name and the runs fitted; `None` when the runs fix no fit yet.
+type Fitted = Option<(Vec<(&'static str, Parameter)>, usize)>;
+
+/// The table as Markdown from the campaign folders under `dir`; empty with too few runs.
+pub fn render(dir: &Path, spec: &FitSpec) -> Result<String, FigureError> {
+    let f = &spec.from;
+    let spec_err = |m: String| super::spec_error(dir, m);
+    let q = Query {
+        dirs: &[],
+        x: &f.x,
+        y: &spec.y,
+        group: f.group.as_deref(),
+        period: f.period,
+    };
+    let law = spec.fit;
+    let range = spec.x_range.map(|[lo, hi]| (lo, hi));
+    let fitted: Fitted = super::with_query(dir, &f.runs, q, |q| {
+        let mut groups = grouped(q)?;
+        if let Some(r) = range {
+            groups =
+                within(&groups, q.x, r).map_err(|m| crate::campaign::expand::CampaignError {
+                    file: q.dirs[0].join("results.csv").display().to_string(),
+                    message: m,
+                })?;
+        }
+        fit(law, q, &groups)
+    })?;
+    let Some((parameters, n)) = fitted else {
+        return Ok(String::new());
+    };
+    let seed = seed_file(dir, spec.seed.as_ref())?;
+    let header: Vec<String> = spec
+        .header
+        .iter()
+        .map(|h| h.replace("{n}", &n.to_string()))
+        .collect();
+    let mut rows = Vec::new();
+    for row in &spec.rows {
+        let p = parameters
+            .iter()
+            .find(|(name, _)| *name == row.parameter)
+            .map(|(_, p)| *p)
+            .ok_or_else(|| {
+                let names: Vec<&str> = parameters.iter().map(|(n, _)| *n).collect();
+                spec_err(format!(
+                    "fit row {:?}: no parameter {:?} (allowed {})",
+                    row.label,
+                    row.parameter,
+                    names.join(", ")
+                ))
+            })?;
+        let seed_cell = row
+            .seed
+            .as_deref()
+            .and_then(|q| seed_constant(&seed, q))
+            .map_or(MISSING.to_string(), |s| s.value.clone());
+        rows.push(vec![
+            row.label.replace("{n}", &n.to_string()),
+            value(p, spec.decimals),
+            seed_cell,
+        ]);
+    }
+    Ok(markdown_table(&header, &rows))
+}
+
+/// `v ± c`, each rounded to `decimals` as jq did; `v` without a half-width.
+pub fn value(p: Parameter, decimals: i32) -> String {
+    match p.ci95 {
+        Some(c) => format!("{} ± {}", rounded(p.value, decimals), rounded(c, decimals)),
+        None => rounded(p.value, decimals),
+    }
+}
+
+/// The law's parameters over every run of `groups`.
+fn fit(
+    law: FitLaw,
+    q: &Query,
+    groups: &[(String, Vec<crate::campaign::summarise::Point>)],
+) -> Result<Fitted, crate::campaign::expand::CampaignError> {
+    let with_ci = |value: f64, se: f64, dof: usize| Parameter {
+        value,
+        ci95: t975(dof).map(|t| t * se),
+    };
+    Ok(match law {
+        FitLaw::Eq318 => match eq_3_18_fit(q, groups)? {
+            (Ok(f), n) => Some((
+                vec![
+                    ("k", with_ci(f.k, f.standard_errors[0], f.dof)),
+                    ("k_a", with_ci(f.k_a, f.standard_errors[1], f.dof)),
+                    ("a_crit", with_ci(f.a_crit, f.standard_errors[2], f.dof)),
+                ],
+                n,
+            )),
+            (Err(_), _) => None,
+        },
+        FitLaw::ZeroCrossing => {
+            let points: Vec<_> = groups.iter().flat_map(|(_, ps)| ps.clone()).collect();
+            let c = group_crossing(&points, q.x).map_err(|m| {
+                crate::campaign::expand::CampaignError {
+                    file: q.dirs[0].join("results.csv").display().to_string(),
+                    message: m,
+                }
+            })?;
+            match c.line {
+                Ok(l) => {
+                    let bare = |value| Parameter { value, ci95: None };
+                    Some((
+                        vec![
+                            ("x0", with_ci(l.x0, l.standard_error, l.dof)),
+                            ("slope", bare(l.line.slope)),
+                            ("intercept", bare(l.line.intercept)),
+                        ],
+                        c.n,
+                    ))
+                }
+                Err(_) => None,
+            }
+        }
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// As jq wrote Fig. 3.8's cells: 0.75284 ± 0.06163 to 4 decimals, a bare slope to 3.
+    #[test]
+    fn values_round_as_jq_did() {
+        let p = Parameter {
+            value: 0.752_84,
+            ci95: Some(0.061_63),
+        };
+        assert_eq!(value(p, 4), "0.7528 ± 0.0616");
+        let slope = Parameter {
+            value: 1.963_7,
+            ci95: None,
+        };
+        assert_eq!(value(slope, 3), "1.964");
+    }
+
+    /// By hand: y = 2 (x − 1.5) ± 0.1 at x = 1 and x = 3 (two runs each): the line is
+    /// intercept a = −3, slope b = 2, x0 = 1.5; s² = 4 × 0.01 / (4 − 2) = 0.02. With x̄ = 2,
+    /// Sxx = 4: var a = s² (1/4 + x̄²/Sxx) = 0.025, var b = s²/Sxx = 0.005, cov = −s² x̄/Sxx
+    /// = −0.01. The delta method with g = (−1/b, a/b²) = (−0.5, −0.75): var x0 = 0.25 ·
+    /// 0.025 + 2 · 0.375 · (−0.01) + 0.5625 · 0.005 = 0.0015625, and the half-width is
+    /// t(0.975, 2) √var x0 = 4.303 × 0.0395. The tolerance is rounding (1e-12).
+    #[test]
+    fn the_zero_crossing_fit_gives_x0_with_its_interval_and_the_bare_slope() {
+        use crate::figure::testing::unnamed as point;
+        let groups = vec![(
+            String::new(),
+            vec![point("1", &[-0.9, -1.1]), point("3", &[3.1, 2.9])],
+        )];
+        let q = Query {
+            dirs: &[],
+            x: "u",
+            y: "q",
+            group: None,
+            period: None,
+        };
+        let (params, n) = fit(FitLaw::ZeroCrossing, &q, &groups).unwrap().unwrap();
+        assert_eq!(n, 4);
+        let get = |k: &str| params.iter().find(|p| p.0 == k).unwrap().1;
+        assert!((get("x0").value - 1.5).abs() < 1e-12);
+        assert!((get("slope").value - 2.0).abs() < 1e-12 && get("slope").ci95.is_none());
+        assert!((get("intercept").value + 3.0).abs() < 1e-12);
+        let se = 0.001_562_5_f64.sqrt();
+        let h = get("x0").ci95.unwrap();
+        assert!((h - 4.303 * se).abs() < 1e-12, "{h}");
+        // Too few runs: no table.
+        let one = vec![(String::new(), vec![point("1", &[1.0, 2.0])])];
+        assert!(fit(FitLaw::ZeroCrossing, &q, &one).unwrap().is_none());
+    }
+}
