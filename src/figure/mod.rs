@@ -142,10 +142,15 @@ pub fn spec_error(dir: &Path, message: String) -> FigureError {
 pub fn write(dir: &Path) -> Result<Vec<PathBuf>, FigureError> {
     let made = tables(dir)?;
     for (path, text) in &made {
-        crate::io::write_atomic(path, text).map_err(|e| FigureError::Write {
+        let err = |e: std::io::Error| FigureError::Write {
             file: path.display().to_string(),
             message: e.to_string(),
-        })?;
+        };
+        // A table in a folder of its own (e.g. kappa-1/table.md) may be its first.
+        if let Some(parent) = path.parent() {
+            std::fs::create_dir_all(parent).map_err(err)?;
+        }
+        crate::io::write_atomic(path, text).map_err(err)?;
     }
     Ok(made.into_iter().map(|(p, _)| p).collect())
 }
