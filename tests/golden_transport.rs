@@ -80,69 +80,95 @@ fn render(name: &str, text: &str) -> String {
     )
 }
 
-fn snapshot(name: &str, phi_deg: f64, beta_deg: f64, bed: Bed) {
-    let mut scene = settled_scene(phi_deg, beta_deg, bed, MATERIAL);
-    if let Bed::Composites = bed {
+/// The scene of snapshot `name` (see the tests below).
+fn golden_scene(phi_deg: f64, beta_deg: f64, bed: Bed) -> String {
+    let scene = settled_scene(phi_deg, beta_deg, bed, MATERIAL);
+    match bed {
         // 4 ms sampled every 1 ms: chosen when a composite's coupled step cost ~60× a
         // sphere's; the closed-form slab volumes make it 2.2× (spec/fast-path.md), and
         // the snapshot keeps its length (a longer run would be another re-baseline).
-        scene = scene
+        Bed::Composites => scene
             .replace("duration_s = 0.01", "duration_s = 0.004")
-            .replace("output_interval_s = 0.002", "output_interval_s = 0.001");
+            .replace("output_interval_s = 0.002", "output_interval_s = 0.001"),
+        _ => scene,
     }
-    let text = render(name, &scene);
+}
+
+/// Every snapshot: its name, φ (deg), bed slope β (deg) and bed.
+const SNAPSHOTS: [(&str, f64, f64, Bed); 5] = [
+    ("transport_eq_2_1_phi_0", 0.0, 0.0, Bed::Spheres),
+    ("transport_eq_2_1_phi_45", 45.0, 0.0, Bed::Spheres),
+    ("transport_eq_2_1_phi_90", 90.0, 0.0, Bed::Spheres),
+    ("transport_eq_2_1_phi_90_slope_5", 90.0, 5.0, Bed::Spheres),
+    (
+        "transport_eq_2_1_phi_90_composites",
+        90.0,
+        0.0,
+        Bed::Composites,
+    ),
+];
+
+fn snapshot(k: usize) {
+    let (name, phi, beta, bed) = SNAPSHOTS[k];
+    let text = render(name, &golden_scene(phi, beta, bed));
     golden().bind(|| insta::assert_snapshot!(name, text));
 }
 
 #[test]
 fn transport_eq_2_1_phi_0() {
-    snapshot("transport_eq_2_1_phi_0", 0.0, 0.0, Bed::Spheres);
+    snapshot(0);
 }
 
 #[test]
 fn transport_eq_2_1_phi_45() {
-    snapshot("transport_eq_2_1_phi_45", 45.0, 0.0, Bed::Spheres);
+    snapshot(1);
 }
 
 #[test]
 fn transport_eq_2_1_phi_90() {
-    snapshot("transport_eq_2_1_phi_90", 90.0, 0.0, Bed::Spheres);
+    snapshot(2);
 }
 
 #[test]
 fn transport_eq_2_1_phi_90_slope_5_deg() {
-    snapshot("transport_eq_2_1_phi_90_slope_5", 90.0, 5.0, Bed::Spheres);
+    snapshot(3);
 }
 
 #[test]
 fn transport_eq_2_1_phi_90_composites() {
-    snapshot(
-        "transport_eq_2_1_phi_90_composites",
-        90.0,
-        0.0,
-        Bed::Composites,
-    );
+    snapshot(4);
 }
 
-/// The φ = 90° snapshots on spheres and on composites with `[run] threads = 2`: the same
-/// text, final-state hash included, as the committed one-thread snapshots.
-#[test]
-fn transport_eq_2_1_phi_90_on_two_threads() {
-    for (name, bed) in [
-        ("transport_eq_2_1_phi_90", Bed::Spheres),
-        ("transport_eq_2_1_phi_90_composites", Bed::Composites),
-    ] {
-        let mut scene =
-            settled_scene(90.0, 0.0, bed, MATERIAL).replacen("[run]\n", "[run]\nthreads = 2\n", 1);
-        if let Bed::Composites = bed {
-            scene = scene
-                .replace("duration_s = 0.01", "duration_s = 0.004")
-                .replace("output_interval_s = 0.002", "output_interval_s = 0.001");
-        }
-        assert!(scene.contains("threads = 2"));
-        let text = render(&format!("{name}_threads"), &scene);
-        assert_eq!(text, committed(name), "{name} on two threads");
+/// Every snapshot rendered with `[run] engine = ENGINE` and `threads = THREADS` is the
+/// committed one-thread fast-kernel text, final-state hash included (issue 33: both pair
+/// kernels and every thread count give the same bits).
+fn every_snapshot_with(engine: &str, threads: usize) {
+    for (name, phi, beta, bed) in SNAPSHOTS {
+        let setting = format!("[run]\nengine = \"{engine}\"\nthreads = {threads}\n");
+        let scene = golden_scene(phi, beta, bed).replacen("[run]\n", &setting, 1);
+        assert!(scene.contains(&setting), "{name}: no [run] table to set");
+        let text = render(&format!("{name}_{engine}_{threads}"), &scene);
+        assert_eq!(
+            text,
+            committed(name),
+            "{name}: {engine} kernel on {threads} threads"
+        );
     }
+}
+
+#[test]
+fn every_snapshot_under_the_reference_kernel_on_one_thread() {
+    every_snapshot_with("reference", 1);
+}
+
+#[test]
+fn every_snapshot_under_the_reference_kernel_on_two_threads() {
+    every_snapshot_with("reference", 2);
+}
+
+#[test]
+fn every_snapshot_under_the_fast_kernel_on_two_threads() {
+    every_snapshot_with("fast", 2);
 }
 
 /// The body of a committed snapshot (after insta's `---` header).

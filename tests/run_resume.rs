@@ -262,14 +262,16 @@ fn resume_with_live_contact_history_equals_uninterrupted() {
     );
 }
 
-/// The live-contact scene above stopped after 1 ms on one thread and resumed on two
-/// (`--threads 2`; the thread count is not state, spec/fast-path.md "Threads"): the
-/// outputs and the final state equal those of the unbroken run on one thread.
-#[test]
-fn resume_on_two_threads_equals_an_unbroken_run_on_one() {
-    let dir = scratch("resume_threads");
+/// The live-contact scene above, 4 ms, with `[run]` lines `run_lines` added, stopped after
+/// 1 ms on one thread and resumed on two (`--threads 2`; the thread count is not state,
+/// spec/fast-path.md "Threads"): the outputs and the final state equal those of the
+/// unbroken run on one thread. Returns the scratch folder.
+fn resumed_on_two_threads_matches(name: &str, run_lines: &str) -> std::path::PathBuf {
+    let dir = scratch(name);
     let text = settled_scene(90.0, 0.0, Bed::Spheres, MATERIAL)
-        .replace("duration_s = 0.01", "duration_s = 0.004");
+        .replace("duration_s = 0.01", "duration_s = 0.004")
+        .replacen("[run]\n", &format!("[run]\n{run_lines}"), 1);
+    assert!(text.contains(&format!("[run]\n{run_lines}")));
     std::fs::write(dir.join("s.toml"), text).unwrap();
     let [whole, _, resumed] = whole_and_resumed_with(&dir, "2000", &["--threads", "2"], |_| ());
     assert_same_outputs(
@@ -278,6 +280,13 @@ fn resume_on_two_threads_equals_an_unbroken_run_on_one() {
         &resumed,
         &["flux.csv", "profiles.csv", "trace.csv"],
     );
+    dir
+}
+
+/// The fast pair kernel (the default); and `--threads 0` is refused by name.
+#[test]
+fn resume_on_two_threads_equals_an_unbroken_run_on_one() {
+    let dir = resumed_on_two_threads_matches("resume_threads", "");
     let e = error(
         &dir,
         &["run", "--resume", "part", "--quiet", "--threads", "0"],
@@ -286,6 +295,12 @@ fn resume_on_two_threads_equals_an_unbroken_run_on_one() {
         e.contains("--threads 0 is out of range: allowed an integer from 1 to 64"),
         "{e}"
     );
+}
+
+/// The same under the reference pair kernel (issue 33: the resume tests pass under both).
+#[test]
+fn resume_under_the_reference_kernel_equals_an_unbroken_run() {
+    resumed_on_two_threads_matches("resume_reference", "engine = \"reference\"\n");
 }
 
 /// A damaged checkpoint is refused with a clear one-line error, never a panic: not a
