@@ -743,6 +743,52 @@ fn a_fit_over_a_range_and_the_crossing_between_the_slopes_around_it() {
             "{bad}: {e}"
         );
     }
+    let bad = line.replace("zero-crossing", "eq-9");
+    let e = error(&dir, &words(&bad));
+    assert!(
+        e.contains("--fit")
+            && e.contains(
+                "unknown fit \"eq-9\": allowed zero-crossing, eq-3.18, eq-4.2, ribberink"
+            ),
+        "{e}"
+    );
+}
+
+/// `--summarise … --fit ribberink` (Fig. 3.3): seven U_max whose two seeds sit at
+/// 2 R(u; θc = 0.08) ± 1 %, R the King-pulse stand-in under Ribberink's law: the means are
+/// 2 R, so the fit gives θc = 0.08 and m = 2 · 11 = 22 with no misfit; with m held at 11,
+/// a lower θc and a misfit. A key that is no U_max is refused by name.
+#[test]
+fn summarise_fits_ribberink_threshold_and_coefficient() {
+    use surfdem::theory::quasi_steady::king_ribberink_transport;
+    let dir = scratch("campaign_fit_ribberink");
+    let x = "forcing.king_half_sine.u_max_m_s";
+    let mut rows = format!("name,{x},seed,period,transient,onshore_transport_kg_m\n");
+    for u in [0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2] {
+        let y = 2.0 * king_ribberink_transport(u, 0.08).unwrap();
+        for (seed, f) in [(1, 1.01), (2, 0.99)] {
+            rows += &format!("r{u}-{seed},{u},{seed},0,false,{}\n", f * y);
+        }
+    }
+    std::fs::write(dir.join("results.csv"), &rows).unwrap();
+    let line = format!("campaign --summarise . --x {x} --y onshore_transport_kg_m --fit ribberink");
+    let v = ok(&dir, &words(&line));
+    let fit = &v["fit"]["lines"][0];
+    let num = |p: &str| fit.pointer(p).and_then(|n| n.as_f64()).unwrap_or(f64::NAN);
+    // The means are 2 R to rounding (1e-16); the search stops at 1e-9 of the θc range.
+    assert!((num("/best/theta_c") - 0.08).abs() < 1e-8, "{v}");
+    assert!((num("/best/m") - 22.0).abs() < 1e-6, "{v}");
+    assert!(num("/best/relative_rms") < 1e-7, "{v}");
+    assert!(
+        num("/m_11/theta_c") < 0.08 && num("/m_11/relative_rms") > 0.01,
+        "{v}"
+    );
+    assert_eq!(fit["u_max_m_s"].as_array().unwrap().len(), 7, "{v}");
+    let e = error(
+        &dir,
+        &words(&line.replace(x, "seed").replace("--y", "--group seed --y")),
+    );
+    assert!(e.contains("ribberink needs a U_max key"), "{e}");
 }
 
 /// `--summarise … --fit eq-4.2`: the line through the origin y = k α (α in radians) per

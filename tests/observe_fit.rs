@@ -1,5 +1,5 @@
 //! Least-squares fits (src/observe/fit.rs) against independent computations.
-use surfdem::observe::fit::{least_squares, line, power_law, FitError};
+use surfdem::observe::fit::{least_squares, line, power_law, scaled_threshold, FitError};
 
 /// Closed-form normal equations for a straight line, written independently of faer.
 fn normal_equation_line(x: &[f64], y: &[f64]) -> (f64, f64) {
@@ -188,4 +188,60 @@ mod with_errors {
         assert_eq!(f.dof, 9);
         assert!(eq_3_18(&u3[..3], &a[..3], &q[..3]).is_err());
     }
+}
+
+/// A thresholded power law R_i(c) = (x_i − c)^1.65 (0 below c), the shape of Ribberink's form.
+fn thresholded(x: &[f64], c: f64) -> Result<Vec<f64>, String> {
+    Ok(x.iter().map(|&v| (v - c).max(0.0).powf(1.65)).collect())
+}
+
+/// Data exactly 2 R(0.1): the profile finds c = 0.1 and s = 2 with zero misfit, and every
+/// point's data over fit is 1. The range [0.0213, 0.3] puts 0.1 between two scan values
+/// (0.0213 + 79.1 steps), so the golden-section search must find it.
+#[test]
+fn scaled_threshold_recovers_an_exact_threshold_and_scale() {
+    let x = [0.3, 0.45, 0.6, 0.8, 1.0];
+    let y: Vec<f64> = thresholded(&x, 0.1)
+        .unwrap()
+        .iter()
+        .map(|r| 2.0 * r)
+        .collect();
+    let f = scaled_threshold(&y, (0.0213, 0.3), None, |c| thresholded(&x, c)).unwrap();
+    // The golden-section search stops at 1e-9 of the range: c to ~3e-10; s and the
+    // misfit follow to the same order.
+    assert!((f.threshold - 0.1).abs() < 1e-8, "{f:?}");
+    assert!((f.scale - 2.0).abs() < 1e-7, "{f:?}");
+    assert!(f.relative_rms < 1e-7, "{f:?}");
+    assert!(
+        f.data_over_fit.iter().all(|r| (r - 1.0).abs() < 1e-7),
+        "{f:?}"
+    );
+    // With the scale held at 1 the threshold moves down to make up the factor 2.
+    let held = scaled_threshold(&y, (0.0, 0.3), Some(1.0), |c| thresholded(&x, c)).unwrap();
+    assert_eq!(held.scale, 1.0);
+    assert!(held.threshold < 0.1 && held.relative_rms > 0.0, "{held:?}");
+}
+
+/// The scale at a threshold-free reference, by hand: R = (1, 2), y = (1, 1): q = (1, 2),
+/// s = Σq / Σq² = 3/5, misfit rms(1 − 0.6, 1 − 1.2) = √0.1; data over fit 1/0.6, 1/1.2.
+#[test]
+fn scaled_threshold_scale_and_misfit_by_hand() {
+    let f = scaled_threshold(&[1.0, 1.0], (0.0, 1.0), None, |_| Ok(vec![1.0, 2.0])).unwrap();
+    assert!((f.scale - 0.6).abs() < 1e-15, "{f:?}");
+    assert!((f.relative_rms - 0.1f64.sqrt()).abs() < 1e-15, "{f:?}");
+    assert!((f.data_over_fit[0] - 1.0 / 0.6).abs() < 1e-14);
+    assert!((f.data_over_fit[1] - 1.0 / 1.2).abs() < 1e-14);
+}
+
+#[test]
+fn scaled_threshold_refuses_bad_input() {
+    let r = |_| Ok(vec![1.0]);
+    assert_eq!(
+        scaled_threshold(&[1.0], (0.0, 1.0), None, r),
+        Err(FitError::TooFewPoints { needed: 2, got: 1 })
+    );
+    let e = scaled_threshold(&[1.0, 0.0], (0.0, 1.0), None, |_| Ok(vec![1.0, 1.0]));
+    assert_eq!(e, Err(FitError::NotPositiveData { index: 1, y: 0.0 }));
+    let e = scaled_threshold(&[1.0, 1.0], (0.0, 1.0), None, |_| Err("no curve".into()));
+    assert_eq!(e, Err(FitError::Reference("no curve".into())));
 }

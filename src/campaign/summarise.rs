@@ -304,8 +304,8 @@ fn scene_value(dir: &Path, name: &str, key: &str) -> Result<String, String> {
     Ok(super::expand::value_text(&node))
 }
 
-/// Which fit `--fit` adds to a summary.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+/// Which fit `--fit` adds to a summary, by the names of [`FitKind::NAMES`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum FitKind {
     /// Per group, the line through every run's (x, y) and where it crosses y = 0, with
     /// its 95 % interval; an angle key (`_deg`) is fitted against its tangent (a local
@@ -313,13 +313,39 @@ pub enum FitKind {
     ZeroCrossing,
     /// Eq 3.18 through every run's (⟨u³⟩, a_spike, y): k, K_a, a_crit with 95 % intervals
     /// (seed Fig. 3.8).
-    #[value(name = "eq-3.18")]
     Eq318,
     /// Eq 4.2 through every run's (α, y) with α an angle key in degrees: the line through
     /// the origin y = k α, α in radians, per group and over all runs (k from the
     /// transverse fraction q_t/q_c, seed Fig. 4.4 bottom).
-    #[value(name = "eq-4.2")]
     Eq42,
+    /// Ribberink's form Φ = m (θ′ − θc)^1.65 of the Fig. 3.3 stand-in (King's pulse,
+    /// `theory::quasi_steady::king_ribberink_transport`) through each group's point means
+    /// against U_max (x a `…u_max_m_s` key): θc and m of least relative rms
+    /// (`observe::fit::scaled_threshold`, θc in 0.02–0.30), and θc with m held at 11.
+    Ribberink,
+}
+
+impl FitKind {
+    /// Each fit with the name `--fit` takes.
+    pub const NAMES: [(&'static str, FitKind); 4] = [
+        ("zero-crossing", FitKind::ZeroCrossing),
+        ("eq-3.18", FitKind::Eq318),
+        ("eq-4.2", FitKind::Eq42),
+        ("ribberink", FitKind::Ribberink),
+    ];
+}
+
+impl std::str::FromStr for FitKind {
+    type Err = String;
+
+    fn from_str(s: &str) -> Result<Self, String> {
+        let names: Vec<&str> = Self::NAMES.iter().map(|(n, _)| *n).collect();
+        Self::NAMES
+            .iter()
+            .find(|(n, _)| *n == s)
+            .map(|(_, k)| *k)
+            .ok_or_else(|| format!("unknown fit {s:?}: allowed {}", names.join(", ")))
+    }
 }
 
 /// The `--fit` of a summary's points (the runs' values, all groups for eq 3.18).
@@ -434,7 +460,53 @@ pub fn fit(
                 "all": through_origin(&all)?,
             }))
         }
+        FitKind::Ribberink => {
+            if !x.ends_with("u_max_m_s") {
+                return Err(bad_x(format!(
+                    "ribberink needs a U_max key (…u_max_m_s), not {x}"
+                )));
+            }
+            let mut lines = Vec::new();
+            for (g, points) in groups {
+                let u: Vec<f64> = points
+                    .iter()
+                    .map(|p| abscissa(p, x, false))
+                    .collect::<Result<_, _>>()
+                    .map_err(bad_x)?;
+                let means: Vec<f64> = points.iter().map(|p| p.mean).collect();
+                let f = |scale| ribberink_fit(&u, &means, scale).map_err(failed);
+                let (best, m_11) = (f(None)?, f(Some(1.0))?);
+                lines.push(serde_json::json!({
+                    "group": g,
+                    "u_max_m_s": u,
+                    "best": {"theta_c": best.threshold, "m": RIBBERINK_M * best.scale,
+                             "relative_rms": best.relative_rms,
+                             "runs_over_fit": best.data_over_fit},
+                    "m_11": {"theta_c": m_11.threshold, "relative_rms": m_11.relative_rms},
+                }));
+            }
+            Ok(serde_json::json!({"kind": "ribberink", "y": y, "lines": lines}))
+        }
     }
+}
+
+/// Ribberink's (1998) coefficient m of Φ = m (θ′ − θc)^1.65.
+const RIBBERINK_M: f64 = 11.0;
+
+/// [`FitKind::Ribberink`] on the means `y` at `u_max`: θc in 0.02–0.30 (the range of
+/// thresholds the seed and Ribberink discuss, 0.05 inside it), m = 11 · scale.
+fn ribberink_fit(
+    u_max: &[f64],
+    y: &[f64],
+    scale: Option<f64>,
+) -> Result<crate::observe::fit::ScaledThreshold, FitError> {
+    use crate::theory::quasi_steady::king_ribberink_transport;
+    crate::observe::fit::scaled_threshold(y, (0.02, 0.30), scale, |theta_c| {
+        u_max
+            .iter()
+            .map(|&u| king_ribberink_transport(u, theta_c).map_err(|e| e.to_string()))
+            .collect()
+    })
 }
 
 /// Eq 3.18 fitted to every run of the points (all groups), each run's y joined by its name

@@ -2,7 +2,7 @@
 //! (`bed::benchmark`) or of a scene's model, and its heap footprint per grain.
 //! Spec: spec/cli.md ("surfdem bench").
 
-use super::simulate::load;
+use super::scene_commands::load;
 use super::CliError;
 use crate::bed::benchmark;
 use crate::engine::Engine;
@@ -109,7 +109,7 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
     if args.steps == 0 {
         return Err(CliError::flag_out_of_range("steps", 0, "an integer >= 1"));
     }
-    super::simulate::check_threads(args.threads)?;
+    super::scene_commands::check_threads(args.threads)?;
     let mut subject = match (&args.scene, &args.bed) {
         (None, Some(bed)) => bed_subject(bed)?,
         (Some(scene), None) => scene_subject(scene)?,

@@ -45,10 +45,11 @@ pub struct Args {
     #[arg(long, requires = "summarise")]
     pub table: Option<PathBuf>,
     /// --summarise also fits: `zero-crossing` (per group, where the runs' line crosses
-    /// y = 0; against tan x for an angle key), `eq-3.18` (k, K_a, a_crit of eq 3.18) or
-    /// `eq-4.2` (k of y = k α through the origin, α an angle key in radians).
-    #[arg(long, requires = "summarise", value_enum)]
-    pub fit: Option<summarise::FitKind>,
+    /// y = 0; against tan x for an angle key), `eq-3.18` (k, K_a, a_crit of eq 3.18),
+    /// `eq-4.2` (k of y = k α through the origin, α an angle key in radians) or `ribberink`
+    /// (θc and m of Ribberink's form through the means against U_max, Fig. 3.3).
+    #[arg(long, requires = "summarise")]
+    pub fit: Option<String>,
     /// --fit only the points with LO <= x <= HI (x in its own units, degrees for an angle).
     #[arg(
         long,
@@ -105,7 +106,9 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
             summarise::write_table(table, &q, &points, args.columns.as_deref()).map_err(err)?;
         }
         let mut out = summarise::to_json(&q, &points);
-        if let Some(kind) = args.fit {
+        if let Some(name) = &args.fit {
+            let kind: summarise::FitKind =
+                name.parse().map_err(|m| CliError(format!("--fit: {m}")))?;
             let range = args.fit_x_range.as_deref().map(x_range).transpose()?;
             let ranged;
             let fitted = match range {

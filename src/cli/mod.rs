@@ -10,7 +10,7 @@ mod formula;
 mod plot;
 mod repose;
 mod repose_table;
-mod simulate;
+mod scene_commands;
 
 use clap::{Parser, Subcommand};
 use serde_json::Value;
@@ -34,11 +34,11 @@ enum Command {
     /// Evaluate one closed-form law of the seed or of the reference literature, as JSON.
     Formula(formula::Args),
     /// Run a scene: flux.csv, profiles.csv, summary.json (and trace/VTK) in --out DIR.
-    Run(simulate::RunArgs),
+    Run(scene_commands::RunArgs),
     /// Validate a scene; print the resolved scene and the time-step check.
-    Check(simulate::CheckArgs),
+    Check(scene_commands::CheckArgs),
     /// Settle a generated bed and save it as a bed file.
-    Settle(simulate::SettleArgs),
+    Settle(scene_commands::SettleArgs),
     /// Draw a folder's figures as SVG and PNG: a run's flux, profiles and snapshot, a repose
     /// folder's angles, a campaign's summaries (--x, --y).
     Plot(plot::Args),
@@ -82,9 +82,9 @@ pub fn main() -> ExitCode {
     let result = match cli.command {
         Command::Composite(args) => composite::run(&args).map(Output::Json),
         Command::Formula(args) => formula::run(&args).map(Output::Json),
-        Command::Run(args) => simulate::run(&args).map(Output::Json),
-        Command::Check(args) => simulate::check(&args).map(Output::Json),
-        Command::Settle(args) => simulate::settle(&args).map(Output::Json),
+        Command::Run(args) => scene_commands::run(&args).map(Output::Json),
+        Command::Check(args) => scene_commands::check(&args).map(Output::Json),
+        Command::Settle(args) => scene_commands::settle(&args).map(Output::Json),
         Command::Plot(args) => plot::run(&args).map(Output::Json),
         Command::Repose(args) => repose::run(&args).map(Output::Json),
         Command::ReposeTable(args) => repose_table::run(&args).map(Output::Text),

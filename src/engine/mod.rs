@@ -12,6 +12,7 @@
 
 mod fast;
 mod forces;
+pub mod rest;
 mod steppers;
 mod threads;
 pub mod timestep;

@@ -9,10 +9,10 @@
 //! half-width of its own, so its interval is the baseline's scatter alone. A row's wall
 //! time is the mean `wall_s` of its finished runs at x (manifest.csv; one core a run).
 
-use super::format::{fixed, markdown_table, significant, MISSING};
 use super::spec::{Cell, ComparisonSpec, RowSpec};
 use super::FigureError;
 use crate::campaign::summarise::Point;
+use crate::io::table_text::{fixed, markdown_table, significant, MISSING};
 use std::path::Path;
 
 /// One row's summary: its points by x.

@@ -7,12 +7,12 @@
 //! campaign --summarise --fit zero-crossing` writes).
 //!
 //! Degrees are written as jq wrote them before this module: the crossing to 2 decimals,
-//! the interval's ends to 1, trailing zeros dropped (`format::rounded`).
+//! the interval's ends to 1, trailing zeros dropped (`io::table_text::rounded`).
 
-use super::format::{markdown_table, rounded, MISSING};
 use super::spec::{CrossingCell, CrossingsSpec};
 use super::FigureError;
 use crate::campaign::summarise::{crossing_interval, group_crossing, is_angle, within, Point};
+use crate::io::table_text::{markdown_table, rounded, MISSING};
 use std::path::Path;
 
 /// The table as Markdown from the campaign folders under `dir`.

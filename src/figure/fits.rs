@@ -6,11 +6,11 @@
 //! (every group's are fitted together). With too few runs for the fit the
 //! table is left out (its file keeps the other tables).
 
-use super::format::{markdown_table, rounded, MISSING};
 use super::points::{seed_constant, seed_file};
 use super::spec::{FitLaw, FitSpec};
 use super::FigureError;
 use crate::campaign::summarise::{eq_3_18_fit, group_crossing, grouped, within, Query};
+use crate::io::table_text::{markdown_table, rounded, MISSING};
 use crate::observe::stats::t975;
 use std::path::Path;
 

@@ -2,10 +2,10 @@
 //! cell the mean over seeds of `y` with its 95 % half-width and n (seed Fig. 2.3: net flux
 //! per waveform φ and bed slope β). A group without runs at an x value shows `—` there.
 
-use super::format::{markdown_table, mean_ci_n, MISSING};
 use super::spec::GridSpec;
 use super::FigureError;
 use crate::campaign::summarise::Point;
+use crate::io::table_text::{markdown_table, mean_ci_n, MISSING};
 use std::path::Path;
 
 /// The table as Markdown from the campaign folders under `dir`.

@@ -6,7 +6,6 @@
 pub mod comparison;
 pub mod crossings;
 pub mod fits;
-pub mod format;
 pub mod grid;
 pub mod points;
 pub mod report;

@@ -6,11 +6,11 @@
 //! 4.6: offshore onset and peak onshore flux per waveform and slope; Fig. 3.8: the
 //! waveform suite).
 
-use super::format::{fixed, markdown_table, mean_ci_n, MISSING};
 use super::spec::{PointCell, PointsSpec};
 use super::sweep::paired_cell;
 use super::FigureError;
 use crate::campaign::summarise::Point;
+use crate::io::table_text::{fixed, markdown_table, mean_ci_n, MISSING};
 use crate::theory::bed_frame::Slope;
 use crate::theory::energetics::modified_bailard;
 use crate::theory::shields::critical_shields_ratio;

@@ -106,7 +106,7 @@ pub struct FitSpec {
     pub fit: FitLaw,
     /// Only the runs with LO ≤ x ≤ HI (x in its own units).
     pub x_range: Option<[f64; 2]>,
-    /// Decimals of the values, rounded and written as jq did (`format::rounded`).
+    /// Decimals of the values, rounded and written as jq did (`io::table_text::rounded`).
     pub decimals: i32,
     /// The seed CSV the rows' `seed` quantities are read from (as in [`PointsSpec`]).
     pub seed: Option<String>,

@@ -6,10 +6,10 @@
 //! shares its bed: the mean and 95 % half-width over seeds of those ratios take out the
 //! bed-to-bed scatter that a ratio of two means carries (spec/figures.md).
 
-use super::format::{fixed, markdown_table, mean_ci_n, MISSING};
 use super::spec::{Reference, SweepCell, SweepColumn, SweepSpec};
 use super::FigureError;
 use crate::campaign::summarise::Point;
+use crate::io::table_text::{fixed, markdown_table, mean_ci_n, MISSING};
 use crate::observe::stats::mean_ci;
 use crate::theory::bed_frame::Slope;
 use crate::theory::input::SubmergedGrain;

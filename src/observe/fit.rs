@@ -15,6 +15,10 @@ pub enum FitError {
     NotPositive { index: usize, x: f64, y: f64 },
     #[error("the design matrix is rank deficient (all x equal?)")]
     RankDeficient,
+    #[error("a fit on the relative misfit needs y > 0; point {index} is {y}")]
+    NotPositiveData { index: usize, y: f64 },
+    #[error("the reference curve: {0}")]
+    Reference(String),
 }
 
 /// Coefficients c minimising ‖A c − y‖₂, where column j of A is `columns[j]`.
@@ -258,5 +262,100 @@ pub fn eq_3_18(u3: &[f64], a_spike: &[f64], q: &[f64]) -> Result<Eq318Fit, FitEr
         a_crit,
         standard_errors: [0, 1, 2].map(|j| e.standard_error(j)),
         dof: e.dof,
+    })
+}
+
+/// A reference curve with a threshold c, R_i(c), scaled by s to data y_i > 0 on the relative
+/// misfit (y_i − s R_i) / y_i, every point weighted alike whatever its size (Fig. 3.3:
+/// Ribberink's form Φ = m (θ′ − θc)^1.65 fitted to the runs' transport per U_max, m = 11 s).
+#[derive(Clone, Debug, PartialEq)]
+pub struct ScaledThreshold {
+    /// The threshold c of least relative rms.
+    pub threshold: f64,
+    /// The scale s at c (the fixed one if given).
+    pub scale: f64,
+    /// rms of (y_i − s R_i) / y_i at c.
+    pub relative_rms: f64,
+    /// y_i / (s R_i(c)) per point.
+    pub data_over_fit: Vec<f64>,
+}
+
+/// Fits [`ScaledThreshold`] with c in `[lo, hi]`: at each c the least-squares scale is
+/// s = Σ q / Σ q² with q_i = R_i(c) / y_i (or `fixed_scale`); c is profiled by a scan of
+/// 281 values (the old grid's 0.001 steps over θc = 0.02–0.30), then golden-section
+/// search between the best value's neighbours down to 1e-9 of the range. `reference(c)`
+/// gives R_i(c) for every point. Needs ≥ 2 points, each y > 0.
+pub fn scaled_threshold(
+    y: &[f64],
+    (lo, hi): (f64, f64),
+    fixed_scale: Option<f64>,
+    reference: impl Fn(f64) -> Result<Vec<f64>, String>,
+) -> Result<ScaledThreshold, FitError> {
+    if y.len() < 2 {
+        return Err(FitError::TooFewPoints {
+            needed: 2,
+            got: y.len(),
+        });
+    }
+    if let Some(index) = y.iter().position(|v| v.is_nan() || *v <= 0.0) {
+        return Err(FitError::NotPositiveData { index, y: y[index] });
+    }
+    // (misfit, scale, q) at c.
+    let at = |c: f64| -> Result<(f64, f64, Vec<f64>), FitError> {
+        let r = reference(c).map_err(FitError::Reference)?;
+        same_length(&r, y)?;
+        let q: Vec<f64> = r.iter().zip(y).map(|(r, y)| r / y).collect();
+        let qq: f64 = q.iter().map(|v| v * v).sum();
+        let s = fixed_scale.unwrap_or(if qq > 0.0 {
+            q.iter().sum::<f64>() / qq
+        } else {
+            0.0
+        });
+        let ms = q.iter().map(|v| (1.0 - s * v).powi(2)).sum::<f64>() / q.len() as f64;
+        Ok((ms.sqrt(), s, q))
+    };
+    const SCAN: usize = 280;
+    let step = (hi - lo) / SCAN as f64;
+    let mut best = (f64::INFINITY, 0usize);
+    for k in 0..=SCAN {
+        let m = at(lo + step * k as f64)?.0;
+        if m < best.0 {
+            best = (m, k);
+        }
+    }
+    let (mut a, mut b) = (
+        lo + step * best.1.saturating_sub(1) as f64,
+        lo + step * (best.1 + 1).min(SCAN) as f64,
+    );
+    let g = 0.5 * (5f64.sqrt() - 1.0);
+    let (mut c1, mut c2) = (b - g * (b - a), a + g * (b - a));
+    let (mut f1, mut f2) = (at(c1)?.0, at(c2)?.0);
+    while b - a > 1e-9 * (hi - lo) {
+        if f1 <= f2 {
+            (b, c2, f2) = (c2, c1, f1);
+            c1 = b - g * (b - a);
+            f1 = at(c1)?.0;
+        } else {
+            (a, c1, f1) = (c1, c2, f2);
+            c2 = a + g * (b - a);
+            f2 = at(c2)?.0;
+        }
+    }
+    // The scan's best stands if the search found nothing lower (a flat or kinked profile).
+    let c = if f1.min(f2) < best.0 {
+        if f1 <= f2 {
+            c1
+        } else {
+            c2
+        }
+    } else {
+        lo + step * best.1 as f64
+    };
+    let (relative_rms, scale, q) = at(c)?;
+    Ok(ScaledThreshold {
+        threshold: c,
+        scale,
+        relative_rms,
+        data_over_fit: q.iter().map(|v| 1.0 / (scale * v)).collect(),
     })
 }

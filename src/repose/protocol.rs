@@ -3,9 +3,9 @@
 
 use super::{critical_angle, stop_angle, world, Hold, ReposeError, ReposeResult, ReposeSetup};
 use crate::constants::GRAVITY;
+use crate::engine::rest::{until_rest, RestRule};
 use crate::engine::World;
 use crate::particle::BodyKind;
-use crate::run::settle::{until_rest, RestRule};
 use crate::theory::bed_frame::Slope;
 use nalgebra::Vector3;
 

@@ -15,7 +15,7 @@
 
 use super::failure::{self, critical_angle, displacement_angle, stop_angle, Hold};
 use super::report::mean_sd;
-use crate::figure::format::significant;
+use crate::io::table_text::significant;
 use serde::de::DeserializeOwned;
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};

@@ -3,11 +3,11 @@
 //! threshold, checked at a fixed cadence, or a time limit passes. The settled bodies
 //! (spheres, or composites with their orientations) become the run's initial bed, at
 //! rest, and can be saved (`surfdem settle`).
-//! [`until_rest`] is the loop itself, shared with the tilt test (`repose`), which
-//! settles to its own rest measure (spec/repose.md, "Protocol").
+//! The loop itself is `engine::rest::until_rest`, shared with the tilt test (`repose`),
+//! which settles to its own rest measure (spec/repose.md, "Protocol").
 
 use crate::bed::bed_file::{BedBody, BedComposite};
-use crate::engine::World;
+use crate::engine::rest::{until_rest, CappedStep, RestRule};
 use crate::forcing::Forcing;
 use crate::particle::BodyKind;
 use crate::scene::bodies::{saved_body, BodySpec};
@@ -25,64 +25,14 @@ pub struct SettleReport {
     pub converged: bool,
 }
 
-/// What a settle loop steps: a dry world or a model with its fluid.
-pub trait Settling {
-    /// One time step, then every speed capped at `cap` if given (a gentle deposition).
-    fn step_capped(&mut self, cap: Option<f64>);
-}
-
-impl Settling for World {
-    fn step_capped(&mut self, cap: Option<f64>) {
-        self.step();
-        if let Some(v) = cap {
-            self.cap_speeds(v);
-        }
-    }
-}
-
-impl Settling for Model {
+/// A model with its fluid settles as its world does, the fluid stepping with it.
+impl CappedStep for Model {
     fn step_capped(&mut self, cap: Option<f64>) {
         self.step();
         if let (Some(v), Some(w)) = (cap, self.world_mut()) {
             w.cap_speeds(v);
         }
     }
-}
-
-/// When a settle loop checks for rest and when it gives up.
-#[derive(Debug, Clone, Copy)]
-pub struct RestRule {
-    /// Steps between checks.
-    pub check_every: u64,
-    /// Checks before giving up.
-    pub max_checks: u64,
-    /// Speed cap after every step (m/s), if any.
-    pub cap: Option<f64>,
-    /// At rest when the measure falls below this.
-    pub threshold: f64,
-}
-
-/// Steps `sim` `rule.check_every` steps at a time until `measure` falls below
-/// `rule.threshold` or `rule.max_checks` checks have run; `on_check` sees each check's
-/// measure. Returns (at rest, the last measure).
-pub fn until_rest<S: Settling>(
-    sim: &mut S,
-    rule: &RestRule,
-    measure: impl Fn(&S) -> f64,
-    mut on_check: impl FnMut(&S, f64),
-) -> (bool, f64) {
-    let mut m = measure(sim);
-    for _ in 0..rule.max_checks {
-        for _ in 0..rule.check_every {
-            sim.step_capped(rule.cap);
-        }
-        m = measure(sim);
-        on_check(sim, m);
-        if m < rule.threshold {
-            return (true, m);
-        }
-    }
-    (false, m)
 }
 
 /// rms speed of the mobile bodies (m/s).

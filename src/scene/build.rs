@@ -92,7 +92,7 @@ impl Scene {
     pub fn new(loaded: LoadedScene) -> Result<Scene, SceneError> {
         let f = loaded.file.clone();
         let s = &loaded;
-        let fx = f.effects;
+        let effects = f.effects;
         let lx = within(s, "domain.lx_m", "domain.lx_m", f.domain.lx_m)?;
         let ly = within(s, "domain.ly_m", "domain.ly_m", f.domain.ly_m)?;
         let slope = Slope::from_degrees(f.domain.alpha_deg, f.domain.beta_deg)
@@ -144,17 +144,17 @@ impl Scene {
             trace: interval("run.trace_interval_s", f.run.trace_interval_s, output)?,
         };
         Ok(Scene {
-            effects: fx,
+            effects,
             material,
             bodies,
             box_lengths: [lx, ly],
             gravity,
             column,
             terms: ForceTerms {
-                buoyancy: fx.buoyancy,
-                fluid_acceleration: fx.fluid_acceleration,
-                added_mass: fx.added_mass,
-                drag: fx.drag,
+                buoyancy: effects.buoyancy,
+                fluid_acceleration: effects.fluid_acceleration,
+                added_mass: effects.added_mass,
+                drag: effects.drag,
             },
             forcing,
             dt,
@@ -174,15 +174,15 @@ impl Scene {
     /// The engine configuration (None without grains).
     pub fn config(&self) -> Option<Config> {
         let (_, contact) = self.material?;
-        let fx = self.effects;
+        let effects = self.effects;
         Some(Config {
             dt: self.dt,
             stepper: self.stepper,
             effects: Effects {
-                gravity: fx.gravity.then_some(self.gravity),
-                contacts: fx.contacts,
-                plane: fx.plane,
-                rotation: fx.rotation,
+                gravity: effects.gravity.then_some(self.gravity),
+                contacts: effects.contacts,
+                plane: effects.plane,
+                rotation: effects.rotation,
             },
             contact,
             box_lengths: self.box_lengths,
@@ -210,15 +210,15 @@ fn fluid(
     s: &LoadedScene,
     f: &SceneFile,
 ) -> Result<(Option<ColumnSpec>, Option<Forcing>), SceneError> {
-    let fx = f.effects;
+    let effects = f.effects;
     let fluid_terms = [
-        ("eddy_viscosity", fx.eddy_viscosity),
-        ("buoyancy", fx.buoyancy),
-        ("fluid_acceleration", fx.fluid_acceleration),
-        ("added_mass", fx.added_mass),
-        ("drag", fx.drag),
+        ("eddy_viscosity", effects.eddy_viscosity),
+        ("buoyancy", effects.buoyancy),
+        ("fluid_acceleration", effects.fluid_acceleration),
+        ("added_mass", effects.added_mass),
+        ("drag", effects.drag),
     ];
-    if !fx.fluid {
+    if !effects.fluid {
         if let Some((name, _)) = fluid_terms.iter().find(|t| t.1) {
             return Err(s.error(
                 &format!("effects.{name}"),
@@ -234,19 +234,19 @@ fn fluid(
             }
         }
     }
-    let column = match (fx.fluid, &f.fluid) {
+    let column = match (effects.fluid, &f.fluid) {
         (true, None) => {
             return Err(s.error(
                 "effects.fluid",
                 "effects.fluid = true needs a [fluid] table",
             ))
         }
-        (true, Some(fl)) => Some(column_spec(s, fl, fx.eddy_viscosity)?),
+        (true, Some(fl)) => Some(column_spec(s, fl, effects.eddy_viscosity)?),
         _ => None,
     };
     // A drag torque needs a drag to act and rotation to turn; otherwise it would silently
     // change nothing.
-    if let Some((name, _)) = [("drag", fx.drag), ("rotation", fx.rotation)]
+    if let Some((name, _)) = [("drag", effects.drag), ("rotation", effects.rotation)]
         .iter()
         .find(|t| column.is_some_and(|c| c.drag_torque) && !t.1)
     {
@@ -255,7 +255,7 @@ fn fluid(
             format!("fluid.composite_drag_torque = true needs effects.{name} = true"),
         ));
     }
-    let forcing = match (fx.fluid, &f.forcing) {
+    let forcing = match (effects.fluid, &f.forcing) {
         (true, None) => {
             return Err(s.error(
                 "effects.fluid",
@@ -302,7 +302,7 @@ fn time_step(
     material: &Option<(f64, ContactModel)>,
     set: &Option<ParticleSet>,
 ) -> Result<(f64, Option<f64>, DtCheck), SceneError> {
-    let fx = f.effects;
+    let effects = f.effects;
     let dt_check = DtCheck {
         steps_per_collision: within(
             s,
@@ -312,7 +312,7 @@ fn time_step(
         )?,
         policy: f.run.dt_policy,
     };
-    let collision_time = match (material, set, fx.contacts || fx.plane) {
+    let collision_time = match (material, set, effects.contacts || effects.plane) {
         (Some((_, model)), Some(set), true) => {
             timestep::smallest_collision_time(&set.bodies, model.normal.k1)
         }

@@ -45,6 +45,24 @@ pub struct PulseTransport {
     pub transport_kg_m: f64,
 }
 
+/// The Fig. 3.3 stand-in's case (spec/transport-laws.md): King's pulses of period T = 5 s
+/// over quartz of D = 1.1 mm in seawater with k_s = 2.5 D, the defaults of `surfdem formula
+/// half-sine-transport`.
+pub const KING_PERIOD_S: f64 = 5.0;
+pub const KING_DIAMETER_M: f64 = 0.0011;
+pub const KING_ROUGHNESS_RATIO: f64 = 2.5;
+
+/// The stand-in's pulse transport (kg/m) at `u_max` under Ribberink's law with threshold
+/// `theta_c`, for the case above.
+pub fn king_ribberink_transport(u_max: f64, theta_c: f64) -> Result<f64, OutOfRange> {
+    use crate::constants::{GRAVITY, QUARTZ_DENSITY, SEAWATER_DENSITY};
+    let grain = SubmergedGrain::new(KING_DIAMETER_M, QUARTZ_DENSITY, SEAWATER_DENSITY, GRAVITY)?;
+    let pulse = HalfSinePulse::new(u_max, KING_PERIOD_S, KING_ROUGHNESS_RATIO * KING_DIAMETER_M)?;
+    Ok(pulse
+        .transport(BedloadLaw::Ribberink1998 { theta_c }, grain)?
+        .transport_kg_m)
+}
+
 /// Composite Simpson intervals over the pulse: the integrand is smooth except where θ′
 /// crosses θc, where (θ′ − θc)^n with n ≥ 1.5 is still C¹, so 4000 intervals leave a
 /// relative error below 1e-9 (checked against the θc = 0 closed forms).

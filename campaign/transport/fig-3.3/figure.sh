@@ -2,7 +2,7 @@
 # Seed Fig. 3.3 / 4.2 (top) from its campaigns: summary.csv (κ_l = 0.41, the default) and
 # summary-kappa-1.csv (κ_l = 1), reference.csv (the quasi-steady King stand-ins and the
 # ratio simulated / Ribberink per U_max: spec/transport-laws.md), fit-ribberink.json
-# (Φ = m (θ′ − θc)^1.65 fitted to each table: fit-ribberink.py) and the figure
+# (Φ = m (θ′ − θc)^1.65 fitted to each reading: `campaign --fit ribberink`) and the figure
 # fig-3.3.{svg,png}: every run, the mean with its 95 % CI per reading, Ribberink (1998) and
 # Wilson (1987);
 # series.{svg,png}: the pulses of seed 1, u∞ and q_x against time, one line a U_max.
@@ -36,8 +36,11 @@ mean_at() { awk -F, -v u="$2" 'NR > 1 && $1 == u { print $2 }' "$1"; }
     printf '%s,%.4f,%.4f,%s,%s\n' "$u" "$r" "$w" "$(ratio "$a")" "$(ratio "$b")"
   done
 } > "$here/reference.csv"
-# Ribberink's form with its threshold and coefficient fitted to each reading's means.
-python3 "$here/fit-ribberink.py" "$bin" "$here/summary.csv" "$here/summary-kappa-1.csv" > "$here/fit-ribberink.json"
+# Ribberink's form with its threshold and coefficient fitted to each reading's means
+# (`campaign --summarise --fit ribberink`); κ_l = 1 before its remake: the first runs' fit.
+fit() { "$bin" campaign --summarise "$1" --x $x --y $y --period 0 --fit ribberink | jq '.fit.lines[0]'; }
+if [ -n "$k1" ]; then k1_fit=$(fit "$k1"); else k1_fit=$(cat "$here/first-runs/fit-ribberink-kappa-1.json"); fi
+jq -n --argjson a "$(fit "$out")" --argjson b "$k1_fit" '{"summary.csv": $a, "summary-kappa-1.csv": $b}' > "$here/fit-ribberink.json"
 draw "$bin" "$out" "$here" fig-3.3 ${k1:+--pool "$k1"} --x $x --y $y --period 0 --group fluid.mixing_length_constant \
   --reference "half-sine-transport --u-max {x}" --reference-field transport_kg_m \
   --reference-label "Ribberink (1998) with Swart f_w, k_s = 2.5 D" \
