@@ -301,6 +301,17 @@ pub enum Reference {
         repose_deg: f64,
         theta_c0: f64,
     },
+    /// The same pulse on a flat bed with θc fixed, at U_max = x m/s (seed Fig. 3.3).
+    KingPulse {
+        period_s: f64,
+        /// k_s / D.
+        roughness_ratio: f64,
+        diameter_m: f64,
+        grain_density_kg_m3: f64,
+        fluid_density_kg_m3: f64,
+        gravity_m_s2: f64,
+        theta_c: f64,
+    },
 }
 
 /// A sweep column: `CELL:DECIMALS` (the x cell takes no decimals).

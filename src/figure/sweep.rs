@@ -25,7 +25,8 @@ pub struct Stand {
     pub value: f64,
 }
 
-/// The stand-in at `x` (degrees of along-flow slope for the King pulse).
+/// The stand-in at `x`: degrees of along-flow slope for the King pulse on a slope, U_max
+/// (m/s) for the King pulse on a flat bed.
 pub fn stand_in(reference: &Reference, x: f64) -> Result<Stand, String> {
     match *reference {
         Reference::KingPulseOnSlope {
@@ -45,22 +46,48 @@ pub fn stand_in(reference: &Reference, x: f64) -> Result<Stand, String> {
             let ratio = critical_shields_ratio(&slope, repose_deg.to_radians())
                 .map_err(|e| e.to_string())?;
             let theta_c = ratio * theta_c0;
-            let grain = SubmergedGrain::new(
+            let grain = [
                 diameter_m,
                 grain_density_kg_m3,
                 fluid_density_kg_m3,
                 gravity_m_s2,
-            )
-            .map_err(|e| e.to_string())?;
-            let pulse = HalfSinePulse::new(u_max_m_s, period_s, roughness_ratio * diameter_m)
-                .map_err(|e| e.to_string())?;
-            let value = pulse
-                .transport(BedloadLaw::Ribberink1998 { theta_c }, grain)
-                .map_err(|e| e.to_string())?
-                .transport_kg_m;
-            Ok(Stand { theta_c, value })
+            ];
+            let pulse = [u_max_m_s, period_s, roughness_ratio];
+            ribberink_pulse(pulse, grain, theta_c)
+        }
+        Reference::KingPulse {
+            period_s,
+            roughness_ratio,
+            diameter_m,
+            grain_density_kg_m3,
+            fluid_density_kg_m3,
+            gravity_m_s2,
+            theta_c,
+        } => {
+            let grain = [
+                diameter_m,
+                grain_density_kg_m3,
+                fluid_density_kg_m3,
+                gravity_m_s2,
+            ];
+            ribberink_pulse([x, period_s, roughness_ratio], grain, theta_c)
         }
     }
+}
+
+/// Ribberink's transport of the pulse `[u_max, period, k_s / D]` over the grain
+/// `[D, ρs, ρ, g]` with threshold `theta_c`.
+fn ribberink_pulse(pulse: [f64; 3], grain: [f64; 4], theta_c: f64) -> Result<Stand, String> {
+    let [u_max, period, roughness_ratio] = pulse;
+    let [d, rho_s, rho, g] = grain;
+    let grain = SubmergedGrain::new(d, rho_s, rho, g).map_err(|e| e.to_string())?;
+    let pulse =
+        HalfSinePulse::new(u_max, period, roughness_ratio * d).map_err(|e| e.to_string())?;
+    let value = pulse
+        .transport(BedloadLaw::Ribberink1998 { theta_c }, grain)
+        .map_err(|e| e.to_string())?
+        .transport_kg_m;
+    Ok(Stand { theta_c, value })
 }
 
 /// Per seed, each run's value over the value of the run at the flat x with the same seed
@@ -113,11 +140,16 @@ pub fn render(dir: &Path, spec: &SweepSpec) -> Result<String, FigureError> {
     let flat = points
         .iter()
         .find(|p| p.x.parse::<f64>().ok() == Some(spec.flat));
-    let stand_flat = spec
-        .reference
-        .as_ref()
-        .map(|r| stand_in(r, spec.flat).map_err(spec_err))
-        .transpose()?;
+    // The stand-in at the flat x only where a column divides by it (a U_max sweep has no
+    // flat case, and the stand-in at x = 0 would be out of range).
+    let needs_flat = spec
+        .columns
+        .iter()
+        .any(|c| c.cell == SweepCell::ReferenceOverFlat);
+    let stand_flat = match &spec.reference {
+        Some(r) if needs_flat => Some(stand_in(r, spec.flat).map_err(spec_err)?),
+        _ => None,
+    };
     let mut rows = Vec::new();
     for p in &points {
         let x = number(p)?;
@@ -216,5 +248,39 @@ mod tests {
         );
         assert!(down.value > flat.value && flat.value > up.value);
         assert!(up.theta_c > 0.05);
+    }
+
+    /// The flat-bed pulse against U_max: at 1.1 m/s the on-slope stand-in at β = 0 to the
+    /// bit (the same law and constants), and `king_ribberink_transport` (the `--fit
+    /// ribberink` reference, written separately) at every Fig. 3.3 U_max; 1.038 kg/m at
+    /// 1.1 m/s (spec/transport-laws.md).
+    #[test]
+    fn the_flat_king_stand_in_is_the_slope_one_at_zero_and_the_fit_reference() {
+        let r = Reference::KingPulse {
+            period_s: 5.0,
+            roughness_ratio: 2.5,
+            diameter_m: 0.0011,
+            grain_density_kg_m3: 2650.0,
+            fluid_density_kg_m3: 1024.76,
+            gravity_m_s2: 9.81,
+            theta_c: 0.05,
+        };
+        let slope = Reference::KingPulseOnSlope {
+            u_max_m_s: 1.1,
+            period_s: 5.0,
+            roughness_ratio: 2.5,
+            diameter_m: 0.0011,
+            grain_density_kg_m3: 2650.0,
+            fluid_density_kg_m3: 1024.76,
+            gravity_m_s2: 9.81,
+            repose_deg: 26.0,
+            theta_c0: 0.05,
+        };
+        assert_eq!(stand_in(&r, 1.1).unwrap(), stand_in(&slope, 0.0).unwrap());
+        for u in [0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2] {
+            let want = crate::theory::quasi_steady::king_ribberink_transport(u, 0.05).unwrap();
+            assert_eq!(stand_in(&r, u).unwrap().value, want, "U_max {u}");
+        }
+        assert!((stand_in(&r, 1.1).unwrap().value - 1.038).abs() < 5e-4);
     }
 }
