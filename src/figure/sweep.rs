@@ -219,11 +219,9 @@ mod tests {
         assert_eq!(paired_over_flat(&p, &flat), vec![1.5, 0.5]);
     }
 
-    /// The flat bed's stand-in is the pulse with θc0 itself; a slope the pulse runs down
-    /// (x < 0, θc of eq 4.13 at +10°) lowers θc and raises the transport, uphill the reverse.
-    #[test]
-    fn the_king_stand_in_moves_theta_c_as_eq_4_13_at_minus_beta() {
-        let r = Reference::KingPulseOnSlope {
+    /// Fig. 4.2's stand-in: King's 1.1 m/s pulse, θc0 = 0.05, Φ = 26°.
+    fn king_on_slope() -> Reference {
+        Reference::KingPulseOnSlope {
             u_max_m_s: 1.1,
             period_s: 5.0,
             roughness_ratio: 2.5,
@@ -233,7 +231,14 @@ mod tests {
             gravity_m_s2: 9.81,
             repose_deg: 26.0,
             theta_c0: 0.05,
-        };
+        }
+    }
+
+    /// The flat bed's stand-in is the pulse with θc0 itself; a slope the pulse runs down
+    /// (x < 0, θc of eq 4.13 at +10°) lowers θc and raises the transport, uphill the reverse.
+    #[test]
+    fn the_king_stand_in_moves_theta_c_as_eq_4_13_at_minus_beta() {
+        let r = king_on_slope();
         let flat = stand_in(&r, 0.0).unwrap();
         assert_eq!(flat.theta_c, 0.05);
         let (down, up) = (stand_in(&r, -10.0).unwrap(), stand_in(&r, 10.0).unwrap());
@@ -265,17 +270,7 @@ mod tests {
             gravity_m_s2: 9.81,
             theta_c: 0.05,
         };
-        let slope = Reference::KingPulseOnSlope {
-            u_max_m_s: 1.1,
-            period_s: 5.0,
-            roughness_ratio: 2.5,
-            diameter_m: 0.0011,
-            grain_density_kg_m3: 2650.0,
-            fluid_density_kg_m3: 1024.76,
-            gravity_m_s2: 9.81,
-            repose_deg: 26.0,
-            theta_c0: 0.05,
-        };
+        let slope = king_on_slope();
         assert_eq!(stand_in(&r, 1.1).unwrap(), stand_in(&slope, 0.0).unwrap());
         for u in [0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2] {
             let want = crate::theory::quasi_steady::king_ribberink_transport(u, 0.05).unwrap();
