@@ -138,6 +138,43 @@ fn swept_file_paths_are_relative_to_the_campaign_file() {
     );
 }
 
+/// A run folder holds its scene with the bed relative to itself (spec/campaign.md,
+/// "Scenes"); a folder of the absolute spelling that run folders had before 2026-12-25 is
+/// the same scene, and one of another scene is refused.
+#[test]
+fn a_run_folder_names_its_bed_relative_to_itself() {
+    let dir = scratch("campaign_relative");
+    std::fs::create_dir_all(dir.join("beds")).unwrap();
+    let bed = dir.join("beds/b.csv");
+    std::fs::copy(Path::new(ROOT).join("scenes/beds/quickstart-bed.csv"), &bed).unwrap();
+    let text = format!(
+        "base = \"{ROOT}/scenes/quickstart.toml\"\n[sweep]\n\"bed.file\" = [\"beds/b.csv\"]\n\"run.duration_s\" = [0.002]\n"
+    );
+    std::fs::write(dir.join("c.toml"), text).unwrap();
+    ok(&dir, &["campaign", "c.toml", "--out", "out", "--quiet"]);
+    let run = dir.join("out/runs/file=b.csv,duration_s=0.002");
+    let scene = read(&run.join("scene.toml"));
+    let t: toml::Table = toml::from_str(&scene).unwrap();
+    assert_eq!(t["bed"]["file"].as_str(), Some("../../../beds/b.csv"));
+    // The absolute spelling of the same bed is the same scene: the folder is taken.
+    let absolute = scene.replace(
+        "../../../beds/b.csv",
+        &bed.canonicalize().unwrap().display().to_string(),
+    );
+    assert_ne!(absolute, scene);
+    std::fs::write(run.join("scene.toml"), &absolute).unwrap();
+    ok(&dir, &["campaign", "c.toml", "--out", "out", "--quiet"]);
+    // Another value is another scene.
+    std::fs::remove_file(run.join("summary.json")).unwrap();
+    std::fs::write(
+        run.join("scene.toml"),
+        scene.replace("seed = 1\n", "seed = 7\n"),
+    )
+    .unwrap();
+    let e = error(&dir, &["campaign", "c.toml", "--out", "out", "--quiet"]);
+    assert!(e.contains("holds another scene"), "{e}");
+}
+
 #[test]
 fn bad_campaigns_give_one_clear_line() {
     let dir = scratch("campaign_errors");

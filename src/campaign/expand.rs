@@ -14,8 +14,9 @@
 //! The product of the axes (keys in sorted order, the first varying slowest) is taken
 //! once per seed, seeds outermost: every point's first seed comes before any second seed,
 //! so a campaign stopped early has the widest coverage. Each run is the base scene with
-//! the swept keys set, `run.seed` set, and its relative paths (`bed.file`,
-//! `forcing.time_series.path`) made absolute, written as `runs/NAME/scene.toml`.
+//! the swept keys set, `run.seed` set, and its file paths (`bed.file`,
+//! `forcing.time_series.path`) made absolute; its run folder `runs/NAME/` holds it as
+//! `scene.toml` with those paths relative to the folder ([`RunSpec::scene_in`]).
 
 use std::path::{Path, PathBuf};
 
@@ -41,7 +42,8 @@ pub struct RunSpec {
     /// The swept values, in axis order, as written in the campaign.
     pub values: Vec<String>,
     pub seed: u64,
-    /// The scene file's text (in `runs/NAME/scene.toml`, not in campaign.json).
+    /// The scene's text with absolute file paths (not in campaign.json; its run folder
+    /// holds [`RunSpec::scene_in`]).
     #[serde(skip)]
     pub scene: String,
 }
@@ -99,8 +101,8 @@ fn entry<'a>(table: &'a mut toml::Table, key: &str) -> Result<&'a mut toml::Valu
         .or_insert(toml::Value::Boolean(false)))
 }
 
-/// Makes the base scene's relative file paths absolute (they are relative to `base_dir`).
-fn absolute_paths(table: &mut toml::Table, base_dir: &Path) {
+/// Puts `f` of each file path the scene names (`PATH_KEYS`) in its place.
+fn map_paths(table: &mut toml::Table, f: impl Fn(&str) -> String) {
     for key in PATH_KEYS {
         let mut parts = key.split('.');
         let (a, b) = (parts.next().unwrap_or(""), parts.collect::<Vec<_>>());
@@ -111,11 +113,52 @@ fn absolute_paths(table: &mut toml::Table, base_dir: &Path) {
                 .and_then(|t| t.get_mut(*p));
         }
         if let Some(toml::Value::String(s)) = node {
-            if Path::new(s.as_str()).is_relative() {
-                *s = base_dir.join(&*s).display().to_string();
-            }
+            *s = f(s);
         }
     }
+}
+
+/// Makes the base scene's relative file paths absolute (they are relative to `base_dir`).
+fn absolute_paths(table: &mut toml::Table, base_dir: &Path) {
+    map_paths(table, |s| match Path::new(s).is_relative() {
+        true => base_dir.join(s).display().to_string(),
+        false => s.to_string(),
+    });
+}
+
+impl RunSpec {
+    /// The scene as its run folder `dir` holds it: each file path relative to `dir`
+    /// (spec/campaign.md, "Scenes"), so that a committed run folder reruns from any clone.
+    pub fn scene_in(&self, dir: &Path) -> Result<String, CampaignError> {
+        let err = |e: &dyn std::fmt::Display| CampaignError {
+            file: dir.join("scene.toml").display().to_string(),
+            message: e.to_string(),
+        };
+        let mut table: toml::Table = toml::from_str(&self.scene).map_err(|e| err(&e))?;
+        map_paths(&mut table, |s| {
+            crate::io::paths::relative_to(Path::new(s), dir)
+                .display()
+                .to_string()
+        });
+        toml::to_string(&table).map_err(|e| err(&e))
+    }
+}
+
+/// Whether the scene texts `a` and `b`, both files of folder `dir`, are one scene: the same
+/// keys and values once their file paths are resolved from `dir`, so that the absolute
+/// spelling of a bed file that run folders had before 2026-12-25 and the relative one of
+/// [`RunSpec::scene_in`] are the same bed.
+pub fn same_scene(a: &str, b: &str, dir: &Path) -> bool {
+    let resolved = |text: &str| {
+        let mut table: toml::Table = toml::from_str(text).ok()?;
+        map_paths(&mut table, |s| {
+            crate::io::paths::lexical(&dir.join(s))
+                .display()
+                .to_string()
+        });
+        Some(table)
+    };
+    resolved(a).is_some_and(|t| Some(t) == resolved(b))
 }
 
 /// A scene on a saved bed that is not shifted by its seed: the seed changes nothing.

@@ -188,17 +188,19 @@ fn prepare(out: &Path, campaign: &Campaign, write: bool) -> Result<Vec<Row>, Cam
             std::fs::create_dir_all(&dir).map_err(|e| io_error(&dir, e))?;
         }
         let path = dir.join("scene.toml");
+        let text = spec.scene_in(&dir)?;
         match std::fs::read_to_string(&path) {
-            Ok(old) if old != spec.scene => {
+            Ok(old) if !expand::same_scene(&old, &text, &dir) => {
                 return Err(io_error(
                     &path,
                     "holds another scene than this campaign expands to: choose another --out",
                 ))
             }
             Ok(_) => {}
-            Err(_) if write => write_atomic(&path, spec.scene.as_bytes())?,
+            Err(_) if write => write_atomic(&path, text.as_bytes())?,
             Err(_) => {}
         }
+        // The absolute spelling: a planned folder may not exist yet for `..` to pass.
         let scene = load(&path, spec.scene.clone())?;
         let (mobile, _) = crate::sim::Model::new(&scene)
             .map_err(|e| io_error(&path, e))?

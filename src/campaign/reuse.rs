@@ -10,8 +10,9 @@
 
 use super::expand::CampaignError;
 use super::io_error;
+use crate::io::paths::lexical;
 use crate::scene::file::{ForcingSection, SceneFile};
-use std::path::{Component, Path, PathBuf};
+use std::path::{Path, PathBuf};
 
 /// The files of a finished run that are copied, `summary.json` last (a run is finished
 /// once it exists).
@@ -83,25 +84,6 @@ pub fn copy(src: &Path, dst: &Path) -> Result<(), CampaignError> {
         }
     }
     Ok(())
-}
-
-/// `path` made absolute with `.` and `..` taken out by its words, so that a folder not made
-/// yet compares with another spelling of it (a symbolic link is not followed).
-fn lexical(path: &Path) -> PathBuf {
-    let mut out = PathBuf::new();
-    for part in std::path::absolute(path)
-        .unwrap_or_else(|_| path.to_path_buf())
-        .components()
-    {
-        match part {
-            Component::CurDir => {}
-            Component::ParentDir => {
-                out.pop();
-            }
-            part => out.push(part),
-        }
-    }
-    out
 }
 
 /// Every folder of `sources` must be a campaign folder (hold campaign.json), or one of

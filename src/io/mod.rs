@@ -4,6 +4,7 @@
 //! final name; and the VTK frames of `surfdem run --vtk` ([`vtk`]).
 
 pub mod columns;
+pub mod paths;
 pub mod table_text;
 pub mod vtk;
 
