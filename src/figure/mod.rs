@@ -8,6 +8,7 @@ pub mod crossings;
 pub mod fits;
 pub mod grid;
 pub mod points;
+pub mod references;
 pub mod report;
 pub mod spec;
 pub mod sweep;
@@ -61,6 +62,7 @@ pub fn tables(dir: &Path) -> Result<Vec<(PathBuf, String)>, FigureError> {
             spec::TableSpec::SlopeCrossings(c) => crossings::render(dir, c)?,
             spec::TableSpec::Points(p) => points::render(dir, p)?,
             spec::TableSpec::Fit(f) => fits::render(dir, f)?,
+            spec::TableSpec::References(r) => references::render(dir, r)?,
         };
         Ok((dir.join(t.file()), text))
     });

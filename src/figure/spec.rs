@@ -36,6 +36,9 @@ pub enum TableSpec {
     /// A fit over every run (eq 3.18, or a line's zero crossing), a row per parameter
     /// with its value ± 95 % half-width and the seed's ([`super::fits`]).
     Fit(FitSpec),
+    /// No runs: a row per x, a column per closed-form stand-in at that x, every constant
+    /// stated ([`super::references`]; the stand-in's band of issue 34).
+    References(ReferencesSpec),
 }
 
 impl TableSpec {
@@ -46,6 +49,7 @@ impl TableSpec {
             TableSpec::SlopeCrossings(t) => &t.file,
             TableSpec::Points(t) => &t.file,
             TableSpec::Fit(t) => &t.file,
+            TableSpec::References(t) => &t.file,
         }
     }
 }
@@ -134,6 +138,27 @@ pub struct FitRow {
     pub label: String,
     /// A quantity of the seed CSV with no group and no x; `—` without.
     pub seed: Option<String>,
+}
+
+/// A references table: `x` as written (numbers in text, so that `1.0` stays `1.0`).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReferencesSpec {
+    pub file: String,
+    /// The head of the x column.
+    pub x_head: String,
+    pub x: Vec<String>,
+    /// Fixed decimals of every cell.
+    pub decimals: usize,
+    pub columns: Vec<ReferenceColumn>,
+}
+
+/// A references column: its head and its stand-in.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ReferenceColumn {
+    pub head: String,
+    pub reference: Reference,
 }
 
 /// A points table.
