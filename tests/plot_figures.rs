@@ -478,7 +478,16 @@ fn bad_input_gives_one_line_naming_the_file_and_the_field() {
     let law_and_hline = with_y(&[&law, &["--reference-hline", "1", "--reference-label", "x"]]);
     let two_laws_one_label = with_y(&[&law, &law, &["--reference-label", "x"]]);
     // Each case: the options after `plot . --x domain.beta_deg --y`, and what the line names.
-    let cases: [(&[&str], &[&str]); 9] = [
+    let reference =
+        |template| with_y(&[&["--reference", template, "--reference-field", "mass_flux"]]);
+    let (no_x, x_expression) = (
+        reference("wilson --theta 0.5"),
+        reference("wilson --theta 2{x}"),
+    );
+    let cases: [(&[&str], &[&str]); 11] = [
+        // The law's template: {x} the value of one parameter, and that value alone.
+        (&no_x, &["put {x} as the value of one parameter"]),
+        (&x_expression, &["--theta must be {x} itself"]),
         (&four_laws, &["4 --reference", "at most 3"]),
         (&["flux"], &["results.csv", "no column \"flux\""]),
         (

@@ -4,6 +4,7 @@
 //! engine, so the engine can be checked against it.
 
 pub mod bed_frame;
+pub mod catalogue;
 pub mod energetics;
 pub mod granular;
 pub mod input;

@@ -1,5 +1,5 @@
-//! The references drawn beside a campaign's points (spec/plots.md): laws of the formula
-//! registry sampled over the x range (`--reference "ribberink --theta {x}"
+//! The references drawn beside a campaign's points (spec/plots.md): laws of the catalogue
+//! (`theory::catalogue`) sampled over the x range (`--reference "ribberink --theta {x}"
 //! --reference-field mass_flux`, up to three), stated points from a CSV with columns x,y,
 //! or a stated value as a horizontal or vertical line; each with its source as legend entry.
 
@@ -7,6 +7,7 @@ use super::super::formula;
 use super::super::CliError;
 use super::xy::{sample, Reference, Xy};
 use super::{data, Args};
+use crate::theory::catalogue::{self, Arg};
 use std::ops::Range;
 
 /// Samples of a formula curve across the x range.
@@ -104,6 +105,7 @@ pub fn build(args: &Args, x_range: Range<f64>) -> Result<Vec<Reference>, CliErro
 }
 
 /// One --reference law: its source and FIELD of its output at each sample of `x_range`.
+/// The template is read once; the parameter written `{x}` takes each sample as a number.
 fn law(
     template: &str,
     field: &str,
@@ -115,36 +117,43 @@ fn law(
             "--reference \"\": name a formula, e.g. \"ribberink --theta {x}\"".into(),
         ));
     };
-    if !params.iter().any(|p| p.contains("{x}")) {
+    let f = catalogue::find(name)?;
+    let raw: Vec<String> = params.iter().map(|p| p.to_string()).collect();
+    let mut given = formula::given(&f, &raw)?;
+    let free: Vec<String> = given
+        .iter()
+        .filter(|(_, a)| matches!(a, Arg::Text(t) if t.contains("{x}")))
+        .map(|(k, _)| k.clone())
+        .collect();
+    let [x_name] = free.as_slice() else {
         return Err(CliError(format!(
-            "--reference \"{template}\": put {{x}} where the plotted x goes, e.g. \"{name} --theta {{x}}\""
+            "--reference \"{template}\": put {{x}} as the value of one parameter, where the plotted x goes, e.g. \"{name} --theta {{x}}\""
+        )));
+    };
+    if given[x_name] != Arg::Text("{x}".into()) {
+        return Err(CliError(format!(
+            "--reference \"{template}\": --{x_name} must be {{x}} itself (the plotted x), not an expression of it"
         )));
     }
-    let mut source = "";
     let mut failure = None;
     let points = sample(x_range, SAMPLES, |x| {
-        let typed: Vec<String> = params
-            .iter()
-            .map(|p| p.replace("{x}", &format!("{x}")))
-            .collect();
-        match formula::evaluate(name, &typed) {
-            Ok((out, s)) => {
-                source = s;
-                match out[field].as_f64() {
-                    Some(y) => y,
-                    None => {
-                        let fields: Vec<String> = out
-                            .as_object()
-                            .map(|m| m.keys().cloned().collect())
-                            .unwrap_or_default();
-                        failure.get_or_insert(format!(
-                            "--reference-field {field}: formula `{name}` gives no number {field}; it gives {}",
-                            fields.join(", ")
-                        ));
-                        f64::NAN
-                    }
+        given.insert(x_name.clone(), Arg::Number(x));
+        let out = f.values(&given).and_then(|v| f.evaluate(&v));
+        match out {
+            Ok(out) => match out[field].as_f64() {
+                Some(y) => y,
+                None => {
+                    let fields: Vec<String> = out
+                        .as_object()
+                        .map(|m| m.keys().cloned().collect())
+                        .unwrap_or_default();
+                    failure.get_or_insert(format!(
+                        "--reference-field {field}: formula `{name}` gives no number {field}; it gives {}",
+                        fields.join(", ")
+                    ));
+                    f64::NAN
                 }
-            }
+            },
             Err(e) => {
                 failure.get_or_insert(format!("--reference \"{template}\" at x = {x}: {e}"));
                 f64::NAN
@@ -152,7 +161,7 @@ fn law(
         }
     });
     match failure {
-        Some(f) => Err(CliError(f)),
-        None => Ok((source, points)),
+        Some(fail) => Err(CliError(fail)),
+        None => Ok((f.source, points)),
     }
 }

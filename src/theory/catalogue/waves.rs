@@ -1,8 +1,7 @@
-//! `surfdem formula` laws of waves and energetics (seed eqs 2.1–2.3, 3.1–3.3, 3.14–3.19).
+//! The catalogue's laws of waves and energetics (seed eqs 2.1–2.3, 3.1–3.3, 3.14–3.19).
 //! Keys carry their units (`_m_s` = m s⁻¹, `_m3_s3` = m³ s⁻³, `_kg_m_s` = kg m⁻¹ s⁻¹, …).
 
-use super::{number, out_of_range, Formula, Kind, Param, Values};
-use crate::cli::CliError;
+use super::{number, out_of_range, Formula, Kind, LawError, Param, Values};
 use crate::theory::energetics::{self, Energetics};
 use crate::theory::wave_stats::WaveStats;
 use crate::theory::waveform::Waveform;
@@ -26,7 +25,7 @@ fn waveform_params() -> Vec<Param> {
     ]
 }
 
-fn waveform(v: &Values) -> Result<Waveform, CliError> {
+fn waveform(v: &Values) -> Result<Waveform, LawError> {
     let (phi, period, u_max) = (v.num("phi"), v.num("period"), v.num("umax"));
     let w = match v.word("waveform") {
         "eq2.1" => Waveform::eq_2_1(period, phi, u_max),
@@ -34,11 +33,11 @@ fn waveform(v: &Values) -> Result<Waveform, CliError> {
         "king" => Waveform::king_half_sine(period, u_max),
         _ => Waveform::steady(period, u_max),
     };
-    w.map_err(|e| CliError(e.to_string()))
+    w.map_err(|e| LawError(e.to_string()))
 }
 
-fn stats(v: &Values) -> Result<WaveStats, CliError> {
-    WaveStats::of_waveform(&waveform(v)?, SAMPLES).map_err(|e| CliError(e.to_string()))
+fn stats(v: &Values) -> Result<WaveStats, LawError> {
+    WaveStats::of_waveform(&waveform(v)?, SAMPLES).map_err(|e| LawError(e.to_string()))
 }
 
 fn tan_phi_r() -> Param {
@@ -97,7 +96,7 @@ fn sediment_params() -> Vec<Param> {
     ]
 }
 
-fn sediment(v: &Values) -> Result<Energetics, CliError> {
+fn sediment(v: &Values) -> Result<Energetics, LawError> {
     let (rho_s, rho) = (v.num("rho-s"), v.num("rho"));
     if rho >= rho_s {
         return Err(out_of_range(
@@ -115,8 +114,8 @@ fn sediment(v: &Values) -> Result<Energetics, CliError> {
     })
 }
 
-fn lib_error(e: energetics::EnergeticsError) -> CliError {
-    CliError(e.to_string())
+fn lib_error(e: energetics::EnergeticsError) -> LawError {
+    LawError(e.to_string())
 }
 
 fn with(mut params: Vec<Param>, more: Vec<Param>) -> Vec<Param> {
@@ -124,7 +123,7 @@ fn with(mut params: Vec<Param>, more: Vec<Param>) -> Vec<Param> {
     params
 }
 
-fn equilibrium_slope(v: &Values) -> Result<Value, CliError> {
+fn equilibrium_slope(v: &Values) -> Result<Value, LawError> {
     let s = stats(v)?;
     if s.abs_u3 <= 0.0 {
         return Err(out_of_range(
@@ -141,7 +140,7 @@ fn equilibrium_slope(v: &Values) -> Result<Value, CliError> {
     )
 }
 
-fn wave_stats(v: &Values) -> Result<Value, CliError> {
+fn wave_stats(v: &Values) -> Result<Value, LawError> {
     let s = stats(v)?;
     let imp = s.impulse;
     Ok(
@@ -152,13 +151,13 @@ fn wave_stats(v: &Values) -> Result<Value, CliError> {
     )
 }
 
-fn bailard(v: &Values) -> Result<Value, CliError> {
+fn bailard(v: &Values) -> Result<Value, LawError> {
     let k = sediment(v)?.k(v.num("e-b")).map_err(lib_error)?;
     let q = energetics::bailard_oscillatory(k, v.num("u3")).map_err(lib_error)?;
     Ok(json!({"k_kg_s2_m4": k, "q_kg_m_s": q}))
 }
 
-fn modified_bailard(v: &Values) -> Result<Value, CliError> {
+fn modified_bailard(v: &Values) -> Result<Value, LawError> {
     let (k, u3) = (v.num("k"), v.num("u3"));
     let q = energetics::modified_bailard(k, u3, v.num("a-spike"), v.num("k-a"), v.num("a-crit"))
         .map_err(lib_error)?;
@@ -168,14 +167,14 @@ fn modified_bailard(v: &Values) -> Result<Value, CliError> {
     )
 }
 
-fn bedload_efficiency(v: &Values) -> Result<Value, CliError> {
+fn bedload_efficiency(v: &Values) -> Result<Value, LawError> {
     let e_b = sediment(v)?
         .bedload_efficiency(v.num("k"))
         .map_err(lib_error)?;
     Ok(json!({"e_b": e_b}))
 }
 
-fn inman_bagnold(v: &Values) -> Result<Value, CliError> {
+fn inman_bagnold(v: &Values) -> Result<Value, LawError> {
     let tan_beta =
         energetics::inman_bagnold_slope(v.num("c"), v.num("tan-phi-r")).map_err(lib_error)?;
     Ok(json!({"tan_beta": tan_beta, "beta_deg": tan_beta.atan().to_degrees()}))

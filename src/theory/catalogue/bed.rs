@@ -1,10 +1,9 @@
-//! `surfdem formula` laws of the bed: slope effects on the critical Shields parameter,
+//! The catalogue's laws of the bed: slope effects on the critical Shields parameter,
 //! bed-frame gravity, settling, granular numbers and reference transport laws
 //! (seed chs. 3–4; `spec/critical-shields.md` and neighbours). Viscosities on the command line
 //! are dynamic (Pa s); the kinematic value is viscosity / fluid-density.
 
-use super::{out_of_range, Formula, Kind, Param, Values};
-use crate::cli::CliError;
+use super::{out_of_range, Formula, Kind, LawError, Param, Values};
 use crate::theory::bed_frame::Slope;
 use crate::theory::granular::{self, SheetFlowCriteria};
 use crate::theory::input::{OutOfRange, SubmergedGrain};
@@ -86,8 +85,8 @@ fn viscosity() -> Param {
     )
 }
 
-/// A library range error as a CLI error naming the command-line flag.
-fn cli_err(e: OutOfRange) -> CliError {
+/// A theory range error named by the catalogue parameter it comes from.
+fn law_err(e: OutOfRange) -> LawError {
     let flag = match e.name.as_ref() {
         "grain_density" => "density",
         "alpha" => "alpha-deg",
@@ -101,7 +100,7 @@ fn cli_err(e: OutOfRange) -> CliError {
 }
 
 /// Eq 4.11 from the CLI angles (deg), with range errors naming the CLI flags in degrees.
-fn critical_shields(v: &Values) -> Result<Value, CliError> {
+fn critical_shields(v: &Values) -> Result<Value, LawError> {
     let repose = v.num("repose-deg");
     let (a, b) = (v.num("alpha-deg"), v.num("beta-deg"));
     if repose <= 0.0 || repose >= 90.0 {
@@ -113,7 +112,7 @@ fn critical_shields(v: &Values) -> Result<Value, CliError> {
     }
     let repose_rad = repose.to_radians();
     let beta_max = shields::max_along_flow_angle(a.to_radians(), repose_rad)
-        .map_err(cli_err)?
+        .map_err(law_err)?
         .to_degrees();
     let beta_error = || {
         let allowed = format!(
@@ -124,18 +123,18 @@ fn critical_shields(v: &Values) -> Result<Value, CliError> {
     if b.abs() >= beta_max {
         return Err(beta_error());
     }
-    let slope = Slope::from_degrees(a, b).map_err(cli_err)?;
+    let slope = Slope::from_degrees(a, b).map_err(law_err)?;
     let ratio =
         shields::critical_shields_ratio(&slope, repose_rad).map_err(|e| match e.name.as_ref() {
             "beta" => beta_error(),
-            _ => cli_err(e),
+            _ => law_err(e),
         })?;
     let theta_c = ratio * v.num("theta-c0");
     Ok(json!({"ratio": ratio, "theta_c": theta_c, "velocity_ratio": ratio.sqrt()}))
 }
 
-fn bed_gravity(v: &Values) -> Result<Value, CliError> {
-    let slope = Slope::from_degrees(v.num("alpha-deg"), v.num("beta-deg")).map_err(cli_err)?;
+fn bed_gravity(v: &Values) -> Result<Value, LawError> {
+    let slope = Slope::from_degrees(v.num("alpha-deg"), v.num("beta-deg")).map_err(law_err)?;
     let g = v.num("gravity");
     Ok(json!({
         "euler_matrix": slope.euler_matrix(),
@@ -144,7 +143,7 @@ fn bed_gravity(v: &Values) -> Result<Value, CliError> {
     }))
 }
 
-fn settler(v: &Values) -> Result<Settler, CliError> {
+fn settler(v: &Values) -> Result<Settler, LawError> {
     let rho = v.num("fluid-density");
     let nu = v.num("viscosity") / rho;
     Settler::new(
@@ -154,10 +153,10 @@ fn settler(v: &Values) -> Result<Settler, CliError> {
         nu,
         v.num("gravity"),
     )
-    .map_err(cli_err)
+    .map_err(law_err)
 }
 
-fn settling_velocity(v: &Values) -> Result<Value, CliError> {
+fn settling_velocity(v: &Values) -> Result<Value, LawError> {
     let s = settler(v)?;
     let t = s.terminal_velocity();
     Ok(json!({
@@ -168,34 +167,34 @@ fn settling_velocity(v: &Values) -> Result<Value, CliError> {
     }))
 }
 
-fn shields_drag(v: &Values) -> Result<Value, CliError> {
+fn shields_drag(v: &Values) -> Result<Value, LawError> {
     let grain = Grain::new(
         v.num("relative-density"),
         v.num("diameter"),
         v.num("gravity"),
     )
-    .map_err(cli_err)?;
+    .map_err(law_err)?;
     let c_f = grain
         .friction_factor(v.num("theta-c"), v.num("velocity"))
-        .map_err(cli_err)?;
+        .map_err(law_err)?;
     Ok(json!({"friction_factor": c_f}))
 }
 
-fn soulsby(v: &Values) -> Result<Value, CliError> {
+fn soulsby(v: &Values) -> Result<Value, LawError> {
     let rho = v.num("fluid-density");
     let grain =
-        Grain::new(v.num("density") / rho, v.num("diameter"), v.num("gravity")).map_err(cli_err)?;
+        Grain::new(v.num("density") / rho, v.num("diameter"), v.num("gravity")).map_err(law_err)?;
     let nu = v.num("viscosity") / rho;
     Ok(json!({
-        "theta_cr": shields::soulsby_critical_shields(&grain, nu).map_err(cli_err)?,
-        "d_star": shields::dimensionless_grain_size(&grain, nu).map_err(cli_err)?,
+        "theta_cr": shields::soulsby_critical_shields(&grain, nu).map_err(law_err)?,
+        "d_star": shields::dimensionless_grain_size(&grain, nu).map_err(law_err)?,
     }))
 }
 
 /// (λ, B) of eqs 3.5 and 3.4 from the CLI values.
-fn bagnold(v: &Values) -> Result<(f64, f64), CliError> {
+fn bagnold(v: &Values) -> Result<(f64, f64), LawError> {
     let lambda = granular::linear_concentration(v.num("concentration"), v.num("max-concentration"))
-        .map_err(cli_err)?;
+        .map_err(law_err)?;
     let b = granular::bagnold_number(
         v.num("density"),
         v.num("diameter"),
@@ -203,23 +202,23 @@ fn bagnold(v: &Values) -> Result<(f64, f64), CliError> {
         v.num("shear-rate"),
         v.num("viscosity"),
     )
-    .map_err(cli_err)?;
+    .map_err(law_err)?;
     Ok((lambda, b))
 }
 
-fn bagnold_number(v: &Values) -> Result<Value, CliError> {
+fn bagnold_number(v: &Values) -> Result<Value, LawError> {
     let (lambda, b) = bagnold(v)?;
     Ok(
         json!({"bagnold": b, "linear_concentration": lambda, "collisional": b >= granular::BAGNOLD_COLLISIONAL}),
     )
 }
 
-fn sheet_flow_criterion(v: &Values) -> Result<Value, CliError> {
+fn sheet_flow_criterion(v: &Values) -> Result<Value, LawError> {
     let (_, b) = bagnold(v)?;
     let grain = submerged_grain(v)?;
-    let mobility = granular::dingler_inman_number(v.num("velocity"), &grain).map_err(cli_err)?;
+    let mobility = granular::dingler_inman_number(v.num("velocity"), &grain).map_err(law_err)?;
     let u_sheet = granular::dingler_inman_velocity(granular::DINGLER_INMAN_SHEET_FLOW, &grain)
-        .map_err(cli_err)?;
+        .map_err(law_err)?;
     let c = SheetFlowCriteria::evaluate(b, mobility);
     Ok(json!({
         "bagnold": b, "mobility": mobility, "collisional": c.collisional, "sheet_flow": c.sheet_flow,
@@ -227,7 +226,7 @@ fn sheet_flow_criterion(v: &Values) -> Result<Value, CliError> {
     }))
 }
 
-fn transverse_flux(v: &Values) -> Result<Value, CliError> {
+fn transverse_flux(v: &Values) -> Result<Value, LawError> {
     let q_t = transport_laws::transverse_flux(
         v.num("alpha-deg").to_radians(),
         v.num("total-flux"),
@@ -235,41 +234,41 @@ fn transverse_flux(v: &Values) -> Result<Value, CliError> {
     )
     .map_err(|e| match e.name.as_ref() {
         "alpha" => out_of_range("alpha-deg", v.num("alpha-deg"), "(-90, 90) deg"),
-        _ => cli_err(e),
+        _ => law_err(e),
     })?;
     Ok(json!({"transverse_flux": q_t}))
 }
 
 /// The grain of `--diameter`, `--density`, `--fluid-density` and `--gravity`.
-fn submerged_grain(v: &Values) -> Result<SubmergedGrain, CliError> {
+fn submerged_grain(v: &Values) -> Result<SubmergedGrain, LawError> {
     SubmergedGrain::new(
         v.num("diameter"),
         v.num("density"),
         v.num("fluid-density"),
         v.num("gravity"),
     )
-    .map_err(cli_err)
+    .map_err(law_err)
 }
 
 /// Φ of a reference law and the matching mass and volume fluxes.
-fn law_output(law: BedloadLaw, v: &Values) -> Result<Value, CliError> {
-    let phi = law.phi(v.num("theta")).map_err(cli_err)?;
+fn law_output(law: BedloadLaw, v: &Values) -> Result<Value, LawError> {
+    let phi = law.phi(v.num("theta")).map_err(law_err)?;
     let scale = FluxScale::new(&submerged_grain(v)?);
     Ok(
         json!({"phi": phi, "mass_flux": scale.mass_flux(phi), "volume_flux": scale.volume_flux(phi)}),
     )
 }
 
-fn wilson(v: &Values) -> Result<Value, CliError> {
+fn wilson(v: &Values) -> Result<Value, LawError> {
     law_output(BedloadLaw::Wilson1987, v)
 }
-fn mpm(v: &Values) -> Result<Value, CliError> {
+fn mpm(v: &Values) -> Result<Value, LawError> {
     law_output(BedloadLaw::MeyerPeterMuller1948, v)
 }
-fn wong_parker(v: &Values) -> Result<Value, CliError> {
+fn wong_parker(v: &Values) -> Result<Value, LawError> {
     law_output(BedloadLaw::WongParker2006, v)
 }
-fn ribberink(v: &Values) -> Result<Value, CliError> {
+fn ribberink(v: &Values) -> Result<Value, LawError> {
     law_output(
         BedloadLaw::Ribberink1998 {
             theta_c: v.num("theta-c"),
@@ -280,7 +279,7 @@ fn ribberink(v: &Values) -> Result<Value, CliError> {
 
 /// One King half-sine pulse under a reference law with Swart skin friction
 /// (src/theory/quasi_steady.rs).
-fn half_sine_transport(v: &Values) -> Result<Value, CliError> {
+fn half_sine_transport(v: &Values) -> Result<Value, LawError> {
     let law = match v.word("law") {
         "wilson" => BedloadLaw::Wilson1987,
         _ => BedloadLaw::Ribberink1998 {
@@ -293,8 +292,8 @@ fn half_sine_transport(v: &Values) -> Result<Value, CliError> {
         v.num("period"),
         v.num("roughness-ratio") * grain.diameter,
     )
-    .map_err(cli_err)?;
-    let r = pulse.transport(law, grain).map_err(cli_err)?;
+    .map_err(law_err)?;
+    let r = pulse.transport(law, grain).map_err(law_err)?;
     Ok(
         json!({"transport_kg_m": r.transport_kg_m, "friction_factor": r.friction_factor,
               "peak_shields": r.peak_shields}),
