@@ -7,6 +7,8 @@
 
 pub mod bed;
 pub mod campaign;
+#[cfg(feature = "charts")]
+pub mod chart;
 pub mod cli;
 pub mod constants;
 pub mod contact;

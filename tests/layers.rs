@@ -7,7 +7,7 @@ use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 
 /// The top-level modules of `src/`, lowest first: each may use only those before it.
-const LAYERS: [&str; 23] = [
+const LAYERS: [&str; 24] = [
     "constants",
     "validate",
     "memory",
@@ -30,6 +30,7 @@ const LAYERS: [&str; 23] = [
     "run",
     "campaign",
     "figure",
+    "chart",
     "cli",
 ];
 

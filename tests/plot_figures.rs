@@ -1,11 +1,12 @@
 //! `surfdem plot` figures (spec/plots.md): campaign summaries with error bars, groups and
 //! references; profiles at several phases; the Fig. 2.1-style snapshot; the PNG beside
 //! every SVG; one-line errors. Every folder is made by hand in a scratch dir.
+#![cfg(feature = "charts")]
 
 mod plot_support;
 mod scene_support;
 use plot_support::*;
-use scene_support::{error, ok, scratch};
+use scene_support::{error, ok, scene_with, scratch, MATERIAL, ROOT};
 use std::path::Path;
 
 const BLUE: &str = "#0072B2"; // first series colour
@@ -227,12 +228,15 @@ fn campaign_reference_law_comes_from_the_formula_registry_and_csv_points_are_dra
     assert!(texts(&svg).iter().any(|s| s == "seed Fig. 3.3"));
 }
 
-/// A run folder by hand: a scene copy with a period of 1 s, flux.csv, and profiles.csv
-/// with ten 1 mm slabs at every `dt` s up to `end` s (grains in the lowest four).
+/// A run folder by hand: a scene copy (a whole scene, read by the scene loader as every
+/// reader of scene files does) with a period of 1 s, flux.csv, and profiles.csv with ten
+/// 1 mm slabs at every `dt` s up to `end` s (grains in the lowest four).
 fn run_folder(dir: &Path, dt: f64, end: f64) {
+    let forcing = "[forcing.eq_2_1]\nperiod_s = 1.0\nphi_deg = 0.0\nu_max_m_s = 1.0\n";
+    let bed = format!("[bed]\nfile = \"{ROOT}/golden/beds/spheres.csv\"\n");
     std::fs::write(
         dir.join("scene.toml"),
-        "[domain]\nlx_m = 0.01\nly_m = 0.005\n[forcing.eq_2_1]\nperiod_s = 1.0\nphi_deg = 0.0\nu_max_m_s = 1.0\n",
+        scene_with(0.0, MATERIAL, forcing, &bed),
     )
     .unwrap();
     let mut flux = String::from("t_s,u_inf_m_s,a_inf_x_m_s2,q_x_kg_m_s\n");

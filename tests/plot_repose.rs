@@ -1,5 +1,6 @@
 //! `surfdem plot` on a repose folder draws seed Fig. 5.4: one dot per run, the mean ± sd
 //! per shape and the seed's quoted values.
+#![cfg(feature = "charts")]
 
 mod plot_support;
 mod scene_support;

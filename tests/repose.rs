@@ -229,17 +229,44 @@ fn scene_text(extra: &str) -> String {
 
 /// Runs the binary on a scene text; returns (exit code, stderr).
 fn cli(name: &str, text: &str) -> (Option<i32>, String) {
+    let (code, _, err) = command(name, text, &["repose"], true);
+    (code, err)
+}
+
+/// `surfdem ARGS… SCENE [--out OUT]` on a scene text: (exit code, stdout, stderr).
+fn command(name: &str, text: &str, args: &[&str], out: bool) -> (Option<i32>, String, String) {
     let dir = scratch(&format!("repose-test-{name}"));
     let scene = dir.join("scene.toml");
     std::fs::write(&scene, text).unwrap();
-    let out = Command::new(env!("CARGO_BIN_EXE_surfdem"))
-        .arg("repose")
-        .arg(&scene)
-        .arg("--out")
-        .arg(dir.join("out"))
-        .output()
-        .unwrap();
-    (out.status.code(), String::from_utf8(out.stderr).unwrap())
+    let mut c = Command::new(env!("CARGO_BIN_EXE_surfdem"));
+    c.args(args).arg(&scene);
+    if out {
+        c.arg("--out").arg(dir.join("out"));
+    }
+    let o = c.output().unwrap();
+    let text = |b: Vec<u8>| String::from_utf8(b).unwrap();
+    (o.status.code(), text(o.stdout), text(o.stderr))
+}
+
+/// `surfdem check` takes a repose scene (its `[tilt]` marks it): the bundled one passes,
+/// reporting one setup and a bed of the grains plus the stopper row (six spheres one
+/// diameter apart across a box six diameters wide); an out-of-range value is refused as
+/// `surfdem repose` refuses it, naming the file, the field and the range.
+#[test]
+fn check_validates_a_repose_scene_with_its_ranges() {
+    let (code, out, err) = command("check-ok", &scene_text(""), &["check"], false);
+    assert_eq!(code, Some(0), "stderr: {err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    assert_eq!(v["kind"], "repose", "{v}");
+    assert_eq!(v["setups"].as_array().map(Vec::len), Some(1), "{v}");
+    assert_eq!(v["built"]["bodies"][0], 250 + 6, "{v}");
+    let text = scene_text("").replace("restitution = 0.6", "restitution = 1.5");
+    let (code, _, err) = command("check-bad", &text, &["check"], false);
+    assert_eq!(code, Some(2), "stderr: {err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
+    for named in ["scene.toml", "material.restitution", "(0, 1]"] {
+        assert!(err.contains(named), "{named}: {err}");
+    }
 }
 
 #[test]

@@ -173,28 +173,41 @@ fn vtk_frames_index_and_plots_are_written() {
         assert!(vtk.contains(&format!("POINTS {bodies} double")), "{name}");
         assert!(vtk.contains("SCALARS fixed int 1"), "{name}");
     }
-    let plotted = ok(&dir, &["plot", "o"]);
-    // SVG and PNG of the flux, the profiles and, from the VTK frames, the snapshot
-    // (spec/plots.md).
-    assert_eq!(plotted["written"].as_array().unwrap().len(), 6);
-    for f in ["flux.svg", "profiles.svg", "snapshot.svg"] {
-        assert!(read(&dir.join("o").join(f)).contains("<svg"), "{f}");
-        assert!(dir.join("o").join(f).with_extension("png").exists(), "{f}");
-    }
-    // The snapshot reads the frames as written: one circle per sphere of the last frame,
-    // the spheres fixed to the plane grey (the frames' `fixed` field).
-    let snapshot = read(&dir.join("o/snapshot.svg"));
-    assert_eq!(snapshot.matches("<circle").count() as u64, bodies);
-    let grey = snapshot
-        .split("<circle")
-        .skip(1)
-        .filter(|c| c.split("/>").next().unwrap().contains("fill=\"#A0A0A0\""))
-        .count() as u64;
-    assert_eq!(grey, s["fixed_spheres"].as_u64().unwrap());
     assert!(
         s["fixed_spheres"].as_u64().unwrap() > 0,
         "the scene has fixed spheres"
     );
+    // The reader beside the writer (io::vtk) gets back the index and the last frame: one
+    // entry per sphere, the fixed ones flagged, radii of the bed's grains.
+    let index = surfdem::io::vtk::frame_index(&dir.join("o")).unwrap();
+    assert_eq!(index.len(), frames.len());
+    let (t, file) = index.last().unwrap();
+    let frame = surfdem::io::vtk::read_frame(*t, file).unwrap();
+    assert_eq!(frame.centre.len() as u64, bodies);
+    let fixed = frame.fixed.iter().filter(|&&f| f).count() as u64;
+    assert_eq!(fixed, s["fixed_spheres"].as_u64().unwrap());
+    assert!(frame.radius.iter().all(|&r| r > 0.0 && r < 1e-2));
+    // With the `charts` feature: SVG and PNG of the flux, the profiles and, from the VTK
+    // frames, the snapshot (spec/plots.md).
+    #[cfg(feature = "charts")]
+    {
+        let plotted = ok(&dir, &["plot", "o"]);
+        assert_eq!(plotted["written"].as_array().unwrap().len(), 6);
+        for f in ["flux.svg", "profiles.svg", "snapshot.svg"] {
+            assert!(read(&dir.join("o").join(f)).contains("<svg"), "{f}");
+            assert!(dir.join("o").join(f).with_extension("png").exists(), "{f}");
+        }
+        // The snapshot reads the frames as written: one circle per sphere of the last frame,
+        // the spheres fixed to the plane grey (the frames' `fixed` field).
+        let snapshot = read(&dir.join("o/snapshot.svg"));
+        assert_eq!(snapshot.matches("<circle").count() as u64, bodies);
+        let grey = snapshot
+            .split("<circle")
+            .skip(1)
+            .filter(|c| c.split("/>").next().unwrap().contains("fill=\"#A0A0A0\""))
+            .count() as u64;
+        assert_eq!(grey, s["fixed_spheres"].as_u64().unwrap());
+    }
 }
 
 /// The same with the Gear stepper (its predictor history is part of the checkpoint) and

@@ -1,7 +1,8 @@
 //! `surfdem figure DIR… [--check] [--report FILE]`: a figure folder's tables from its
 //! committed run folders (`figure::tables`, spec/figures.md). Without `--check` it writes
-//! them, then pastes every quoted table into the report; with it, it writes nothing and
-//! fails if a table or a quoted copy differs from what the runs give.
+//! them and, in a build with the feature `charts`, its plots (`chart::figure`), then pastes
+//! every quoted table into the report; with it, it writes nothing and fails if a table or
+//! a quoted copy differs from what the runs give.
 
 use super::CliError;
 use crate::figure::{self, report};
@@ -43,6 +44,12 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
             written.extend(
                 figure::write(dir)
                     .map_err(fail)?
+                    .iter()
+                    .map(|p| p.display().to_string()),
+            );
+            #[cfg(feature = "charts")]
+            written.extend(
+                crate::chart::figure::draw_all(dir, dir)?
                     .iter()
                     .map(|p| p.display().to_string()),
             );

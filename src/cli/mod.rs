@@ -7,6 +7,7 @@ mod campaign;
 mod composite;
 mod figure;
 mod formula;
+#[cfg(feature = "charts")]
 mod plot;
 mod repose;
 mod repose_table;
@@ -27,6 +28,9 @@ struct Cli {
     command: Command,
 }
 
+// One value a process, parsed once: the variants' sizes do not matter (and `Plot`, the
+// largest, is there only with the feature `charts`).
+#[allow(clippy::large_enum_variant)]
 #[derive(Subcommand)]
 enum Command {
     /// Mass properties of a composite particle of two overlapping spheres (seed ch. 5), as JSON.
@@ -41,6 +45,7 @@ enum Command {
     Settle(scene_commands::SettleArgs),
     /// Draw a folder's figures as SVG and PNG: a run's flux, profiles and snapshot, a repose
     /// folder's angles, a campaign's summaries (--x, --y).
+    #[cfg(feature = "charts")]
     Plot(plot::Args),
     /// Angle of repose of a bed tilted by rotating gravity (seed §5.5); writes CSV + JSON to --out.
     Repose(repose::Args),
@@ -85,6 +90,7 @@ pub fn main() -> ExitCode {
         Command::Run(args) => scene_commands::run(&args).map(Output::Json),
         Command::Check(args) => scene_commands::check(&args).map(Output::Json),
         Command::Settle(args) => scene_commands::settle(&args).map(Output::Json),
+        #[cfg(feature = "charts")]
         Command::Plot(args) => plot::run(&args).map(Output::Json),
         Command::Repose(args) => repose::run(&args).map(Output::Json),
         Command::ReposeTable(args) => repose_table::run(&args).map(Output::Text),

@@ -137,6 +137,9 @@ fn cost(scene: &Scene, model: &mut crate::sim::Model) -> Value {
 }
 
 pub fn check(args: &CheckArgs) -> Result<Value, CliError> {
+    if scene::repose::is_repose_file(&args.scene) {
+        return check_repose(args);
+    }
     let scene = load(&args.scene)?;
     let mut model = crate::sim::Model::new(&scene).map_err(|e| CliError(e.to_string()))?;
     let report = model.world().and_then(|w| w.time_step_report());
@@ -160,6 +163,25 @@ pub fn check(args: &CheckArgs) -> Result<Value, CliError> {
             "steps": (scene.duration / scene.dt).round() as u64,
         },
         "cost": cost,
+    }))
+}
+
+/// A repose scene (spec/repose.md, "The scene file"), validated with its ranges and each
+/// shape's bed built once, as `surfdem repose` would start it.
+fn check_repose(args: &CheckArgs) -> Result<Value, CliError> {
+    let loaded = scene::repose::load(&args.scene).map_err(CliError)?;
+    let beds: Vec<usize> = loaded
+        .setups
+        .iter()
+        .map(|s| crate::repose::build(s).map(|(bed, _)| bed.len()))
+        .collect::<Result<_, _>>()
+        .map_err(|e| CliError(format!("{}: {e}", args.scene.display())))?;
+    Ok(json!({
+        "scene_file": args.scene.display().to_string(),
+        "kind": "repose",
+        "repeats": loaded.repeats,
+        "setups": loaded.setups,
+        "built": { "bodies": beds },
     }))
 }
 

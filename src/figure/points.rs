@@ -163,6 +163,7 @@ fn cell_columns(c: &PointCell) -> Vec<&str> {
         | PointCell::MeanCiN { y, .. }
         | PointCell::OverFlat { y, .. }
         | PointCell::PairedOverFlat { y, .. }
+        | PointCell::DifferenceFromFlat { y, .. }
         | PointCell::Eq413Onset { y, .. } => vec![y],
         PointCell::Eq318 { u3, a_spike, .. } => vec![u3, a_spike],
         PointCell::Group { .. } | PointCell::X { .. } | PointCell::Seed { .. } => vec![],
@@ -204,6 +205,24 @@ fn signed(v: f64, magnitude: bool) -> f64 {
     }
 }
 
+/// `p`'s mean less `f`'s, `±` √(c_p² + c_f²) (a run of one seed counts no scatter), and
+/// whether the difference lies beyond that half-width.
+fn difference_cell(p: &Point, f: &Point, decimals: usize) -> String {
+    let d = p.mean - f.mean;
+    let w = p.ci95.unwrap_or(0.0).hypot(f.ci95.unwrap_or(0.0));
+    let sign = if d >= 0.0 { "+" } else { "" };
+    let verdict = if d.abs() > w {
+        "beyond it"
+    } else {
+        "within it"
+    };
+    format!(
+        "{sign}{} ± {} ({verdict})",
+        fixed(d, decimals),
+        fixed(w, decimals)
+    )
+}
+
 /// One cell; an error only for a value the table cannot use (a non-numeric x for a closed
 /// form, a slope eq 4.13 refuses).
 fn cell(c: &PointCell, at: &At, seed: &[SeedValue]) -> Result<String, String> {
@@ -235,6 +254,10 @@ fn cell(c: &PointCell, at: &At, seed: &[SeedValue]) -> Result<String, String> {
             _ => missing(),
         },
         PointCell::PairedOverFlat { y, decimals } => paired_cell(at.here(y), at.flat(y), *decimals),
+        PointCell::DifferenceFromFlat { y, decimals } => match (at.here(y), at.flat(y)) {
+            (Some(p), Some(f)) if p.x != f.x => difference_cell(p, f, *decimals),
+            _ => missing(),
+        },
         PointCell::Eq413Onset {
             y,
             decimals,
@@ -354,6 +377,26 @@ mod tests {
             magnitude: false,
         };
         assert_eq!(cell(&c, &elsewhere, &[]).unwrap(), "—");
+    }
+
+    /// By hand: at β = 10 the mean −0.6 (no scatter) less the flat mean −0.7 is +0.1, and
+    /// the flat's half-width 12.706 × 0.1 = 1.2706 is the difference's, so it is within it;
+    /// with the flat's half-width narrowed below 0.1 it is beyond it; at β = 0 `—`.
+    #[test]
+    fn a_difference_from_the_flat_case_carries_both_intervals() {
+        let s = summaries();
+        let c = PointCell::DifferenceFromFlat {
+            y: "onset".into(),
+            decimals: 3,
+        };
+        assert_eq!(
+            cell(&c, &at(&s, "90", "10"), &[]).unwrap(),
+            "+0.100 ± 1.271 (within it)"
+        );
+        assert_eq!(cell(&c, &at(&s, "90", "0"), &[]).unwrap(), "—");
+        let (p, mut f) = (point("10", &[("a", -0.6)]), point("0", &[("b", -0.7)]));
+        f.ci95 = Some(0.05);
+        assert_eq!(difference_cell(&f, &p, 2), "-0.10 ± 0.05 (beyond it)");
     }
 
     /// Eq 4.13 at α = 0: u_c/u_c0 = √(cos β (1 − tan β / tan Φ)) at β, since eq 4.13 is

@@ -16,6 +16,42 @@ pub struct FigureFile {
     /// The other tables, by `kind` ([`TableSpec`]).
     #[serde(default)]
     pub table: Vec<TableSpec>,
+    /// The plots (`chart::figure`, drawn only in a build with the feature `charts`).
+    #[serde(default)]
+    pub plot: Vec<PlotSpec>,
+}
+
+/// A plot: every run's `y` against `from.x` and the means over seeds with their 95 %
+/// intervals, a colour per group value, and `lines` beside them.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlotSpec {
+    /// NAME: the plot is NAME.svg and NAME.png beside figure.toml.
+    pub file: String,
+    pub from: Source,
+    pub y: String,
+    pub title: String,
+    pub x_label: String,
+    pub y_label: String,
+    /// The y range also holds 0 (a rate's size beside its spread).
+    #[serde(default)]
+    pub y_from_zero: bool,
+    #[serde(default)]
+    pub lines: Vec<PlotLine>,
+}
+
+/// A line beside a plot's points, in black, with its source as legend entry; tagged by
+/// `line`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(tag = "line", rename_all = "snake_case", deny_unknown_fields)]
+pub enum PlotLine {
+    /// Horizontal, at the mean over seeds at x (of the first group): a case the others are
+    /// read against (N_z = 0.4, e = 0.6). None before that point has a finished run.
+    MeanAt { x: f64, label: String },
+    /// Horizontal, at a stated y.
+    Horizontal { y: f64, label: String },
+    /// Vertical, at a stated x (the seed's equilibrium slope).
+    Vertical { x: f64, label: String },
 }
 
 /// A table of one of the kinds below, tagged by `kind`. Tables that name one file are
@@ -213,6 +249,10 @@ pub enum PointCell {
     /// Per seed, each run's `y` over the flat run of its group and seed: mean ± 95 %
     /// half-width over seeds.
     PairedOverFlat { y: String, decimals: usize },
+    /// The mean of `y` less the flat x's mean in the same group, `±` the half-width of a
+    /// difference of two independent means, √(c² + c_flat²), and whether it lies beyond
+    /// that (`—` at the flat x itself).
+    DifferenceFromFlat { y: String, decimals: usize },
     /// Eq 4.13's onset: the flat bed's mean `y` (a velocity) times u_c/u_c0 = √(θc/θc0) at
     /// the along-flow slope x degrees (α = 0), angle of repose `repose_deg`.
     #[serde(rename = "eq_4_13_onset")]

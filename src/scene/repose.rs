@@ -102,6 +102,15 @@ pub struct ReposeScene {
     pub repeats: usize,
 }
 
+/// Whether the file at `path` is a repose scene: TOML with a `[tilt]` table, which no
+/// transport scene has. `surfdem check` validates such a file by [`load`].
+pub fn is_repose_file(path: &Path) -> bool {
+    std::fs::read_to_string(path)
+        .ok()
+        .and_then(|text| text.parse::<toml::Table>().ok())
+        .is_some_and(|t| t.get("tilt").is_some_and(toml::Value::is_table))
+}
+
 /// Parses and validates a repose scene; an error is one line naming the file (and the
 /// line of a TOML error) and the key with its allowed range.
 pub fn load(path: &Path) -> Result<ReposeScene, String> {

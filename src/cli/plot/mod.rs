@@ -1,29 +1,15 @@
-//! `surfdem plot DIR` (spec/plots.md): every figure as SVG and, rasterised from it, PNG.
-//!
-//! - A `surfdem run` folder: flux.svg (u∞, a∞ and q_x against time, as seed Fig. 3.6),
-//!   profiles.svg (u(z) and N(z) at up to eight phases of the last complete period) and,
-//!   when it holds VTK frames (or with `--snapshot`), snapshot.svg (a side view of the
-//!   grains with the slab velocities, as seed Fig. 2.1).
-//! - A `surfdem repose` folder: repose.svg (seed Fig. 5.4).
-//! - A `surfdem campaign` folder with `--x KEY --y COLUMN [--group KEY2]`:
-//!   COLUMN-vs-KEY[-by-KEY2][-period-N].svg, every run and the mean over seeds with its
-//!   95 % interval, with an optional reference law or stated value.
-//! - A `surfdem campaign` folder with `--series KEY`: one wave period of u∞ and q_x per
-//!   value of KEY (seed Fig. 4.6).
+//! `surfdem plot DIR` (spec/plots.md): the figures of `crate::chart` for a run or repose
+//! folder, and for a `surfdem campaign` folder with `--x KEY --y COLUMN [--group KEY2]`
+//! (COLUMN-vs-KEY[-by-KEY2][-period-N].svg: every run and the mean over seeds with its 95 %
+//! interval, with an optional reference law or stated value) or `--series KEY` (one wave
+//! period of u∞ and q_x per value of KEY, seed Fig. 4.6).
 
 mod campaign;
-mod data;
-mod flux;
-mod output;
-mod profiles;
 mod reference;
-mod repose;
 mod series;
-mod snapshot;
-mod style;
-mod xy;
 
 use super::CliError;
+use crate::chart::{flux, profiles, repose, snapshot, ChartError};
 use serde_json::{json, Value};
 use std::path::{Path, PathBuf};
 
@@ -201,4 +187,10 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
         written.extend(snapshot::figure(&args.dir, &name, args.time)?);
     }
     Ok(listed(written))
+}
+
+impl From<ChartError> for CliError {
+    fn from(e: ChartError) -> Self {
+        CliError(e.0)
+    }
 }

@@ -5,8 +5,9 @@
 
 use super::super::formula;
 use super::super::CliError;
-use super::xy::{sample, Reference, Xy};
-use super::{data, Args};
+use super::Args;
+use crate::chart::data;
+use crate::chart::xy::{sample, Reference, Xy};
 use crate::theory::catalogue::{self, Arg};
 use std::ops::Range;
 

@@ -6,9 +6,10 @@
 //! the period's start, in two stacked panels (spec/plots.md).
 
 use super::super::CliError;
-use super::xy::{self, Chart, Legend, Series};
-use super::{data, output, style, Args};
+use super::Args;
 use crate::campaign::expand::{Campaign, RunSpec};
+use crate::chart::xy::{self, Chart, Legend, Series};
+use crate::chart::{data, output, style};
 use std::path::{Path, PathBuf};
 
 /// Equal as numbers when both are, else as text ("90" = "90.0").
@@ -127,12 +128,13 @@ pub fn figure(args: &Args, key: &str) -> Result<Vec<PathBuf>, CliError> {
         )
     });
     let svg = dir.join(format!("{}.svg", super::campaign::safe(&name)));
-    output::save(&svg, (1000, 900), |root| {
+    let written = output::save(&svg, (1000, 900), |root| {
         let area = root
             .titled(&title, style::title())
             .map_err(|e| e.to_string())?;
         let panels = area.split_evenly((2, 1));
         xy::draw(&panels[0], &u_chart)?;
         xy::draw(&panels[1], &q_chart)
-    })
+    })?;
+    Ok(written)
 }

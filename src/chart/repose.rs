@@ -2,15 +2,15 @@
 //! run (hollow circles), the mean ± one standard deviation per shape, and the seed's two
 //! quoted values (triangles). Runs that held to `max_deg` (no critical angle) are left out.
 
-use super::super::CliError;
 use super::xy::{self, Chart, Mark, Reference, Series};
+use super::ChartError;
 use super::{data, output, style};
 use std::path::{Path, PathBuf};
 
 /// The seed's values (§5.5.1, §5.5.1.1): (sphericity, critical angle in degrees).
 const SEED_ANGLES: [(f64, f64); 2] = [(1.0, 26.0), (0.798, 32.9)];
 
-pub fn figure(csv_path: &Path, svg: &Path) -> Result<Vec<PathBuf>, CliError> {
+pub fn figure(csv_path: &Path, svg: &Path) -> Result<Vec<PathBuf>, ChartError> {
     let c = data::read_columns(csv_path, &["sphericity", "critical_angle_deg"])?;
     let runs: Vec<(f64, f64)> = c[0]
         .iter()
@@ -19,7 +19,7 @@ pub fn figure(csv_path: &Path, svg: &Path) -> Result<Vec<PathBuf>, CliError> {
         .map(|(&s, &a)| (s, a))
         .collect();
     if runs.is_empty() {
-        return Err(CliError(format!(
+        return Err(ChartError(format!(
             "{}: no run has a critical angle (every bed held to max_deg)",
             csv_path.display()
         )));

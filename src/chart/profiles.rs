@@ -3,8 +3,8 @@
 //! or eight spread over the run when the forcing has no period or the run is shorter
 //! than one), coloured by phase t/T with a legend giving t/T and the time.
 
-use super::super::CliError;
 use super::xy::{self, Chart, Legend, Mark, Series};
+use super::ChartError;
 use super::{data, output, style};
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
@@ -95,7 +95,7 @@ fn auto_top(profiles: &[&data::Profile], column_top: f64) -> f64 {
     }
 }
 
-pub fn figure(dir: &Path, name: &str, z_max_mm: Option<f64>) -> Result<Vec<PathBuf>, CliError> {
+pub fn figure(dir: &Path, name: &str, z_max_mm: Option<f64>) -> Result<Vec<PathBuf>, ChartError> {
     let path = dir.join("profiles.csv");
     let all = data::profiles(&path)?;
     let times: Vec<f64> = all.iter().map(|p| p.t).collect();

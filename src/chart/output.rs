@@ -2,7 +2,7 @@
 //! with resvg (the SVG stays the one source of the figure), its text set in the bundled
 //! DejaVu Sans so that it renders on a machine without fonts.
 
-use super::super::CliError;
+use super::ChartError;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use resvg::{tiny_skia, usvg};
@@ -13,7 +13,7 @@ use std::sync::Arc;
 pub const PNG_SCALE: u32 = 2;
 
 /// DejaVu Sans 2.37 (Bitstream Vera licence, assets/fonts/DejaVuSans-LICENSE.txt).
-static FONT: &[u8] = include_bytes!("../../../assets/fonts/DejaVuSans.ttf");
+static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 
 type Svg<'a> = DrawingArea<SVGBackend<'a>, Shift>;
 
@@ -23,7 +23,7 @@ pub fn save(
     svg: &Path,
     size: (u32, u32),
     draw: impl FnOnce(&Svg<'_>) -> Result<(), String>,
-) -> Result<Vec<PathBuf>, CliError> {
+) -> Result<Vec<PathBuf>, ChartError> {
     save_edited(svg, size, draw, |text| text)
 }
 
@@ -34,8 +34,8 @@ pub fn save_edited(
     size: (u32, u32),
     draw: impl FnOnce(&Svg<'_>) -> Result<(), String>,
     edit: impl FnOnce(String) -> String,
-) -> Result<Vec<PathBuf>, CliError> {
-    let fail = |e: String| CliError(format!("{}: {e}", svg.display()));
+) -> Result<Vec<PathBuf>, ChartError> {
+    let fail = |e: String| ChartError(format!("{}: {e}", svg.display()));
     let mut text = String::new();
     {
         let root = SVGBackend::with_string(&mut text, size).into_drawing_area();
@@ -47,9 +47,9 @@ pub fn save_edited(
     crate::io::write_atomic(svg, text.as_bytes()).map_err(|e| fail(e.to_string()))?;
     let png = svg.with_extension("png");
     let bytes =
-        rasterise(&text, PNG_SCALE).map_err(|e| CliError(format!("{}: {e}", png.display())))?;
+        rasterise(&text, PNG_SCALE).map_err(|e| ChartError(format!("{}: {e}", png.display())))?;
     crate::io::write_atomic(&png, &bytes)
-        .map_err(|e| CliError(format!("{}: {e}", png.display())))?;
+        .map_err(|e| ChartError(format!("{}: {e}", png.display())))?;
     Ok(vec![svg.to_path_buf(), png])
 }
 

@@ -4,8 +4,9 @@
 //! `fixed` field), and beside them the fluid velocity of each slab
 //! at that time as a horizontal arrow at the slab's height, with a scale arrow.
 
-use super::super::CliError;
+use super::ChartError;
 use super::{data, output, style};
+use crate::io::vtk::{self, Frame};
 use plotters::prelude::*;
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -38,7 +39,7 @@ fn lens(a: f64, b: f64, d: f64) -> f64 {
 /// The volume-equivalent diameter of each body (m): 2r for a sphere; for a composite of
 /// two overlapping spheres the volume V1 + V2 − lens (more elements: the sum less the
 /// lenses of consecutive pairs).
-pub fn body_diameters(frame: &data::Frame) -> BTreeMap<usize, f64> {
+pub fn body_diameters(frame: &Frame) -> BTreeMap<usize, f64> {
     let mut elements: BTreeMap<usize, Vec<usize>> = BTreeMap::new();
     for (i, &b) in frame.body.iter().enumerate() {
         elements.entry(b).or_default().push(i);
@@ -69,8 +70,8 @@ fn nice(v: f64) -> f64 {
         .unwrap_or(p)
 }
 
-pub fn figure(dir: &Path, name: &str, time: Option<f64>) -> Result<Vec<PathBuf>, CliError> {
-    let index = data::frame_index(dir)?;
+pub fn figure(dir: &Path, name: &str, time: Option<f64>) -> Result<Vec<PathBuf>, ChartError> {
+    let index = vtk::frame_index(dir).map_err(ChartError)?;
     let (t, file) = match time {
         Some(want) => index
             .iter()
@@ -79,7 +80,7 @@ pub fn figure(dir: &Path, name: &str, time: Option<f64>) -> Result<Vec<PathBuf>,
     }
     .cloned()
     .expect("frame_index refuses an empty index");
-    let frame = data::frame(t, &file)?;
+    let frame = vtk::read_frame(t, &file).map_err(ChartError)?;
     let diameters = body_diameters(&frame);
     let shaded: Vec<bool> = frame
         .body

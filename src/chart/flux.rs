@@ -1,12 +1,12 @@
 //! flux.svg from a run folder: u∞, a∞ and the bedload flux q_x against time, stacked
 //! (as seed Fig. 3.6).
 
-use super::super::CliError;
 use super::xy::{self, Chart, Mark, Series};
+use super::ChartError;
 use super::{data, output, style};
 use std::path::{Path, PathBuf};
 
-pub fn figure(dir: &Path, name: &str) -> Result<Vec<PathBuf>, CliError> {
+pub fn figure(dir: &Path, name: &str) -> Result<Vec<PathBuf>, ChartError> {
     let path = dir.join("flux.csv");
     let c = data::read_columns(&path, &["t_s", "u_inf_m_s", "a_inf_x_m_s2", "q_x_kg_m_s"])?;
     let panels = [

@@ -1,0 +1,106 @@
+//! figure.toml's `[[plot]]`s (spec/figures.md, "Plots"): every committed plot is what its
+//! runs give, redrawn byte for byte into a scratch folder; a mean-at line is drawn at the
+//! mean of its point; a bad line kind names figure.toml and the kind.
+#![cfg(feature = "charts")]
+
+use std::path::PathBuf;
+use surfdem::chart::figure::draw_all;
+use surfdem::figure::FIGURE_FILE;
+
+fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+}
+
+fn scratch(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn every_committed_plot_is_what_its_runs_give() {
+    let mut drawn = 0;
+    for entry in std::fs::read_dir(root().join("campaign/transport")).unwrap() {
+        let dir = entry.unwrap().path();
+        if !dir.join(FIGURE_FILE).is_file() {
+            continue;
+        }
+        let name = dir.file_name().unwrap().to_string_lossy().to_string();
+        let out = scratch(&format!("figure_plots_{name}"));
+        for file in draw_all(&dir, &out).unwrap_or_else(|e| panic!("{e}")) {
+            let committed = dir.join(file.file_name().unwrap());
+            let same = std::fs::read(&committed).ok() == Some(std::fs::read(&file).unwrap());
+            assert!(
+                same,
+                "{} differs from what its runs give; run `surfdem figure {}`",
+                committed.display(),
+                dir.display()
+            );
+            drawn += 1;
+        }
+    }
+    // Fig. 3.4's and §3.3.3.1's two plots each, SVG and PNG.
+    assert!(drawn >= 8, "only {drawn} plot files drawn");
+}
+
+/// The text of every `<text …>…</text>` element, trimmed.
+fn texts(svg: &str) -> Vec<String> {
+    svg.split("<text")
+        .skip(1)
+        .filter_map(|t| {
+            Some(
+                t.split_once('>')?
+                    .1
+                    .split_once("</text>")?
+                    .0
+                    .trim()
+                    .to_string(),
+            )
+        })
+        .collect()
+}
+
+/// By hand: two seeds at x = 1 (0.2 and 0.4) put the mean-at line at y = 0.3, so the plot
+/// is the one with a stated horizontal line at 0.3, byte for byte, and not the one at 0.35;
+/// a point with no run draws no line; a bad line kind is named.
+#[test]
+fn a_mean_at_line_sits_at_its_points_mean_and_a_bad_line_is_named() {
+    let dir = scratch("figure_plot_lines");
+    std::fs::create_dir_all(dir.join("out")).unwrap();
+    std::fs::write(
+        dir.join("out/results.csv"),
+        "name,k,seed,period,transient,q\n\"k=1,seed=1\",1,1,0,true,0.2\n\"k=1,seed=2\",1,2,0,true,0.4\n\"k=2,seed=1\",2,1,0,true,0.5\n",
+    )
+    .unwrap();
+    let svg_of = |lines: &str| {
+        let text = format!("[[plot]]\nfile = \"p\"\nfrom = {{ runs = [\"out\"], x = \"k\", period = 0 }}\ny = \"q\"\ntitle = \"t\"\nx_label = \"x\"\ny_label = \"y\"\nlines = [{lines}]\n");
+        std::fs::write(dir.join(FIGURE_FILE), text).unwrap();
+        draw_all(&dir, &dir).map(|w| {
+            assert_eq!(w.len(), 2, "an SVG and a PNG: {w:?}");
+            std::fs::read_to_string(dir.join("p.svg")).unwrap()
+        })
+    };
+    let mean = svg_of(r#"{ line = "mean_at", x = 1.0, label = "L" }"#).unwrap();
+    let stated = |y: f64| {
+        svg_of(&format!(
+            r#"{{ line = "horizontal", y = {y}, label = "L" }}"#
+        ))
+        .unwrap()
+    };
+    assert!(
+        texts(&mean).contains(&"L".to_string()),
+        "the line's legend entry"
+    );
+    assert_eq!(mean, stated(0.3));
+    assert_ne!(mean, stated(0.35));
+    let none = svg_of(r#"{ line = "mean_at", x = 3.0, label = "L" }"#).unwrap();
+    assert!(
+        !texts(&none).contains(&"L".to_string()),
+        "no run at x = 3, no line"
+    );
+    let e = svg_of(r#"{ line = "diagonal", label = "d" }"#)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("figure.toml") && e.contains("diagonal"), "{e}");
+}
