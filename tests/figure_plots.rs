@@ -29,7 +29,7 @@ fn every_committed_plot_is_what_its_runs_give() {
         let name = dir.file_name().unwrap().to_string_lossy().to_string();
         let out = scratch(&format!("figure_plots_{name}"));
         for file in draw_all(&dir, &out).unwrap_or_else(|e| panic!("{e}")) {
-            let committed = dir.join(file.file_name().unwrap());
+            let committed = dir.join(file.strip_prefix(&out).unwrap());
             let same = std::fs::read(&committed).ok() == Some(std::fs::read(&file).unwrap());
             assert!(
                 same,
@@ -40,8 +40,9 @@ fn every_committed_plot_is_what_its_runs_give() {
             drawn += 1;
         }
     }
-    // Fig. 3.4's and §3.3.3.1's two plots each, SVG and PNG.
-    assert!(drawn >= 8, "only {drawn} plot files drawn");
+    // Two plots each of Fig. 2.3, Fig. 4.2 (κ_l = 0.41 and 1), Fig. 3.4 and §3.3.3.1, SVG
+    // and PNG.
+    assert!(drawn >= 16, "only {drawn} plot files drawn");
 }
 
 /// The text of every `<text …>…</text>` element, trimmed.

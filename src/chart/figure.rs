@@ -5,7 +5,9 @@
 use super::campaign::{self, Points};
 use super::xy::{self, Reference};
 use super::{output, ChartError};
+use crate::campaign::summarise::Point;
 use crate::figure::spec::{PlotLine, PlotSpec};
+use crate::figure::sweep::stand_in;
 use crate::figure::{self as fig, FigureError};
 use std::path::{Path, PathBuf};
 
@@ -34,35 +36,79 @@ pub fn draw(dir: &Path, plot: &PlotSpec, out: &Path) -> Result<Vec<PathBuf>, Cha
     let f = &plot.from;
     let groups = fig::summarise(dir, &f.runs, &f.x, &plot.y, f.group.as_deref(), f.period)?;
     let source = format!("{} ({})", dir.join(fig::FIGURE_FILE).display(), plot.file);
+    let divisor = match &plot.normalise_at {
+        Some(at) => Some(mean_at(&groups, at.group.as_deref(), at.x).ok_or_else(|| {
+            ChartError(format!(
+                "{source}: normalise_at: no finished run at group {:?}, x = {}",
+                at.group, at.x
+            ))
+        })?),
+        None => None,
+    };
     let points = Points {
         groups: &groups,
         x: &f.x,
         source: &source,
         group: f.group.as_deref(),
-        divisor: None,
+        divisor,
     };
     let (mut chart, _) = campaign::chart(&points, plot.x_label.clone(), plot.y_label.clone())?;
     chart.title = Some(plot.title.clone());
     chart.y_from_zero = plot.y_from_zero;
     for line in &plot.lines {
-        chart.references.extend(reference(line, &groups));
+        if let Some(r) =
+            reference(line, &groups).map_err(|e| ChartError(format!("{source}: {e}")))?
+        {
+            chart.references.push(r);
+        }
     }
     let svg = out.join(format!("{}.svg", plot.file));
+    if let Some(parent) = svg.parent() {
+        std::fs::create_dir_all(parent)
+            .map_err(|e| ChartError(format!("{}: {e}", parent.display())))?;
+    }
     output::save(&svg, SIZE, |root| xy::draw(root, &chart))
 }
 
-/// The line as drawn; `None` for the mean at a point that has no finished run yet.
+/// The mean over seeds at x in `group` (the first group when none is named).
+fn mean_at(groups: &[(String, Vec<Point>)], group: Option<&str>, x: f64) -> Option<f64> {
+    let (_, points) = match group {
+        Some(g) => groups.iter().find(|(name, _)| name == g)?,
+        None => groups.first()?,
+    };
+    let p = points.iter().find(|p| p.x.parse::<f64>().ok() == Some(x))?;
+    Some(p.mean)
+}
+
+/// The line as drawn; `None` for the mean at a point that has no finished run yet; an
+/// error for a stand-in outside its laws' ranges.
 fn reference(
     line: &PlotLine,
-    groups: &[(String, Vec<crate::campaign::summarise::Point>)],
-) -> Option<Reference> {
-    match line.clone() {
+    groups: &[(String, Vec<Point>)],
+) -> Result<Option<Reference>, String> {
+    Ok(match line.clone() {
         PlotLine::MeanAt { x, label } => {
-            let (_, first) = groups.first()?;
-            let p = first.iter().find(|p| p.x.parse::<f64>().ok() == Some(x))?;
-            Some(Reference::Horizontal { label, y: p.mean })
+            mean_at(groups, None, x).map(|y| Reference::Horizontal { label, y })
         }
         PlotLine::Horizontal { y, label } => Some(Reference::Horizontal { label, y }),
         PlotLine::Vertical { x, label } => Some(Reference::Vertical { label, x }),
-    }
+        PlotLine::StandIn {
+            reference,
+            x,
+            label,
+        } => {
+            let points = x
+                .iter()
+                .map(|&x| {
+                    Ok((
+                        x,
+                        stand_in(&reference, x)
+                            .map_err(|e| format!("stand_in at x = {x}: {e}"))?
+                            .value,
+                    ))
+                })
+                .collect::<Result<_, String>>()?;
+            Some(Reference::Points { label, points })
+        }
+    })
 }

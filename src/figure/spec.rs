@@ -36,8 +36,19 @@ pub struct PlotSpec {
     /// The y range also holds 0 (a rate's size beside its spread).
     #[serde(default)]
     pub y_from_zero: bool,
+    /// Every run, mean and half-width divided by the mean at this point (seed Fig. 2.3
+    /// divides by the φ = 0 flat-bed flux); lines are drawn as given.
+    pub normalise_at: Option<PlotPoint>,
     #[serde(default)]
     pub lines: Vec<PlotLine>,
+}
+
+/// A point of a plot: a group value (as results.csv spells it; none without groups) and x.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlotPoint {
+    pub group: Option<String>,
+    pub x: f64,
 }
 
 /// A line beside a plot's points, in black, with its source as legend entry; tagged by
@@ -52,6 +63,13 @@ pub enum PlotLine {
     Horizontal { y: f64, label: String },
     /// Vertical, at a stated x (the seed's equilibrium slope).
     Vertical { x: f64, label: String },
+    /// The closed-form stand-in at each listed x, as open triangles (Fig. 4.2's Ribberink
+    /// with θc moved by eq 4.13).
+    StandIn {
+        reference: Reference,
+        x: Vec<f64>,
+        label: String,
+    },
 }
 
 /// A table of one of the kinds below, tagged by `kind`. Tables that name one file are
