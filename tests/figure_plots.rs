@@ -64,7 +64,8 @@ fn texts(svg: &str) -> Vec<String> {
 
 /// By hand: two seeds at x = 1 (0.2 and 0.4) put the mean-at line at y = 0.3, so the plot
 /// is the one with a stated horizontal line at 0.3, byte for byte, and not the one at 0.35;
-/// a point with no run draws no line; a bad line kind is named.
+/// a point with no run draws no line; a bad line kind, a law's unknown parameter and a
+/// field it lacks are named.
 #[test]
 fn a_mean_at_line_sits_at_its_points_mean_and_a_bad_line_is_named() {
     let dir = scratch("figure_plot_lines");
@@ -104,4 +105,21 @@ fn a_mean_at_line_sits_at_its_points_mean_and_a_bad_line_is_named() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("figure.toml") && e.contains("diagonal"), "{e}");
+    // A law line whose x is none of the law's parameters, or whose field it lacks.
+    let law = |x: &str, field: &str| {
+        let line = format!(
+            r#"{{ line = "law", formula = "modified-bailard", x = "{x}", given = {{ a-spike = 0.0 }}, field = "{field}", label = "m" }}"#
+        );
+        svg_of(&line).unwrap_err().to_string()
+    };
+    let e = law("u9", "q_kg_m_s");
+    assert!(
+        e.contains("figure.toml") && e.contains("u9") && e.contains("a-spike"),
+        "{e}"
+    );
+    let e = law("u3", "flux");
+    assert!(
+        e.contains("no number flux") && e.contains("q_kg_m_s"),
+        "{e}"
+    );
 }

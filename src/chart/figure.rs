@@ -3,12 +3,16 @@
 //! NAME.svg and NAME.png. `surfdem figure DIR` draws them beside figure.toml.
 
 use super::campaign::{self, Points};
+use super::laws::{self, CurveError, LAW_DASHES};
 use super::xy::{self, Reference};
 use super::{output, ChartError};
 use crate::campaign::summarise::Point;
-use crate::figure::spec::{PlotLine, PlotSpec};
+use crate::figure::spec::{Given, PlotLine, PlotSpec};
 use crate::figure::sweep::stand_in;
 use crate::figure::{self as fig, FigureError};
+use crate::theory::catalogue::{self, Arg};
+use std::collections::BTreeMap;
+use std::ops::Range;
 use std::path::{Path, PathBuf};
 
 /// The size of a plot, px (as `surfdem plot DIR --x --y`).
@@ -52,13 +56,30 @@ pub fn draw(dir: &Path, plot: &PlotSpec, out: &Path) -> Result<Vec<PathBuf>, Cha
         group: f.group.as_deref(),
         divisor,
     };
-    let (mut chart, _) = campaign::chart(&points, plot.x_label.clone(), plot.y_label.clone())?;
+    let (mut chart, span) = campaign::chart(&points, plot.x_label.clone(), plot.y_label.clone())?;
     chart.title = Some(plot.title.clone());
     chart.y_from_zero = plot.y_from_zero;
+    let laws = plot
+        .lines
+        .iter()
+        .filter(|l| matches!(l, PlotLine::Law { .. }))
+        .count();
+    if laws > LAW_DASHES.len() {
+        return Err(ChartError(format!(
+            "{source}: {laws} law lines: at most {}, one line style each",
+            LAW_DASHES.len()
+        )));
+    }
+    let mut law = 0;
     for line in &plot.lines {
-        if let Some(r) =
-            reference(line, &groups).map_err(|e| ChartError(format!("{source}: {e}")))?
-        {
+        let drawn = match line {
+            PlotLine::Law { .. } => {
+                law += 1;
+                law_line(line, span.clone(), LAW_DASHES[law - 1])
+            }
+            _ => reference(line, &groups),
+        };
+        if let Some(r) = drawn.map_err(|e| ChartError(format!("{source}: {e}")))? {
             chart.references.push(r);
         }
     }
@@ -92,6 +113,7 @@ fn reference(
         }
         PlotLine::Horizontal { y, label } => Some(Reference::Horizontal { label, y }),
         PlotLine::Vertical { x, label } => Some(Reference::Vertical { label, x }),
+        PlotLine::Law { .. } => None,
         PlotLine::StandIn {
             reference,
             x,
@@ -111,4 +133,53 @@ fn reference(
             Some(Reference::Points { label, points })
         }
     })
+}
+
+/// A `law` line: the catalogue law sampled across `span` ([`laws::curve`]), drawn with
+/// `dash`; an error names the formula and the field or parameter at fault.
+fn law_line(
+    line: &PlotLine,
+    span: Range<f64>,
+    dash: Option<(u32, u32)>,
+) -> Result<Option<Reference>, String> {
+    let PlotLine::Law {
+        formula,
+        x,
+        given,
+        field,
+        label,
+    } = line
+    else {
+        return Ok(None);
+    };
+    let f = catalogue::find(formula).map_err(|e| e.to_string())?;
+    if !f.params.iter().any(|p| p.name == x) {
+        let names: Vec<&str> = f.params.iter().map(|p| p.name).collect();
+        return Err(format!(
+            "law {formula}: x = {x:?} is not one of its parameters ({})",
+            names.join(", ")
+        ));
+    }
+    let given: BTreeMap<String, Arg> = given
+        .iter()
+        .map(|(k, v)| {
+            let arg = match v {
+                Given::Number(n) => Arg::Number(*n),
+                Given::Word(w) => Arg::Text(w.clone()),
+            };
+            (k.clone(), arg)
+        })
+        .collect();
+    let points = laws::curve(&f, given, x, field, span).map_err(|e| match e {
+        CurveError::NoField(fields) => format!(
+            "law {formula}: no number {field} in its output; it gives {}",
+            fields.join(", ")
+        ),
+        CurveError::At { x, message } => format!("law {formula} at x = {x}: {message}"),
+    })?;
+    Ok(Some(Reference::Curve {
+        label: label.clone(),
+        points,
+        dash,
+    }))
 }

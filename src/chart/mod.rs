@@ -16,6 +16,7 @@ pub mod campaign;
 pub mod data;
 pub mod figure;
 pub mod flux;
+pub mod laws;
 pub mod output;
 pub mod profiles;
 pub mod repose;

@@ -70,6 +70,25 @@ pub enum PlotLine {
         x: Vec<f64>,
         label: String,
     },
+    /// A law of the catalogue (`surfdem formula --list`): its output `field` across the
+    /// plotted x range, the parameter `x` taking each x and the others `given` (numbers, or
+    /// words for a choice); solid, dashed, dotted in the order of the plot's laws.
+    Law {
+        formula: String,
+        x: String,
+        #[serde(default)]
+        given: std::collections::BTreeMap<String, Given>,
+        field: String,
+        label: String,
+    },
+}
+
+/// A law's parameter value: a number, or a word (a choice such as `law = "wilson"`).
+#[derive(Debug, Clone, Deserialize)]
+#[serde(untagged)]
+pub enum Given {
+    Number(f64),
+    Word(String),
 }
 
 /// A table of one of the kinds below, tagged by `kind`. Tables that name one file are

@@ -7,16 +7,10 @@ use super::super::formula;
 use super::super::CliError;
 use super::Args;
 use crate::chart::data;
-use crate::chart::xy::{sample, Reference, Xy};
+use crate::chart::laws::{self, CurveError, LAW_DASHES};
+use crate::chart::xy::{Reference, Xy};
 use crate::theory::catalogue::{self, Arg};
 use std::ops::Range;
-
-/// Samples of a formula curve across the x range.
-const SAMPLES: usize = 101;
-
-/// The line of each --reference law in turn: solid, then dashed, then dotted (dash and
-/// gap in px), so that the laws stay apart in a black-and-white print.
-const LAW_DASHES: [Option<(u32, u32)>; 3] = [None, Some((10, 6)), Some((2, 4))];
 
 /// Refuses incomplete or conflicting reference options, in one line.
 pub fn check(args: &Args) -> Result<(), CliError> {
@@ -120,7 +114,7 @@ fn law(
     };
     let f = catalogue::find(name)?;
     let raw: Vec<String> = params.iter().map(|p| p.to_string()).collect();
-    let mut given = formula::given(&f, &raw)?;
+    let given = formula::given(&f, &raw)?;
     let free: Vec<String> = given
         .iter()
         .filter(|(_, a)| matches!(a, Arg::Text(t) if t.contains("{x}")))
@@ -136,33 +130,16 @@ fn law(
             "--reference \"{template}\": --{x_name} must be {{x}} itself (the plotted x), not an expression of it"
         )));
     }
-    let mut failure = None;
-    let points = sample(x_range, SAMPLES, |x| {
-        given.insert(x_name.clone(), Arg::Number(x));
-        let out = f.values(&given).and_then(|v| f.evaluate(&v));
-        match out {
-            Ok(out) => match out[field].as_f64() {
-                Some(y) => y,
-                None => {
-                    let fields: Vec<String> = out
-                        .as_object()
-                        .map(|m| m.keys().cloned().collect())
-                        .unwrap_or_default();
-                    failure.get_or_insert(format!(
-                        "--reference-field {field}: formula `{name}` gives no number {field}; it gives {}",
-                        fields.join(", ")
-                    ));
-                    f64::NAN
-                }
-            },
-            Err(e) => {
-                failure.get_or_insert(format!("--reference \"{template}\" at x = {x}: {e}"));
-                f64::NAN
+    let points = laws::curve(&f, given, x_name, field, x_range).map_err(|e| {
+        CliError(match e {
+            CurveError::NoField(fields) => format!(
+                "--reference-field {field}: formula `{name}` gives no number {field}; it gives {}",
+                fields.join(", ")
+            ),
+            CurveError::At { x, message } => {
+                format!("--reference \"{template}\" at x = {x}: {message}")
             }
-        }
-    });
-    match failure {
-        Some(fail) => Err(CliError(fail)),
-        None => Ok((f.source, points)),
-    }
+        })
+    })?;
+    Ok((f.source, points))
 }
