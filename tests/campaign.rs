@@ -458,6 +458,48 @@ fn summarise_gives_the_mean_and_student_t_interval_over_seeds() {
     );
 }
 
+/// x = period: a point per period, the transient period 0 too; at each period the seeds'
+/// values of that period (period 0: 1 and 3, mean 2; period 1: 5 and 7; period 2: run a
+/// alone); `--period 1` keeps period 1's point only.
+#[test]
+fn summarise_over_periods_gives_a_point_per_period() {
+    let dir = scratch("campaign_summarise_periods");
+    let rows = "name,phi,seed,period,transient,sorting_index\n\
+                a,0,1,0,true,1\na,0,1,1,false,5\na,0,1,2,false,9\n\
+                b,0,2,0,true,3\nb,0,2,1,false,7\n";
+    std::fs::write(dir.join("results.csv"), rows).unwrap();
+    let points = |extra: &str| {
+        let v = ok(
+            &dir,
+            &words(&format!(
+                "campaign --summarise . --x period --y sorting_index{extra}"
+            )),
+        );
+        v["points"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|p| {
+                (
+                    p["x"].as_str().unwrap().to_string(),
+                    p["mean"].as_f64().unwrap(),
+                    p["n"].as_u64().unwrap(),
+                )
+            })
+            .collect::<Vec<_>>()
+    };
+    let all = points("");
+    assert_eq!(
+        all,
+        vec![
+            ("0".into(), 2.0, 2),
+            ("1".into(), 6.0, 2),
+            ("2".into(), 9.0, 1)
+        ]
+    );
+    assert_eq!(points(" --period 1"), vec![("1".into(), 6.0, 2)]);
+}
+
 /// The seed's half-period protocol (spec/wave-statistics.md): y = half_period_transport_kg_m
 /// takes every period, transient included, weighted by its counted half periods, so run a
 /// (period 0 with one half at 1, period 1 with two at mean 4) gives (1 + 2·4)/3 = 3 and run b

@@ -50,7 +50,8 @@ pub struct Point {
 /// non-transient periods or over period `period` alone), one list per value of the
 /// `group` column (one list, named "", without a group); each list sorted by x and the
 /// lists by group value, numerically where the values are numbers (`surfdem plot
-/// --group`).
+/// --group`). With x = `period` ([`PERIOD_COLUMN`]) a point per period: each run's value at
+/// each of its periods, the transient ones too (unless `period` picks one).
 pub fn grouped(q: &Query) -> Result<Vec<(String, Vec<Point>)>, CampaignError> {
     // Per run: its folder, group, x and the y of its periods.
     let mut runs: BTreeMap<String, Run> = BTreeMap::new();
@@ -189,6 +190,9 @@ struct Run {
     y: Vec<(f64, f64)>,
 }
 
+/// The period column: as x, a point per period ([`grouped`]).
+pub const PERIOD_COLUMN: &str = "period";
+
 /// The y column whose periods are weighted by their counted half periods.
 const HALF_PERIOD_COLUMN: &str = "half_period_transport_kg_m";
 
@@ -227,11 +231,14 @@ fn read_runs(q: &Query, d: usize, runs: &mut BTreeMap<String, Run>) -> Result<()
         Some(g) if header.iter().any(|h| h == g) => Some(col(g)?),
         _ => None,
     };
+    // x = "period": a point per period, each (run, period) its own value, the transient
+    // periods too (how a run settles over its periods: issue 35's sorting).
+    let per_period = x == PERIOD_COLUMN;
     for (k, rec) in reader.records().enumerate() {
         let rec = rec.map_err(|e| err(e.to_string()))?;
         let wanted = match period {
             Some(p) => rec[cperiod].parse::<usize>().ok() == Some(p),
-            None => cweight.is_some() || &rec[ctrans] != "true",
+            None => per_period || cweight.is_some() || &rec[ctrans] != "true",
         };
         if !wanted || rec[cy].is_empty() {
             continue;
@@ -244,7 +251,12 @@ fn read_runs(q: &Query, d: usize, runs: &mut BTreeMap<String, Run>) -> Result<()
             ))
         })?;
         use std::collections::btree_map::Entry;
-        let entry = match runs.entry(rec[cname].to_string()) {
+        let key = if per_period {
+            format!("{} (period {})", &rec[cname], &rec[cperiod])
+        } else {
+            rec[cname].to_string()
+        };
+        let entry = match runs.entry(key) {
             Entry::Occupied(e) => e.into_mut(),
             // A run's group (read from its scene when the folder did not sweep the key) once.
             Entry::Vacant(e) => {
