@@ -7,7 +7,7 @@
 //! table is left out (its file keeps the other tables).
 
 use super::points::{seed_constant, seed_file};
-use super::spec::{FitLaw, FitSpec};
+use super::spec::{FitLaw, FitSource, FitSpec};
 use super::FigureError;
 use crate::campaign::summarise::{eq_3_18_fit, group_crossing, grouped, within, Query};
 use crate::io::table_text::{markdown_table, rounded, MISSING};
@@ -84,6 +84,25 @@ pub fn render(dir: &Path, spec: &FitSpec) -> Result<String, FigureError> {
         ]);
     }
     Ok(markdown_table(&header, &rows))
+}
+
+/// Eq 3.18's k, K_a and a_crit fitted over the runs of `src` (folders under `dir`), as a
+/// `fit` table fits them; `None` while the runs fix no fit.
+pub fn eq_3_18_constants(dir: &Path, src: &FitSource) -> Result<Option<[f64; 3]>, FigureError> {
+    let q = Query {
+        dirs: &[],
+        x: &src.x,
+        y: &src.y,
+        group: src.group.as_deref(),
+        period: None,
+    };
+    super::with_query(dir, &src.runs, q, |q| {
+        let groups = grouped(q)?;
+        Ok(match eq_3_18_fit(q, &groups)?.0 {
+            Ok(f) => Some([f.k, f.k_a, f.a_crit]),
+            Err(_) => None,
+        })
+    })
 }
 
 /// `v ± c`, each rounded to `decimals` as jq did; `v` without a half-width.

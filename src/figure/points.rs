@@ -131,6 +131,15 @@ pub fn render(dir: &Path, spec: &PointsSpec) -> Result<String, FigureError> {
             summaries.insert(y.to_string(), s);
         }
     }
+    // Each eq_3_18_fitted column's constants, fitted once.
+    let fitted: Vec<Option<[f64; 3]>> = spec
+        .columns
+        .iter()
+        .map(|c| match c {
+            PointCell::Eq318Fitted { fit, .. } => super::fits::eq_3_18_constants(dir, fit),
+            _ => Ok(None),
+        })
+        .collect::<Result<_, _>>()?;
     let mut rows = Vec::new();
     for (g, points) in &summaries[&spec.y] {
         for p in points {
@@ -143,11 +152,12 @@ pub fn render(dir: &Path, spec: &PointsSpec) -> Result<String, FigureError> {
             let row: Result<Vec<String>, String> = spec
                 .columns
                 .iter()
-                .map(|c| {
+                .zip(&fitted)
+                .map(|(c, f)| {
                     if matches!(c, PointCell::Seed { .. }) && spec.seed.is_none() {
                         return Err("a `seed` column needs the table's `seed` file".into());
                     }
-                    cell(c, &at, &seed)
+                    cell(c, &at, &seed, *f)
                 })
                 .collect();
             rows.push(row.map_err(spec_err)?);
@@ -165,7 +175,16 @@ fn cell_columns(c: &PointCell) -> Vec<&str> {
         | PointCell::PairedOverFlat { y, .. }
         | PointCell::DifferenceFromFlat { y, .. }
         | PointCell::Eq413Onset { y, .. } => vec![y],
-        PointCell::Eq318 { u3, a_spike, .. } => vec![u3, a_spike],
+        PointCell::Eq318 {
+            u3, a_spike, over, ..
+        }
+        | PointCell::Eq318Fitted {
+            u3, a_spike, over, ..
+        } => [u3, a_spike]
+            .into_iter()
+            .chain(over)
+            .map(String::as_str)
+            .collect(),
         PointCell::Group { .. } | PointCell::X { .. } | PointCell::Seed { .. } => vec![],
     }
 }
@@ -223,9 +242,40 @@ fn difference_cell(p: &Point, f: &Point, decimals: usize) -> String {
     )
 }
 
+/// Eq 3.18 at the point's means of `u3` and `a_spike` with `constants` (k, K_a, a_crit),
+/// or the mean of `over` over it; `—` without the constants, a point, or (for `over`) a
+/// non-zero eq 3.18.
+fn eq_3_18_cell(
+    at: &At,
+    u3: &str,
+    a_spike: &str,
+    constants: Option<[f64; 3]>,
+    over: &Option<String>,
+    decimals: usize,
+) -> Result<String, String> {
+    let (Some([k, k_a, a_crit]), Some(u), Some(a)) = (constants, at.here(u3), at.here(a_spike))
+    else {
+        return Ok(MISSING.into());
+    };
+    let q =
+        modified_bailard(k, u.mean, a.mean, k_a, a_crit).map_err(|e| format!("eq_3_18: {e}"))?;
+    Ok(match over {
+        None => fixed(q, decimals),
+        Some(y) => match at.here(y) {
+            Some(p) if q != 0.0 => fixed(p.mean / q, decimals),
+            _ => MISSING.into(),
+        },
+    })
+}
+
 /// One cell; an error only for a value the table cannot use (a non-numeric x for a closed
 /// form, a slope eq 4.13 refuses).
-fn cell(c: &PointCell, at: &At, seed: &[SeedValue]) -> Result<String, String> {
+fn cell(
+    c: &PointCell,
+    at: &At,
+    seed: &[SeedValue],
+    fitted: Option<[f64; 3]>,
+) -> Result<String, String> {
     let missing = || MISSING.to_string();
     Ok(match c {
         PointCell::Group { suffix } => format!("{}{suffix}", at.group),
@@ -279,15 +329,16 @@ fn cell(c: &PointCell, at: &At, seed: &[SeedValue]) -> Result<String, String> {
             k,
             k_a,
             a_crit,
+            over,
             decimals,
-        } => match (at.here(u3), at.here(a_spike)) {
-            (Some(u), Some(a)) => {
-                let q = modified_bailard(*k, u.mean, a.mean, *k_a, *a_crit)
-                    .map_err(|e| format!("eq_3_18: {e}"))?;
-                fixed(q, *decimals)
-            }
-            _ => missing(),
-        },
+        } => eq_3_18_cell(at, u3, a_spike, Some([*k, *k_a, *a_crit]), over, *decimals)?,
+        PointCell::Eq318Fitted {
+            u3,
+            a_spike,
+            over,
+            decimals,
+            ..
+        } => eq_3_18_cell(at, u3, a_spike, fitted, over, *decimals)?,
         PointCell::Seed {
             quantity,
             decimals,
@@ -347,7 +398,7 @@ mod tests {
         let s = summaries();
         let here = at(&s, "90", "10");
         let y = || "onset".to_string();
-        let run = |c: PointCell| cell(&c, &here, &[]).unwrap();
+        let run = |c: PointCell| cell(&c, &here, &[], None).unwrap();
         assert_eq!(
             run(PointCell::MeanCiN {
                 y: y(),
@@ -376,7 +427,7 @@ mod tests {
             decimals: 3,
             magnitude: false,
         };
-        assert_eq!(cell(&c, &elsewhere, &[]).unwrap(), "—");
+        assert_eq!(cell(&c, &elsewhere, &[], None).unwrap(), "—");
     }
 
     /// By hand: at β = 10 the mean −0.6 (no scatter) less the flat mean −0.7 is +0.1, and
@@ -390,10 +441,10 @@ mod tests {
             decimals: 3,
         };
         assert_eq!(
-            cell(&c, &at(&s, "90", "10"), &[]).unwrap(),
+            cell(&c, &at(&s, "90", "10"), &[], None).unwrap(),
             "+0.100 ± 1.271 (within it)"
         );
-        assert_eq!(cell(&c, &at(&s, "90", "0"), &[]).unwrap(), "—");
+        assert_eq!(cell(&c, &at(&s, "90", "0"), &[], None).unwrap(), "—");
         let (p, mut f) = (point("10", &[("a", -0.6)]), point("0", &[("b", -0.7)]));
         f.ci95 = Some(0.05);
         assert_eq!(difference_cell(&f, &p, 2), "-0.10 ± 0.05 (beyond it)");
@@ -428,8 +479,44 @@ mod tests {
             repose_deg: 26.0,
         };
         assert_eq!(
-            cell(&c, &at(&s, "90", "10"), &[]).unwrap(),
+            cell(&c, &at(&s, "90", "10"), &[], None).unwrap(),
             fixed(0.7 * up, 4)
+        );
+    }
+
+    /// By hand, eq 3.18 with the seed's constants at ⟨u³⟩ = 0.05 and a_spike = 2:
+    /// 0.8 · 0.05 + 0.07 · (2 − 1) = 0.11; a net flux of 0.055 is 0.5 of it. Without
+    /// constants (a fit not yet possible) the cell is `—`, and so is a ratio to an eq 3.18
+    /// of zero (a_spike below a_crit, ⟨u³⟩ = 0).
+    #[test]
+    fn eq_3_18_cells_give_the_value_or_the_ratio_to_it() {
+        let mut s = Summaries::new();
+        for (y, v) in [("u3", 0.05), ("a", 2.0), ("q", 0.055), ("zero", 0.0)] {
+            s.insert(
+                y.into(),
+                vec![("90".to_string(), vec![point("0", &[("r", v)])])],
+            );
+        }
+        let here = At {
+            group: "90",
+            x: "0",
+            flat: 0.0,
+            summaries: &s,
+        };
+        let seed = Some([0.8, 0.07, 1.0]);
+        let over = |y: &str| Some(y.to_string());
+        assert_eq!(
+            eq_3_18_cell(&here, "u3", "a", seed, &None, 4).unwrap(),
+            "0.1100"
+        );
+        assert_eq!(
+            eq_3_18_cell(&here, "u3", "a", seed, &over("q"), 3).unwrap(),
+            "0.500"
+        );
+        assert_eq!(eq_3_18_cell(&here, "u3", "a", None, &None, 4).unwrap(), "—");
+        assert_eq!(
+            eq_3_18_cell(&here, "zero", "zero", seed, &over("q"), 3).unwrap(),
+            "—"
         );
     }
 
@@ -465,9 +552,12 @@ mod tests {
             magnitude: true,
         };
         assert_eq!(
-            cell(&c(Some(3)), &at(&s, "90", "10"), &seed).unwrap(),
+            cell(&c(Some(3)), &at(&s, "90", "10"), &seed, None).unwrap(),
             "0.640"
         );
-        assert_eq!(cell(&c(None), &at(&s, "90", "10"), &seed).unwrap(), "-0.64");
+        assert_eq!(
+            cell(&c(None), &at(&s, "90", "10"), &seed, None).unwrap(),
+            "-0.64"
+        );
     }
 }

@@ -301,7 +301,8 @@ pub enum PointCell {
         repose_deg: f64,
     },
     /// Eq 3.18, k ⟨u³⟩ + K_a (a_spike − a_crit)⁺, at the point's mean `u3` and `a_spike`
-    /// columns, with the constants given.
+    /// columns, with the constants given; with `over`, that column's mean over it instead
+    /// (`—` where eq 3.18 gives 0).
     #[serde(rename = "eq_3_18")]
     Eq318 {
         u3: String,
@@ -309,6 +310,20 @@ pub enum PointCell {
         k: f64,
         k_a: f64,
         a_crit: f64,
+        #[serde(default)]
+        over: Option<String>,
+        decimals: usize,
+    },
+    /// The same with the constants fitted by least squares over other runs (`fit`, as a
+    /// `fit` table's `eq_3_18` fits them: Fig. 3.8's waveform suite); `—` while those runs
+    /// fix no fit.
+    #[serde(rename = "eq_3_18_fitted")]
+    Eq318Fitted {
+        u3: String,
+        a_spike: String,
+        fit: FitSource,
+        #[serde(default)]
+        over: Option<String>,
         decimals: usize,
     },
     /// The seed's `quantity` at the point (the seed CSV), as written there unless
@@ -319,6 +334,17 @@ pub enum PointCell {
         #[serde(default)]
         magnitude: bool,
     },
+}
+
+/// The runs an `eq_3_18_fitted` cell fits eq 3.18 over: folders (relative to figure.toml),
+/// the swept key, optionally the group key, and the net flux column.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FitSource {
+    pub runs: Vec<String>,
+    pub x: String,
+    pub group: Option<String>,
+    pub y: String,
 }
 
 /// A slope-crossings column: `group`; `line` (the line over every run: its crossing in
