@@ -446,16 +446,13 @@ pub fn fit(
                 )));
             }
             let through_origin = |points: &[&Point]| -> Result<serde_json::Value, CampaignError> {
-                let (mut alpha, mut ys) = (Vec::new(), Vec::new());
-                for p in points {
-                    let a = abscissa(p, x, false).map_err(bad_x)?.to_radians();
-                    alpha.extend(std::iter::repeat_n(a, p.values.len()));
-                    ys.extend(&p.values);
-                }
-                let e = crate::observe::fit::estimate(&[&alpha], &ys).map_err(failed)?;
+                let f = eq_4_2_fit(points, x).map_err(|e| match e {
+                    Eq42Error::X(m) => bad_x(m),
+                    Eq42Error::Fit(e) => failed(e),
+                })?;
                 Ok(serde_json::json!({
-                    "k": with_ci(e.coefficients[0], e.standard_error(0), e.dof),
-                    "n": ys.len(),
+                    "k": with_ci(f.k, f.standard_error, f.dof),
+                    "n": f.n,
                 }))
             };
             let mut lines = Vec::new();
@@ -551,6 +548,39 @@ pub fn eq_3_18_fit(
 
 /// The stem of an angle key in degrees (its last dotted segment ends in `_deg`): the
 /// seed plots bed slopes against their tangent.
+/// Eq 4.2's q_t / q_c = k α (α in radians), fitted through the origin over every run of
+/// `points` (x an angle key in degrees): k, its standard error and degrees of freedom, and
+/// the runs fitted.
+pub struct Eq42Fit {
+    pub k: f64,
+    pub standard_error: f64,
+    pub dof: usize,
+    pub n: usize,
+}
+
+/// Why eq 4.2 could not be fitted: an x that is not a number, or the fit itself.
+pub enum Eq42Error {
+    X(String),
+    Fit(FitError),
+}
+
+/// Eq 4.2 (the seed's q_t = 0.5 α q_c) through the origin over the runs of `points`.
+pub fn eq_4_2_fit(points: &[&Point], x: &str) -> Result<Eq42Fit, Eq42Error> {
+    let (mut alpha, mut ys) = (Vec::new(), Vec::new());
+    for p in points {
+        let a = abscissa(p, x, false).map_err(Eq42Error::X)?.to_radians();
+        alpha.extend(std::iter::repeat_n(a, p.values.len()));
+        ys.extend(&p.values);
+    }
+    let e = crate::observe::fit::estimate(&[&alpha], &ys).map_err(Eq42Error::Fit)?;
+    Ok(Eq42Fit {
+        k: e.coefficients[0],
+        standard_error: e.standard_error(0),
+        dof: e.dof,
+        n: ys.len(),
+    })
+}
+
 fn angle_stem(key: &str) -> Option<String> {
     let last = key.rsplit('.').next().unwrap_or(key);
     last.strip_suffix("_deg").map(str::to_string)

@@ -39,6 +39,10 @@ pub fn draw_all(dir: &Path, out: &Path) -> Result<Vec<PathBuf>, ChartError> {
 pub fn draw(dir: &Path, plot: &PlotSpec, out: &Path) -> Result<Vec<PathBuf>, ChartError> {
     let f = &plot.from;
     let groups = fig::summarise(dir, &f.runs, &f.x, &plot.y, f.group.as_deref(), f.period)?;
+    // No finished run yet: no plot, as a table leaves out what has no runs.
+    if groups.iter().all(|(_, points)| points.is_empty()) {
+        return Ok(Vec::new());
+    }
     let source = format!("{} ({})", dir.join(fig::FIGURE_FILE).display(), plot.file);
     let divisor = match &plot.normalise_at {
         Some(at) => Some(mean_at(&groups, at.group.as_deref(), at.x).ok_or_else(|| {

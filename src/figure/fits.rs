@@ -9,7 +9,9 @@
 use super::points::{seed_constant, seed_file};
 use super::spec::{FitLaw, FitSource, FitSpec};
 use super::FigureError;
-use crate::campaign::summarise::{eq_3_18_fit, group_crossing, grouped, within, Query};
+use crate::campaign::summarise::{
+    eq_3_18_fit, eq_4_2_fit, group_crossing, grouped, within, Eq42Error, Point, Query,
+};
 use crate::io::table_text::{markdown_table, rounded, MISSING};
 use crate::observe::stats::t975;
 use std::path::Path;
@@ -22,7 +24,7 @@ pub struct Parameter {
 }
 
 /// The fit's parameters by name and the runs fitted; `None` when the runs fix no fit yet.
-type Fitted = Option<(Vec<(&'static str, Parameter)>, usize)>;
+type Fitted = Option<(Vec<(String, Parameter)>, usize)>;
 
 /// The table as Markdown from the campaign folders under `dir`; empty with too few runs.
 pub fn render(dir: &Path, spec: &FitSpec) -> Result<String, FigureError> {
@@ -59,19 +61,25 @@ pub fn render(dir: &Path, spec: &FitSpec) -> Result<String, FigureError> {
         .collect();
     let mut rows = Vec::new();
     for row in &spec.rows {
-        let p = parameters
+        let found = parameters
             .iter()
             .find(|(name, _)| *name == row.parameter)
-            .map(|(_, p)| *p)
-            .ok_or_else(|| {
-                let names: Vec<&str> = parameters.iter().map(|(n, _)| *n).collect();
-                spec_err(format!(
+            .map(|(_, p)| *p);
+        // A group's k (eq 4.2's `k@G`) is missing, not wrong, while G has too few runs.
+        let per_group = law == FitLaw::Eq42 && row.parameter.starts_with("k@");
+        let cell = match found {
+            Some(p) => value(p, spec.decimals),
+            None if per_group => MISSING.to_string(),
+            None => {
+                let names: Vec<&str> = parameters.iter().map(|(n, _)| n.as_str()).collect();
+                return Err(spec_err(format!(
                     "fit row {:?}: no parameter {:?} (allowed {})",
                     row.label,
                     row.parameter,
                     names.join(", ")
-                ))
-            })?;
+                )));
+            }
+        };
         let seed_cell = row
             .seed
             .as_deref()
@@ -79,7 +87,7 @@ pub fn render(dir: &Path, spec: &FitSpec) -> Result<String, FigureError> {
             .map_or(MISSING.to_string(), |s| s.value.clone());
         rows.push(vec![
             row.label.replace("{n}", &n.to_string()),
-            value(p, spec.decimals),
+            cell,
             seed_cell,
         ]);
     }
@@ -117,8 +125,12 @@ pub fn value(p: Parameter, decimals: i32) -> String {
 fn fit(
     law: FitLaw,
     q: &Query,
-    groups: &[(String, Vec<crate::campaign::summarise::Point>)],
+    groups: &[(String, Vec<Point>)],
 ) -> Result<Fitted, crate::campaign::expand::CampaignError> {
+    // No runs yet (no folder has results.csv): no fit, and no folder to name.
+    if groups.iter().all(|(_, points)| points.is_empty()) {
+        return Ok(None);
+    }
     let with_ci = |value: f64, se: f64, dof: usize| Parameter {
         value,
         ci95: t975(dof).map(|t| t * se),
@@ -127,14 +139,45 @@ fn fit(
         FitLaw::Eq318 => match eq_3_18_fit(q, groups)? {
             (Ok(f), n) => Some((
                 vec![
-                    ("k", with_ci(f.k, f.standard_errors[0], f.dof)),
-                    ("k_a", with_ci(f.k_a, f.standard_errors[1], f.dof)),
-                    ("a_crit", with_ci(f.a_crit, f.standard_errors[2], f.dof)),
+                    ("k".to_string(), with_ci(f.k, f.standard_errors[0], f.dof)),
+                    (
+                        "k_a".to_string(),
+                        with_ci(f.k_a, f.standard_errors[1], f.dof),
+                    ),
+                    (
+                        "a_crit".to_string(),
+                        with_ci(f.a_crit, f.standard_errors[2], f.dof),
+                    ),
                 ],
                 n,
             )),
             (Err(_), _) => None,
         },
+        FitLaw::Eq42 => {
+            let fit = |points: Vec<&Point>| match eq_4_2_fit(&points, q.x) {
+                Ok(f) => Ok(Some(f)),
+                Err(Eq42Error::Fit(_)) => Ok(None),
+                Err(Eq42Error::X(m)) => Err(crate::campaign::expand::CampaignError {
+                    file: q.dirs[0].join("results.csv").display().to_string(),
+                    message: m,
+                }),
+            };
+            let all = groups.iter().flat_map(|(_, ps)| ps).collect();
+            match fit(all)? {
+                None => None,
+                Some(f) => {
+                    let mut parameters =
+                        vec![("k".to_string(), with_ci(f.k, f.standard_error, f.dof))];
+                    for (g, ps) in groups {
+                        if let Some(fg) = fit(ps.iter().collect())? {
+                            let p = with_ci(fg.k, fg.standard_error, fg.dof);
+                            parameters.push((format!("k@{g}"), p));
+                        }
+                    }
+                    Some((parameters, f.n))
+                }
+            }
+        }
         FitLaw::ZeroCrossing => {
             let points: Vec<_> = groups.iter().flat_map(|(_, ps)| ps.clone()).collect();
             let c = group_crossing(&points, q.x).map_err(|m| {
@@ -148,9 +191,9 @@ fn fit(
                     let bare = |value| Parameter { value, ci95: None };
                     Some((
                         vec![
-                            ("x0", with_ci(l.x0, l.standard_error, l.dof)),
-                            ("slope", bare(l.line.slope)),
-                            ("intercept", bare(l.line.intercept)),
+                            ("x0".to_string(), with_ci(l.x0, l.standard_error, l.dof)),
+                            ("slope".to_string(), bare(l.line.slope)),
+                            ("intercept".to_string(), bare(l.line.intercept)),
                         ],
                         c.n,
                     ))
@@ -212,5 +255,41 @@ mod tests {
         // Too few runs: no table.
         let one = vec![(String::new(), vec![point("1", &[1.0, 2.0])])];
         assert!(fit(FitLaw::ZeroCrossing, &q, &one).unwrap().is_none());
+    }
+
+    /// By hand: group 90 has y = 0.4 α exactly and group 0 y = 0.6 α exactly, at α = 5°
+    /// and 10° (two runs each), so k@90 = 0.4 and k@0 = 0.6 with zero scatter; over every
+    /// run the least-squares k through the origin is Σαy / Σα² = 0.5 (equal α in both
+    /// groups), n = 8. A group of one run fits no line of its own: no k@ for it.
+    #[test]
+    fn the_eq_4_2_fit_gives_k_over_every_run_and_per_group() {
+        use crate::figure::testing::unnamed as point;
+        let at = |k: f64, deg: f64| k * deg.to_radians();
+        let group = |k: f64| {
+            vec![
+                point("5", &[at(k, 5.0), at(k, 5.0)]),
+                point("10", &[at(k, 10.0), at(k, 10.0)]),
+            ]
+        };
+        let mut groups = vec![
+            ("0".to_string(), group(0.6)),
+            ("90".to_string(), group(0.4)),
+        ];
+        let q = Query {
+            dirs: &[],
+            x: "domain.alpha_deg",
+            y: "transverse_fraction",
+            group: Some("forcing.eq_2_1.phi_deg"),
+            period: None,
+        };
+        let (params, n) = fit(FitLaw::Eq42, &q, &groups).unwrap().unwrap();
+        let get = |k: &str| params.iter().find(|p| p.0 == k).map(|p| p.1);
+        assert_eq!(n, 8);
+        assert!((get("k").unwrap().value - 0.5).abs() < 1e-12);
+        assert!((get("k@0").unwrap().value - 0.6).abs() < 1e-12);
+        assert!((get("k@90").unwrap().value - 0.4).abs() < 1e-12);
+        groups.push(("45".to_string(), vec![point("5", &[at(0.5, 5.0)])]));
+        let (params, _) = fit(FitLaw::Eq42, &q, &groups).unwrap().unwrap();
+        assert!(params.iter().all(|p| p.0 != "k@45"), "one run, no line");
     }
 }

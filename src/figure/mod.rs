@@ -116,14 +116,20 @@ pub fn summarise(
 }
 
 /// `f` of the query `q` over the pooled campaign folders `runs` under `dir` (`q.dirs` is
-/// replaced by them), its error naming the folder's file.
+/// replaced by them), its error naming the folder's file. A folder with no results.csv yet
+/// (a campaign not started, or not in this clone) is left out, as a table leaves out what
+/// has no runs.
 pub fn with_query<T>(
     dir: &Path,
     runs: &[String],
     q: Query,
     f: impl FnOnce(&Query) -> Result<T, crate::campaign::expand::CampaignError>,
 ) -> Result<T, FigureError> {
-    let folders: Vec<PathBuf> = runs.iter().map(|r| dir.join(r)).collect();
+    let folders: Vec<PathBuf> = runs
+        .iter()
+        .map(|r| dir.join(r))
+        .filter(|d| d.join("results.csv").is_file())
+        .collect();
     let dirs: Vec<&Path> = folders.iter().map(|p| p.as_path()).collect();
     f(&Query { dirs: &dirs, ..q }).map_err(|e| FigureError::Runs {
         file: e.file,

@@ -201,6 +201,10 @@ pub enum FitLaw {
     /// The line y = intercept + slope x and its zero crossing (`observe::fit::zero_crossing`):
     /// parameters `x0` (with its interval), `slope`, `intercept`.
     ZeroCrossing,
+    /// Eq 4.2, y = k α through the origin (α = x in radians, `campaign::summarise::eq_4_2_fit`):
+    /// `k` over every run, and `k@G` over the runs of group G alone.
+    #[serde(rename = "eq_4_2")]
+    Eq42,
 }
 
 /// A fit table's row: the parameter, its label, and the seed's quantity.
