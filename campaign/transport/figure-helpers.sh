@@ -1,4 +1,4 @@
-# Sourced by the figure scripts.
+# Sourced by fig-3.3/figure.sh.
 
 # draw BINARY OUT DEST NAME PLOT-OPTIONS…: runs `BINARY plot OUT PLOT-OPTIONS…` and copies
 # the SVG and PNG it wrote to DEST/NAME.svg and DEST/NAME.png.
@@ -10,20 +10,4 @@ draw() {
   for f in $written; do
     cp "$f" "$dest/$name.${f##*.}"
   done
-}
-
-# scene_value OUT KEY [DEFAULT]: KEY's value (the bare key, e.g. u_max_m_s) in the scene of
-# the first run folder of the campaign folder OUT, DEFAULT when that scene leaves it out.
-scene_value() {
-  local first value
-  first=$(ls -d "$1"/runs/*/ | head -n 1)
-  value=$(sed -n "s/^$2 = //p" "$first/scene.toml")
-  echo "${value:-${3:-}}"
-}
-
-# table_and_fit BINARY OUT DEST X GROUP Y COLUMNS FIT: DEST/summary.csv (one row a point,
-# headed COLUMNS) and DEST/fit.json (`--fit FIT`) of `BINARY campaign --summarise OUT`.
-table_and_fit() {
-  "$1" campaign --summarise "$2" --x "$4" --group "$5" --y "$6" --table "$3/summary.csv" \
-    --columns "$7" --fit "$8" | jq '.fit' > "$3/fit.json"
 }

@@ -4,10 +4,11 @@
 
 use super::campaign::{self, Points};
 use super::laws::{self, CurveError, LAW_DASHES};
+use super::series::{self, Selection};
 use super::xy::{self, Reference};
 use super::{output, ChartError};
 use crate::campaign::summarise::Point;
-use crate::figure::spec::{Given, PlotLine, PlotSpec};
+use crate::figure::spec::{Given, PlotLine, PlotSpec, SeriesPlotSpec};
 use crate::figure::sweep::stand_in;
 use crate::figure::{self as fig, FigureError};
 use crate::theory::catalogue::{self, Arg};
@@ -32,7 +33,70 @@ pub fn draw_all(dir: &Path, out: &Path) -> Result<Vec<PathBuf>, ChartError> {
     for plot in &figure.plot {
         written.extend(draw(dir, plot, out)?);
     }
+    for plot in &figure.series_plot {
+        written.extend(draw_series(dir, plot, out)?);
+    }
     Ok(written)
+}
+
+/// One time-series plot of the figure in `dir`, into `out`; nothing while its folder has
+/// no finished run reaching the period.
+pub fn draw_series(
+    dir: &Path,
+    plot: &SeriesPlotSpec,
+    out: &Path,
+) -> Result<Vec<PathBuf>, ChartError> {
+    let source = format!("{} ({})", dir.join(fig::FIGURE_FILE).display(), plot.file);
+    let folder = dir.join(&plot.runs);
+    if !folder.join("campaign.json").is_file() {
+        return Ok(Vec::new());
+    }
+    let listing = crate::campaign::saved(&folder).map_err(|e| ChartError(e.to_string()))?;
+    let not_swept = |key: &str| {
+        ChartError(format!(
+            "{source}: {key} is not a swept key of {}; it sweeps {}",
+            plot.runs,
+            listing.axes.join(", ")
+        ))
+    };
+    let line_axis = series::axis(&listing, &plot.key).ok_or_else(|| not_swept(&plot.key))?;
+    let mut selects = Vec::new();
+    for s in &plot.select {
+        let (k, v) = s
+            .split_once('=')
+            .ok_or_else(|| ChartError(format!("{source}: select {s:?}: write it as KEY=VALUE")))?;
+        selects.push((
+            series::axis(&listing, k).ok_or_else(|| not_swept(k))?,
+            v.to_string(),
+        ));
+    }
+    let Some(seed) = plot
+        .seed
+        .or_else(|| listing.runs.iter().map(|r| r.seed).min())
+    else {
+        return Ok(Vec::new());
+    };
+    let sel = Selection {
+        line_axis,
+        selects: &selects,
+        seed,
+        period: plot.period,
+    };
+    let panels = series::panels(&folder, &listing, &plot.key, &sel)?;
+    if panels[0].series.is_empty() {
+        return Ok(Vec::new());
+    }
+    series::save(&svg_path(out, &plot.file)?, &plot.title, &panels)
+}
+
+/// `out/FILE.svg`, its folder made (a plot may sit in a subfolder, e.g. kappa-1/).
+fn svg_path(out: &Path, file: &str) -> Result<PathBuf, ChartError> {
+    let svg = out.join(format!("{file}.svg"));
+    if let Some(parent) = svg.parent() {
+        std::fs::create_dir_all(parent)
+            .map_err(|e| ChartError(format!("{}: {e}", parent.display())))?;
+    }
+    Ok(svg)
 }
 
 /// One plot of the figure in `dir`, into `out`.
@@ -87,12 +151,9 @@ pub fn draw(dir: &Path, plot: &PlotSpec, out: &Path) -> Result<Vec<PathBuf>, Cha
             chart.references.push(r);
         }
     }
-    let svg = out.join(format!("{}.svg", plot.file));
-    if let Some(parent) = svg.parent() {
-        std::fs::create_dir_all(parent)
-            .map_err(|e| ChartError(format!("{}: {e}", parent.display())))?;
-    }
-    output::save(&svg, SIZE, |root| xy::draw(root, &chart))
+    output::save(&svg_path(out, &plot.file)?, SIZE, |root| {
+        xy::draw(root, &chart)
+    })
 }
 
 /// The mean over seeds at x in `group` (the first group when none is named).

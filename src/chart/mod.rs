@@ -20,6 +20,7 @@ pub mod laws;
 pub mod output;
 pub mod profiles;
 pub mod repose;
+pub mod series;
 pub mod snapshot;
 pub mod style;
 pub mod xy;

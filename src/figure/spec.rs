@@ -19,6 +19,34 @@ pub struct FigureFile {
     /// The plots (`chart::figure`, drawn only in a build with the feature `charts`).
     #[serde(default)]
     pub plot: Vec<PlotSpec>,
+    /// The time-series plots (`chart::series`, the same feature).
+    #[serde(default)]
+    pub series_plot: Vec<SeriesPlotSpec>,
+}
+
+/// A time-series plot (seed Fig. 4.6): one wave period of u∞ and q_x, a line per value of
+/// the swept `key`, for the runs of one campaign folder that match every `select`.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SeriesPlotSpec {
+    /// NAME: the plot is NAME.svg and NAME.png beside figure.toml.
+    pub file: String,
+    /// The campaign folder, relative to figure.toml.
+    pub runs: String,
+    pub key: String,
+    /// KEY=VALUE, each KEY another swept key.
+    #[serde(default)]
+    pub select: Vec<String>,
+    /// The seed drawn (default: the campaign's first).
+    pub seed: Option<u64>,
+    /// The period drawn (default 1, the first after the transient one).
+    #[serde(default = "second_period")]
+    pub period: usize,
+    pub title: String,
+}
+
+fn second_period() -> usize {
+    1
 }
 
 /// A plot: every run's `y` against `from.x` and the means over seeds with their 95 %
