@@ -123,3 +123,42 @@ fn a_mean_at_line_sits_at_its_points_mean_and_a_bad_line_is_named() {
         "{e}"
     );
 }
+
+/// `surfdem figure DIR --check` redraws the plots too: it passes on what `surfdem figure`
+/// drew and fails, naming the file, once a plot's SVG is edited.
+#[test]
+fn figure_check_fails_on_an_edited_plot() {
+    let dir = scratch("figure_plot_check");
+    std::fs::create_dir_all(dir.join("out")).unwrap();
+    std::fs::write(
+        dir.join("out/results.csv"),
+        "name,k,seed,period,transient,q\n\"k=1,seed=1\",1,1,0,true,0.2\n\"k=2,seed=1\",2,1,0,true,0.5\n",
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join(FIGURE_FILE),
+        "[[plot]]\nfile = \"p\"\nfrom = { runs = [\"out\"], x = \"k\", period = 0 }\ny = \"q\"\ntitle = \"t\"\nx_label = \"x\"\ny_label = \"y\"\n",
+    )
+    .unwrap();
+    std::fs::write(dir.join("report.md"), "").unwrap();
+    let figure = |check: bool| {
+        let mut c = std::process::Command::new(env!("CARGO_BIN_EXE_surfdem"));
+        c.arg("figure")
+            .arg(&dir)
+            .arg("--report")
+            .arg(dir.join("report.md"));
+        if check {
+            c.arg("--check");
+        }
+        let o = c.output().unwrap();
+        (o.status.success(), String::from_utf8(o.stderr).unwrap())
+    };
+    assert!(figure(false).0, "draws");
+    let (ok, err) = figure(true);
+    assert!(ok, "{err}");
+    let svg = dir.join("p.svg");
+    let text = std::fs::read_to_string(&svg).unwrap();
+    std::fs::write(&svg, text.replacen("<svg", "<svg data-edited=\"1\"", 1)).unwrap();
+    let (ok, err) = figure(true);
+    assert!(!ok && err.contains("p.svg"), "{err}");
+}

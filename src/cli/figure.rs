@@ -1,8 +1,8 @@
 //! `surfdem figure DIR… [--check] [--report FILE]`: a figure folder's tables from its
 //! committed run folders (`figure::tables`, spec/figures.md). Without `--check` it writes
 //! them and, in a build with the feature `charts`, its plots (`chart::figure`), then pastes
-//! every quoted table into the report; with it, it writes nothing and fails if a table or
-//! a quoted copy differs from what the runs give.
+//! every quoted table into the report; with it, it writes nothing and fails if a table, a
+//! quoted copy or a plot differs from what the runs give.
 
 use super::CliError;
 use crate::figure::{self, report};
@@ -40,6 +40,8 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
                     differ.push(path.display().to_string());
                 }
             }
+            #[cfg(feature = "charts")]
+            differ.extend(stale_plots(dir)?);
         } else {
             written.extend(
                 figure::write(dir)
@@ -72,4 +74,24 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
     }
     report::paste_file(&args.report).map_err(fail)?;
     Ok(json!({ "written": written, "report": args.report }))
+}
+
+/// The plots of the figure in `dir` whose committed SVG or PNG is not what its runs give:
+/// each is redrawn into a scratch folder (removed after) and compared byte for byte.
+#[cfg(feature = "charts")]
+fn stale_plots(dir: &std::path::Path) -> Result<Vec<String>, CliError> {
+    let scratch = std::env::temp_dir().join(format!("surfdem-figure-check-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&scratch);
+    let drawn = crate::chart::figure::draw_all(dir, &scratch);
+    let mut stale = Vec::new();
+    for file in drawn.as_deref().unwrap_or_default() {
+        let relative = file.strip_prefix(&scratch).unwrap_or(file);
+        let committed = dir.join(relative);
+        if std::fs::read(&committed).ok() != std::fs::read(file).ok() {
+            stale.push(committed.display().to_string());
+        }
+    }
+    let _ = std::fs::remove_dir_all(&scratch);
+    drawn?;
+    Ok(stale)
 }
