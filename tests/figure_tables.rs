@@ -155,3 +155,44 @@ fn a_bad_table_kind_names_the_file_and_the_field() {
         "{e}"
     );
 }
+
+/// A comparison row may pool folders and keep one value of a second swept key: by hand,
+/// folder a holds seed 1 (φ = 0: 1, φ = 90: 10) and folder b seed 2 (φ = 0: 3), so the row
+/// over [a, b] at φ = 0 is the mean 2 of 1 and 3, with the half-width t(0.975, 1) s/√2 =
+/// 12.706 · √2 / √2 = 12.71 (n = 2), and the wall time the mean of 100 and 300 s. The
+/// φ = 90 row of folder a alone is 10 (n = 1), ×5 of it.
+#[test]
+fn a_comparison_row_pools_folders_and_selects_a_second_key() {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("figure_pooled");
+    let head = "name,x,phi,seed,period,transient,q\n";
+    let manifest = "name,x,phi,seed,status,wall_s\n";
+    for (f, rows, walls) in [
+        (
+            "a",
+            "\"p0,s1\",15,0,1,1,false,1\n\"p90,s1\",15,90,1,1,false,10\n",
+            "\"p0,s1\",15,0,1,done,100\n\"p90,s1\",15,90,1,done,50\n",
+        ),
+        ("b", "\"p0,s2\",15,0,2,1,false,3\n", "\"p0,s2\",15,0,2,done,300\n"),
+    ] {
+        std::fs::create_dir_all(dir.join(f)).unwrap();
+        std::fs::write(dir.join(f).join("results.csv"), format!("{head}{rows}")).unwrap();
+        std::fs::write(dir.join(f).join("manifest.csv"), format!("{manifest}{walls}")).unwrap();
+    }
+    std::fs::write(
+        dir.join(FIGURE_FILE),
+        r#"[[comparison]]
+file = "t.md"
+header = ["a", "b", "c", "d"]
+columns = ["label", "value", "ratio", "wall"]
+rows = [
+  { label = "pooled", runs = ["a", "b"], x = "x", y = "q", at = "15", select = { key = "phi", value = "0" }, baseline = true },
+  { label = "one", runs = "a", select = { key = "phi", value = "90" } },
+]
+"#,
+    )
+    .unwrap();
+    let made = figure::tables(&dir).unwrap();
+    let rows: Vec<&str> = made[0].1.lines().skip(2).collect();
+    assert_eq!(rows[0], "| pooled | 2 ± 13 (n = 2) | 1 | 200 |", "{}", made[0].1);
+    assert!(rows[1].starts_with("| one | 10 (n = 1) | ×5.000 ± "), "{}", rows[1]);
+}

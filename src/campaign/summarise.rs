@@ -470,28 +470,19 @@ pub fn fit(
             }))
         }
         FitKind::Ribberink => {
-            if !x.ends_with("u_max_m_s") {
-                return Err(bad_x(format!(
-                    "ribberink needs a U_max key (…u_max_m_s), not {x}"
-                )));
-            }
             let mut lines = Vec::new();
             for (g, points) in groups {
-                let u: Vec<f64> = points
-                    .iter()
-                    .map(|p| abscissa(p, x, false))
-                    .collect::<Result<_, _>>()
-                    .map_err(bad_x)?;
-                let means: Vec<f64> = points.iter().map(|p| p.mean).collect();
-                let f = |scale| ribberink_fit(&u, &means, scale).map_err(failed);
-                let (best, m_11) = (f(None)?, f(Some(1.0))?);
+                let f = ribberink_means_fit(points, x).map_err(|e| match e {
+                    RibberinkError::X(m) => bad_x(m),
+                    RibberinkError::Fit(e) => failed(e),
+                })?;
                 lines.push(serde_json::json!({
                     "group": g,
-                    "u_max_m_s": u,
-                    "best": {"theta_c": best.threshold, "m": RIBBERINK_M * best.scale,
-                             "relative_rms": best.relative_rms,
-                             "runs_over_fit": best.data_over_fit},
-                    "m_11": {"theta_c": m_11.threshold, "relative_rms": m_11.relative_rms},
+                    "u_max_m_s": f.u_max_m_s,
+                    "best": {"theta_c": f.best.threshold, "m": RIBBERINK_M * f.best.scale,
+                             "relative_rms": f.best.relative_rms,
+                             "runs_over_fit": f.best.data_over_fit},
+                    "m_11": {"theta_c": f.m_11.threshold, "relative_rms": f.m_11.relative_rms},
                 }));
             }
             Ok(serde_json::json!({"kind": "ribberink", "y": y, "lines": lines}))
@@ -500,9 +491,45 @@ pub fn fit(
 }
 
 /// Ribberink's (1998) coefficient m of Φ = m (θ′ − θc)^1.65.
-const RIBBERINK_M: f64 = 11.0;
+pub const RIBBERINK_M: f64 = 11.0;
 
-/// [`FitKind::Ribberink`] on the means `y` at `u_max`: θc in 0.02–0.30 (the range of
+/// Ribberink's form fitted to the point means at each U_max ([`FitKind::Ribberink`]):
+/// θc and m = 11 · scale both free (`best`), and θc alone with m = 11 (`m_11`).
+pub struct RibberinkFit {
+    pub u_max_m_s: Vec<f64>,
+    pub best: crate::observe::fit::ScaledThreshold,
+    pub m_11: crate::observe::fit::ScaledThreshold,
+}
+
+/// Why [`ribberink_means_fit`] failed: the x key or a value is not a U_max, or the fit.
+#[derive(Debug)]
+pub enum RibberinkError {
+    X(String),
+    Fit(FitError),
+}
+
+/// [`RibberinkFit`] of the means of `points`, x a U_max key (…u_max_m_s).
+pub fn ribberink_means_fit(points: &[Point], x: &str) -> Result<RibberinkFit, RibberinkError> {
+    if !x.ends_with("u_max_m_s") {
+        return Err(RibberinkError::X(format!(
+            "ribberink needs a U_max key (…u_max_m_s), not {x}"
+        )));
+    }
+    let u: Vec<f64> = points
+        .iter()
+        .map(|p| abscissa(p, x, false))
+        .collect::<Result<_, _>>()
+        .map_err(RibberinkError::X)?;
+    let means: Vec<f64> = points.iter().map(|p| p.mean).collect();
+    let f = |scale| ribberink_fit(&u, &means, scale).map_err(RibberinkError::Fit);
+    Ok(RibberinkFit {
+        best: f(None)?,
+        m_11: f(Some(1.0))?,
+        u_max_m_s: u,
+    })
+}
+
+/// Ribberink's form on the means `y` at `u_max`: θc in 0.02–0.30 (the range of
 /// thresholds the seed and Ribberink discuss, 0.05 inside it), m = 11 · scale.
 fn ribberink_fit(
     u_max: &[f64],

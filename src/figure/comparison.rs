@@ -9,7 +9,7 @@
 //! half-width of its own, so its interval is the baseline's scatter alone. A row's wall
 //! time is the mean `wall_s` of its finished runs at x (manifest.csv; one core a run).
 
-use super::spec::{Cell, ComparisonSpec, RowSpec};
+use super::spec::{Cell, ComparisonSpec, RowSpec, Select};
 use super::FigureError;
 use crate::campaign::summarise::Point;
 use crate::io::table_text::{fixed, markdown_table, significant, MISSING};
@@ -68,13 +68,18 @@ pub fn render(dir: &Path, spec: &ComparisonSpec) -> Result<String, FigureError> 
 
 /// The row's summary, or `None` when its folder has no results.csv.
 fn summarise(dir: &Path, row: &RowSpec) -> Result<Option<Summary>, FigureError> {
-    let folder = dir.join(&row.runs);
-    if !folder.join("results.csv").is_file() {
+    let runs = &row.runs.0;
+    if !runs.iter().any(|r| dir.join(r).join("results.csv").is_file()) {
         return Ok(None);
     }
     let (x, y) = (key(dir, row, "x", &row.x)?, key(dir, row, "y", &row.y)?);
-    let groups = super::summarise(dir, std::slice::from_ref(&row.runs), x, y, None, row.period)?;
-    let points = groups.into_iter().flat_map(|(_, p)| p).collect();
+    let select = row.select.as_ref();
+    let groups = super::summarise(dir, runs, x, y, select.map(|s| s.key.as_str()), row.period)?;
+    let points = groups
+        .into_iter()
+        .filter(|(g, _)| select.is_none_or(|s| *g == s.value))
+        .flat_map(|(_, p)| p)
+        .collect();
     Ok(Some(Summary { points }))
 }
 
@@ -127,8 +132,18 @@ fn cell<'a>(
                 _ => MISSING.into(),
             }
         }
-        Cell::Wall(own) => wall(&dir.join(&row.runs), key(dir, row, "x", &row.x)?, x(own)?)?
-            .map_or(MISSING.into(), |w| fixed(w, 0)),
+        Cell::Wall(own) => {
+            let x_key = key(dir, row, "x", &row.x)?;
+            let mut walls = Vec::new();
+            for r in &row.runs.0 {
+                walls.extend(walls_at(&dir.join(r), x_key, x(own)?, row.select.as_ref())?);
+            }
+            if walls.is_empty() {
+                MISSING.into()
+            } else {
+                fixed(walls.iter().sum::<f64>() / walls.len() as f64, 0)
+            }
+        }
     })
 }
 
@@ -168,10 +183,18 @@ pub fn ratio(p: &Point, baseline: &Point) -> (f64, f64) {
     (r, r * relative(p).hypot(relative(baseline)))
 }
 
-/// The mean `wall_s` of the finished runs of `folder` (manifest.csv) whose `x` column reads
-/// `value`; `None` when there is none.
-fn wall(folder: &Path, x: &str, value: &str) -> Result<Option<f64>, FigureError> {
+/// The `wall_s` of the finished runs of `folder` (manifest.csv) whose `x` column reads
+/// `value` (and the `select` key its value); none without a manifest (a folder not started).
+fn walls_at(
+    folder: &Path,
+    x: &str,
+    value: &str,
+    select: Option<&Select>,
+) -> Result<Vec<f64>, FigureError> {
     let path = folder.join("manifest.csv");
+    if !path.is_file() {
+        return Ok(Vec::new());
+    }
     let err = |m: String| FigureError::Runs {
         file: path.display().to_string(),
         message: m,
@@ -185,22 +208,26 @@ fn wall(folder: &Path, x: &str, value: &str) -> Result<Option<f64>, FigureError>
             .ok_or_else(|| err(format!("no column {name:?}")))
     };
     let (cx, cstatus, cwall) = (col(x)?, col("status")?, col("wall_s")?);
+    let selected = select.map(|s| Ok::<_, FigureError>((col(&s.key)?, s.value.as_str())));
+    let selected = selected.transpose()?;
     let mut walls = Vec::new();
     for rec in reader.records() {
         let rec = rec.map_err(|e| err(e.to_string()))?;
-        if &rec[cstatus] == "done" && &rec[cx] == value {
+        let kept = selected.is_none_or(|(c, v)| &rec[c] == v);
+        if &rec[cstatus] == "done" && &rec[cx] == value && kept {
             let w: f64 = rec[cwall]
                 .parse()
                 .map_err(|_| err(format!("wall_s {:?} is not a number", &rec[cwall])))?;
             walls.push(w);
         }
     }
-    Ok((!walls.is_empty()).then(|| walls.iter().sum::<f64>() / walls.len() as f64))
+    Ok(walls)
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::figure::spec::Folders;
 
     fn point(mean: f64, ci95: Option<f64>, n: usize) -> Point {
         Point {
@@ -236,10 +263,11 @@ mod tests {
         let row = |at: &str| RowSpec {
             label: "spheres".into(),
             case: None,
-            runs: "unused".into(),
+            runs: Folders(vec!["unused".into()]),
             x: Some("k".into()),
             y: Some("y".into()),
             period: None,
+            select: None,
             at: Some(at.into()),
             baseline: false,
         };

@@ -10,8 +10,10 @@ use super::points::{seed_constant, seed_file};
 use super::spec::{FitLaw, FitSource, FitSpec};
 use super::FigureError;
 use crate::campaign::summarise::{
-    eq_3_18_fit, eq_4_2_fit, group_crossing, grouped, within, Eq42Error, Point, Query,
+    eq_3_18_fit, eq_4_2_fit, group_crossing, grouped, ribberink_means_fit, within, Eq42Error,
+    Point, Query, RibberinkError, RIBBERINK_M,
 };
+use crate::observe::fit::FitError;
 use crate::io::table_text::{markdown_table, rounded, MISSING};
 use crate::observe::stats::t975;
 use std::path::Path;
@@ -42,11 +44,7 @@ pub fn render(dir: &Path, spec: &FitSpec) -> Result<String, FigureError> {
     let fitted: Fitted = super::with_query(dir, &f.runs, q, |q| {
         let mut groups = grouped(q)?;
         if let Some(r) = range {
-            groups =
-                within(&groups, q.x, r).map_err(|m| crate::campaign::expand::CampaignError {
-                    file: q.dirs[0].join("results.csv").display().to_string(),
-                    message: m,
-                })?;
+            groups = within(&groups, q.x, r).map_err(|m| runs_error(q, m))?;
         }
         fit(law, q, &groups)
     })?;
@@ -121,6 +119,14 @@ pub fn value(p: Parameter, decimals: i32) -> String {
     }
 }
 
+/// An error in the first pooled folder's results.csv.
+fn runs_error(q: &Query, message: String) -> crate::campaign::expand::CampaignError {
+    crate::campaign::expand::CampaignError {
+        file: q.dirs[0].join("results.csv").display().to_string(),
+        message,
+    }
+}
+
 /// The law's parameters over every run of `groups`.
 fn fit(
     law: FitLaw,
@@ -157,10 +163,7 @@ fn fit(
             let fit = |points: Vec<&Point>| match eq_4_2_fit(&points, q.x) {
                 Ok(f) => Ok(Some(f)),
                 Err(Eq42Error::Fit(_)) => Ok(None),
-                Err(Eq42Error::X(m)) => Err(crate::campaign::expand::CampaignError {
-                    file: q.dirs[0].join("results.csv").display().to_string(),
-                    message: m,
-                }),
+                Err(Eq42Error::X(m)) => Err(runs_error(q, m)),
             };
             let all = groups.iter().flat_map(|(_, ps)| ps).collect();
             match fit(all)? {
@@ -178,14 +181,31 @@ fn fit(
                 }
             }
         }
+        FitLaw::Ribberink => {
+            let points: Vec<Point> = groups.iter().flat_map(|(_, ps)| ps.clone()).collect();
+            match ribberink_means_fit(&points, q.x) {
+                Ok(f) => {
+                    let bare = |value| Parameter { value, ci95: None };
+                    Some((
+                        vec![
+                            ("theta_c".to_string(), bare(f.best.threshold)),
+                            ("m".to_string(), bare(RIBBERINK_M * f.best.scale)),
+                            ("relative_rms".to_string(), bare(f.best.relative_rms)),
+                            ("theta_c@m_11".to_string(), bare(f.m_11.threshold)),
+                            ("relative_rms@m_11".to_string(), bare(f.m_11.relative_rms)),
+                        ],
+                        points.len(),
+                    ))
+                }
+                // Fewer than two U_max yet: no fit, as for the other laws.
+                Err(RibberinkError::Fit(FitError::TooFewPoints { .. })) => None,
+                Err(RibberinkError::X(m)) => return Err(runs_error(q, m)),
+                Err(RibberinkError::Fit(e)) => return Err(runs_error(q, e.to_string())),
+            }
+        }
         FitLaw::ZeroCrossing => {
             let points: Vec<_> = groups.iter().flat_map(|(_, ps)| ps.clone()).collect();
-            let c = group_crossing(&points, q.x).map_err(|m| {
-                crate::campaign::expand::CampaignError {
-                    file: q.dirs[0].join("results.csv").display().to_string(),
-                    message: m,
-                }
-            })?;
+            let c = group_crossing(&points, q.x).map_err(|m| runs_error(q, m))?;
             match c.line {
                 Ok(l) => {
                     let bare = |value| Parameter { value, ci95: None };
@@ -291,5 +311,36 @@ mod tests {
         groups.push(("45".to_string(), vec![point("5", &[at(0.5, 5.0)])]));
         let (params, _) = fit(FitLaw::Eq42, &q, &groups).unwrap().unwrap();
         assert!(params.iter().all(|p| p.0 != "k@45"), "one run, no line");
+    }
+
+    /// Means made by the law itself, twice Ribberink's m at θc = 0.08: the fit gives back
+    /// θc = 0.08 and m = 22 with no misfit (to the golden-section search's 1e-9 of the θc
+    /// range, 1e-6 here), and with m held at 11 a worse fit. One U_max fixes no fit.
+    #[test]
+    fn the_ribberink_fit_recovers_the_threshold_and_coefficient_it_was_made_with() {
+        use crate::figure::testing::unnamed as point;
+        use crate::theory::quasi_steady::king_ribberink_transport;
+        let made = |u: f64| 2.0 * king_ribberink_transport(u, 0.08).unwrap();
+        let points: Vec<Point> = [0.7, 0.9, 1.1, 1.3]
+            .iter()
+            .map(|&u| point(&u.to_string(), &[made(u), made(u)]))
+            .collect();
+        let q = Query {
+            dirs: &[],
+            x: "forcing.sine.u_max_m_s",
+            y: "half_period_transport_kg_m",
+            group: None,
+            period: None,
+        };
+        let groups = vec![(String::new(), points.clone())];
+        let (params, n) = fit(FitLaw::Ribberink, &q, &groups).unwrap().unwrap();
+        let get = |k: &str| params.iter().find(|p| p.0 == k).unwrap().1.value;
+        assert_eq!(n, 4, "four U_max");
+        assert!((get("theta_c") - 0.08).abs() < 1e-6, "{}", get("theta_c"));
+        assert!((get("m") - 22.0).abs() < 1e-3, "{}", get("m"));
+        assert!(get("relative_rms") < 1e-6);
+        assert!(get("relative_rms@m_11") > 0.01, "m = 11 cannot fit m = 22's data");
+        let one = vec![(String::new(), points[..1].to_vec())];
+        assert!(fit(FitLaw::Ribberink, &q, &one).unwrap().is_none());
     }
 }

@@ -233,6 +233,11 @@ pub enum FitLaw {
     /// `k` over every run, and `k@G` over the runs of group G alone.
     #[serde(rename = "eq_4_2")]
     Eq42,
+    /// Ribberink's form Φ = m (θ′ − θc)^1.65 through the point means at each U_max (x a
+    /// U_max key; `campaign::summarise::ribberink_means_fit`): `theta_c`, `m` and
+    /// `relative_rms` with both free, `theta_c@m_11` and `relative_rms@m_11` with m = 11.
+    /// `{n}` is the number of U_max fitted.
+    Ribberink,
 }
 
 /// A fit table's row: the parameter, its label, and the seed's quantity.
@@ -569,19 +574,52 @@ pub struct RowSpec {
     pub label: String,
     /// The case it belongs to (the `case` column).
     pub case: Option<String>,
-    /// The campaign's `--out` folder, relative to figure.toml.
-    pub runs: String,
+    /// The campaign's `--out` folder, relative to figure.toml, or a list of them, pooled
+    /// (e.g. seed 1 of one campaign with seeds 2-3 of another).
+    pub runs: Folders,
     /// The swept key (a results.csv column, e.g. `forcing.sine.u_max_m_s`).
     pub x: Option<String>,
     /// The results.csv column summarised over seeds.
     pub y: Option<String>,
     /// One period (King's pulse from rest is period 0), else the non-transient ones.
     pub period: Option<usize>,
+    /// Only the runs whose results.csv column `key` reads `value` (one waveform of a
+    /// folder that sweeps several); not taken from the baseline.
+    pub select: Option<Select>,
     /// The x value of the columns that name none.
     pub at: Option<String>,
     /// The reference of the rows below it, up to the next baseline.
     #[serde(default)]
     pub baseline: bool,
+}
+
+/// A second swept key and the value a row keeps.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Select {
+    pub key: String,
+    pub value: String,
+}
+
+/// One campaign folder or several, pooled: `runs = "out"` or `runs = ["a", "b"]`.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(from = "OneOrMany")]
+pub struct Folders(pub Vec<String>);
+
+#[derive(Deserialize)]
+#[serde(untagged)]
+enum OneOrMany {
+    One(String),
+    Many(Vec<String>),
+}
+
+impl From<OneOrMany> for Folders {
+    fn from(f: OneOrMany) -> Self {
+        match f {
+            OneOrMany::One(s) => Folders(vec![s]),
+            OneOrMany::Many(v) => Folders(v),
+        }
+    }
 }
 
 /// A column: `label`, `case`, or `value`, `ratio`, `wall`, each optionally at its own x
