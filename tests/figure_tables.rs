@@ -172,11 +172,19 @@ fn a_comparison_row_pools_folders_and_selects_a_second_key() {
             "\"p0,s1\",15,0,1,1,false,1\n\"p90,s1\",15,90,1,1,false,10\n",
             "\"p0,s1\",15,0,1,done,100\n\"p90,s1\",15,90,1,done,50\n",
         ),
-        ("b", "\"p0,s2\",15,0,2,1,false,3\n", "\"p0,s2\",15,0,2,done,300\n"),
+        (
+            "b",
+            "\"p0,s2\",15,0,2,1,false,3\n",
+            "\"p0,s2\",15,0,2,done,300\n",
+        ),
     ] {
         std::fs::create_dir_all(dir.join(f)).unwrap();
         std::fs::write(dir.join(f).join("results.csv"), format!("{head}{rows}")).unwrap();
-        std::fs::write(dir.join(f).join("manifest.csv"), format!("{manifest}{walls}")).unwrap();
+        std::fs::write(
+            dir.join(f).join("manifest.csv"),
+            format!("{manifest}{walls}"),
+        )
+        .unwrap();
     }
     std::fs::write(
         dir.join(FIGURE_FILE),
@@ -193,6 +201,34 @@ rows = [
     .unwrap();
     let made = figure::tables(&dir).unwrap();
     let rows: Vec<&str> = made[0].1.lines().skip(2).collect();
-    assert_eq!(rows[0], "| pooled | 2 ± 13 (n = 2) | 1 | 200 |", "{}", made[0].1);
-    assert!(rows[1].starts_with("| one | 10 (n = 1) | ×5.000 ± "), "{}", rows[1]);
+    assert_eq!(
+        rows[0], "| pooled | 2 ± 13 (n = 2) | 1 | 200 |",
+        "{}",
+        made[0].1
+    );
+    assert!(
+        rows[1].starts_with("| one | 10 (n = 1) | ×5.000 ± "),
+        "{}",
+        rows[1]
+    );
+}
+
+/// A claim that quotes a column no table has is refused, naming figure.toml, the claim and
+/// the quoted file; a cell with no number for its rule likewise.
+#[test]
+fn a_bad_claim_quote_names_the_file_the_claim_and_the_column() {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("figure_bad_claim");
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("t.md"), "| a | b |\n|---|---|\n| x | — |\n").unwrap();
+    let claim = |column: &str| {
+        format!("[[table]]\nkind = \"claims\"\nfile = \"c.md\"\nheader = [\"a\"]\n[[table.rows]]\nclaim = \"slope\"\nseed = \"7\"\nours = [{{ file = \"t.md\", row = \"x\", column = \"{column}\" }}]\nverdict = {{ rule = \"inside\", seed = 7.0 }}\nsection = \"s\"\n")
+    };
+    for (column, named) in [("z", "\"z\""), ("b", "no number")] {
+        std::fs::write(dir.join(FIGURE_FILE), claim(column)).unwrap();
+        let e = figure::tables(&dir).unwrap_err().to_string();
+        assert!(
+            e.contains("figure.toml") && e.contains("\"slope\"") && e.contains(named),
+            "{e}"
+        );
+    }
 }

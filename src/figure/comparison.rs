@@ -69,7 +69,10 @@ pub fn render(dir: &Path, spec: &ComparisonSpec) -> Result<String, FigureError> 
 /// The row's summary, or `None` when its folder has no results.csv.
 fn summarise(dir: &Path, row: &RowSpec) -> Result<Option<Summary>, FigureError> {
     let runs = &row.runs.0;
-    if !runs.iter().any(|r| dir.join(r).join("results.csv").is_file()) {
+    if !runs
+        .iter()
+        .any(|r| dir.join(r).join("results.csv").is_file())
+    {
         return Ok(None);
     }
     let (x, y) = (key(dir, row, "x", &row.x)?, key(dir, row, "y", &row.y)?);
@@ -227,7 +230,7 @@ fn walls_at(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::figure::spec::Folders;
+    use crate::figure::spec::List;
 
     fn point(mean: f64, ci95: Option<f64>, n: usize) -> Point {
         Point {
@@ -263,7 +266,7 @@ mod tests {
         let row = |at: &str| RowSpec {
             label: "spheres".into(),
             case: None,
-            runs: Folders(vec!["unused".into()]),
+            runs: List(vec!["unused".into()]),
             x: Some("k".into()),
             y: Some("y".into()),
             period: None,

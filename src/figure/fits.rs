@@ -13,8 +13,8 @@ use crate::campaign::summarise::{
     eq_3_18_fit, eq_4_2_fit, group_crossing, grouped, ribberink_means_fit, within, Eq42Error,
     Point, Query, RibberinkError, RIBBERINK_M,
 };
-use crate::observe::fit::FitError;
 use crate::io::table_text::{markdown_table, rounded, MISSING};
+use crate::observe::fit::FitError;
 use crate::observe::stats::t975;
 use std::path::Path;
 
@@ -339,7 +339,10 @@ mod tests {
         assert!((get("theta_c") - 0.08).abs() < 1e-6, "{}", get("theta_c"));
         assert!((get("m") - 22.0).abs() < 1e-3, "{}", get("m"));
         assert!(get("relative_rms") < 1e-6);
-        assert!(get("relative_rms@m_11") > 0.01, "m = 11 cannot fit m = 22's data");
+        assert!(
+            get("relative_rms@m_11") > 0.01,
+            "m = 11 cannot fit m = 22's data"
+        );
         let one = vec![(String::new(), points[..1].to_vec())];
         assert!(fit(FitLaw::Ribberink, &q, &one).unwrap().is_none());
     }

@@ -3,6 +3,7 @@
 //! VALIDATION.md quotes come from tested code (spec/figures.md). `surfdem figure DIR`
 //! writes them; [`report`] pastes them into VALIDATION.md and checks the pasted copies.
 
+pub mod claims;
 pub mod comparison;
 pub mod crossings;
 pub mod fits;
@@ -63,6 +64,7 @@ pub fn tables(dir: &Path) -> Result<Vec<(PathBuf, String)>, FigureError> {
             spec::TableSpec::Points(p) => points::render(dir, p)?,
             spec::TableSpec::Fit(f) => fits::render(dir, f)?,
             spec::TableSpec::References(r) => references::render(dir, r)?,
+            spec::TableSpec::Claims(c) => claims::render(dir, c)?,
         };
         Ok((dir.join(t.file()), text))
     });

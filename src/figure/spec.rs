@@ -140,6 +140,9 @@ pub enum TableSpec {
     /// No runs: a row per x, a column per closed-form stand-in at that x, every constant
     /// stated ([`super::references`]; the stand-in's band of issue 34).
     References(ReferencesSpec),
+    /// No runs: a row per seed claim, ours quoted from other committed tables with a
+    /// verdict by a stated rule ([`super::claims`]; the report's claims at a glance).
+    Claims(ClaimsSpec),
 }
 
 impl TableSpec {
@@ -151,6 +154,7 @@ impl TableSpec {
             TableSpec::Points(t) => &t.file,
             TableSpec::Fit(t) => &t.file,
             TableSpec::References(t) => &t.file,
+            TableSpec::Claims(t) => &t.file,
         }
     }
 }
@@ -261,6 +265,56 @@ pub struct ReferencesSpec {
     /// Fixed decimals of every cell.
     pub decimals: usize,
     pub columns: Vec<ReferenceColumn>,
+}
+
+/// A claims table: its heads (claim, seed, ours, verdict, section) and its rows.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ClaimsSpec {
+    pub file: String,
+    pub header: Vec<String>,
+    pub rows: Vec<ClaimRow>,
+}
+
+/// One seed claim: the seed's value as the seed writes it, ours as cells quoted from
+/// committed tables (joined by " / "), the verdict's rule, and a link to its section.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ClaimRow {
+    pub claim: String,
+    pub seed: String,
+    pub ours: Vec<Quote>,
+    pub verdict: Verdict,
+    pub section: String,
+}
+
+/// A cell of a Markdown table in `file` (relative to figure.toml): the row whose leading
+/// cells are `row`, in the column headed `column`; without `row`, every row's cell of that
+/// column, joined by ", ". `label` goes before the cell (e.g. "+10°: "). Where two tables
+/// of the file share the column's head, `table_with` names another head of the one meant.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Quote {
+    pub file: String,
+    pub row: Option<List>,
+    pub column: String,
+    pub table_with: Option<String>,
+    #[serde(default)]
+    pub label: String,
+}
+
+/// How a quoted value meets the seed's: every quoted value is judged.
+#[derive(Debug, Clone, Copy, Deserialize)]
+#[serde(tag = "rule", rename_all = "snake_case", deny_unknown_fields)]
+pub enum Verdict {
+    /// The seed's value lies in the cell's 95 % interval (`m ± c`, or `(lo to hi)`).
+    Inside { seed: f64 },
+    /// The cell's value is within `tolerance` (a fraction) of the seed's.
+    Within { seed: f64, tolerance: f64 },
+    /// The cell's value is within a factor `factor` of the seed's.
+    Factor { seed: f64, factor: f64 },
+    /// The cell's magnitude is below `limit`.
+    Below { limit: f64 },
 }
 
 /// A references column: its head and its stand-in.
@@ -576,7 +630,7 @@ pub struct RowSpec {
     pub case: Option<String>,
     /// The campaign's `--out` folder, relative to figure.toml, or a list of them, pooled
     /// (e.g. seed 1 of one campaign with seeds 2-3 of another).
-    pub runs: Folders,
+    pub runs: List,
     /// The swept key (a results.csv column, e.g. `forcing.sine.u_max_m_s`).
     pub x: Option<String>,
     /// The results.csv column summarised over seeds.
@@ -601,10 +655,11 @@ pub struct Select {
     pub value: String,
 }
 
-/// One campaign folder or several, pooled: `runs = "out"` or `runs = ["a", "b"]`.
+/// One text or several: `runs = "out"` or `runs = ["a", "b"]` (folders, pooled; a claim's
+/// leading cells).
 #[derive(Debug, Clone, Deserialize)]
 #[serde(from = "OneOrMany")]
-pub struct Folders(pub Vec<String>);
+pub struct List(pub Vec<String>);
 
 #[derive(Deserialize)]
 #[serde(untagged)]
@@ -613,11 +668,11 @@ enum OneOrMany {
     Many(Vec<String>),
 }
 
-impl From<OneOrMany> for Folders {
+impl From<OneOrMany> for List {
     fn from(f: OneOrMany) -> Self {
         match f {
-            OneOrMany::One(s) => Folders(vec![s]),
-            OneOrMany::Many(v) => Folders(v),
+            OneOrMany::One(s) => List(vec![s]),
+            OneOrMany::Many(v) => List(v),
         }
     }
 }
