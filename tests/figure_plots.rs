@@ -162,3 +162,61 @@ fn figure_check_fails_on_an_edited_plot() {
     let (ok, err) = figure(true);
     assert!(!ok && err.contains("p.svg"), "{err}");
 }
+
+/// A `[[snapshot_plot]]` draws nothing while its run folder has no frames; `run_missing`
+/// makes the campaign's one run with VTK frames, after which the figure's snapshot and
+/// profiles are, byte for byte, what `surfdem plot RUN --snapshot --time T` draws in the run
+/// folder (the path `fig-2.1/figure.sh` took); a second call makes nothing, and a campaign
+/// of two runs is refused naming figure.toml.
+#[test]
+fn a_snapshot_plot_is_what_surfdem_plot_draws_from_its_run() {
+    use surfdem::figure::snapshot::run_missing;
+    let dir = scratch("figure_snapshot");
+    let campaign = |durations: &str| {
+        format!(
+            "base = \"{}/scenes/quickstart.toml\"\n[sweep]\n\"run.duration_s\" = [{durations}]\n\"run.trace_interval_s\" = [0.01]\n\"run.profile_interval_s\" = [0.01]\n",
+            root().display()
+        )
+    };
+    std::fs::write(dir.join("campaign.toml"), campaign("0.03")).unwrap();
+    std::fs::write(
+        dir.join(FIGURE_FILE),
+        "[[snapshot_plot]]\ncampaign = \"campaign.toml\"\nrun = \"run\"\ntime_s = 0.02\n",
+    )
+    .unwrap();
+    let out = dir.join("drawn");
+    assert!(draw_all(&dir, &out).unwrap().is_empty(), "no frames yet");
+    assert_eq!(run_missing(&dir).unwrap(), vec![dir.join("run")]);
+    let drawn = draw_all(&dir, &out).unwrap();
+    let names: Vec<String> = drawn
+        .iter()
+        .map(|p| p.file_name().unwrap().to_string_lossy().into_owned())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "snapshot.svg",
+            "snapshot.png",
+            "profiles.svg",
+            "profiles.png"
+        ]
+    );
+    let plotted = std::process::Command::new(env!("CARGO_BIN_EXE_surfdem"))
+        .args(["plot", "--snapshot", "--time", "0.02"])
+        .arg(dir.join("run"))
+        .output()
+        .unwrap();
+    assert!(plotted.status.success(), "{plotted:?}");
+    for name in &names {
+        let (a, b) = (out.join(name), dir.join("run").join(name));
+        assert!(
+            std::fs::read(&a).unwrap() == std::fs::read(&b).unwrap(),
+            "{name} differs"
+        );
+    }
+    assert!(run_missing(&dir).unwrap().is_empty(), "the run is there");
+    std::fs::write(dir.join("campaign.toml"), campaign("0.03, 0.04")).unwrap();
+    std::fs::remove_dir_all(dir.join("run")).unwrap();
+    let e = run_missing(&dir).unwrap_err().to_string();
+    assert!(e.contains("figure.toml") && e.contains("2 runs"), "{e}");
+}

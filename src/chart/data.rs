@@ -18,6 +18,14 @@ fn scene(dir: &Path) -> Option<crate::scene::file::SceneFile> {
         .map(|s| s.file)
 }
 
+/// The folder's name for titles (`.` resolved).
+pub fn folder_name(dir: &Path) -> String {
+    std::fs::canonicalize(dir)
+        .ok()
+        .and_then(|p| p.file_name().map(|n| n.to_string_lossy().into_owned()))
+        .unwrap_or_else(|| dir.display().to_string())
+}
+
 /// The wave period (s) of the run's forcing; `None` for forcing without one (steady, time
 /// series) or without a scene copy.
 pub fn wave_period(dir: &Path) -> Option<f64> {

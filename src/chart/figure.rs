@@ -8,7 +8,7 @@ use super::series::{self, Selection};
 use super::xy::{self, Reference};
 use super::{output, ChartError};
 use crate::campaign::summarise::Point;
-use crate::figure::spec::{Given, PlotLine, PlotSpec, SeriesPlotSpec};
+use crate::figure::spec::{Given, PlotLine, PlotSpec, SeriesPlotSpec, SnapshotPlotSpec};
 use crate::figure::sweep::stand_in;
 use crate::figure::{self as fig, FigureError};
 use crate::theory::catalogue::{self, Arg};
@@ -36,6 +36,28 @@ pub fn draw_all(dir: &Path, out: &Path) -> Result<Vec<PathBuf>, ChartError> {
     for plot in &figure.series_plot {
         written.extend(draw_series(dir, plot, out)?);
     }
+    for plot in &figure.snapshot_plot {
+        written.extend(draw_snapshot(dir, plot, out)?);
+    }
+    Ok(written)
+}
+
+/// A snapshot plot of the figure in `dir`, into `out`: the frame nearest its time and the
+/// run's profiles, as `surfdem plot RUN --snapshot --time T` draws them; nothing while its
+/// run folder has no frames (they are not committed: `surfdem figure DIR --run-snapshots`).
+pub fn draw_snapshot(
+    dir: &Path,
+    plot: &SnapshotPlotSpec,
+    out: &Path,
+) -> Result<Vec<PathBuf>, ChartError> {
+    let run = dir.join(&plot.run);
+    if !run.join("grains.pvd").is_file() {
+        return Ok(Vec::new());
+    }
+    std::fs::create_dir_all(out).map_err(|e| ChartError(format!("{}: {e}", out.display())))?;
+    let name = super::data::folder_name(&run);
+    let mut written = super::snapshot::figure(&run, &name, Some(plot.time_s), out)?;
+    written.extend(super::profiles::figure(&run, &name, None, out)?);
     Ok(written)
 }
 

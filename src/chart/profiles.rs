@@ -95,7 +95,12 @@ fn auto_top(profiles: &[&data::Profile], column_top: f64) -> f64 {
     }
 }
 
-pub fn figure(dir: &Path, name: &str, z_max_mm: Option<f64>) -> Result<Vec<PathBuf>, ChartError> {
+pub fn figure(
+    dir: &Path,
+    name: &str,
+    z_max_mm: Option<f64>,
+    out: &Path,
+) -> Result<Vec<PathBuf>, ChartError> {
     let path = dir.join("profiles.csv");
     let all = data::profiles(&path)?;
     let times: Vec<f64> = all.iter().map(|p| p.t).collect();
@@ -176,7 +181,7 @@ pub fn figure(dir: &Path, name: &str, z_max_mm: Option<f64>) -> Result<Vec<PathB
         Some(_) => "phase t/T (time)",
         None => "time",
     };
-    let svg = dir.join("profiles.svg");
+    let svg = out.join("profiles.svg");
     output::save(&svg, (1300, 720), |root| {
         let body = root
             .titled(&title, style::title())

@@ -70,7 +70,12 @@ fn nice(v: f64) -> f64 {
         .unwrap_or(p)
 }
 
-pub fn figure(dir: &Path, name: &str, time: Option<f64>) -> Result<Vec<PathBuf>, ChartError> {
+pub fn figure(
+    dir: &Path,
+    name: &str,
+    time: Option<f64>,
+    out: &Path,
+) -> Result<Vec<PathBuf>, ChartError> {
     let index = vtk::frame_index(dir).map_err(ChartError)?;
     let (t, file) = match time {
         Some(want) => index
@@ -171,7 +176,7 @@ pub fn figure(dir: &Path, name: &str, time: Option<f64>) -> Result<Vec<PathBuf>,
         ),
         None => "no profiles.csv: no fluid velocity".to_string(),
     };
-    let svg = dir.join("snapshot.svg");
+    let svg = out.join("snapshot.svg");
     // Far grains (larger y) first, so the nearer ones hide them as in a photograph.
     let mut order: Vec<usize> = (0..frame.centre.len()).collect();
     order.sort_by(|&a, &b| frame.centre[b][1].total_cmp(&frame.centre[a][1]));

@@ -18,6 +18,10 @@ pub struct Args {
     /// runs give.
     #[arg(long)]
     pub check: bool,
+    /// First make the run folder of every `[[snapshot_plot]]` that has none (one run with
+    /// VTK frames, which are not committed; Fig. 2.1's is about 10 core-minutes).
+    #[arg(long, conflicts_with = "check")]
+    pub run_snapshots: bool,
     /// The report that quotes the tables (`<!-- begin PATH -->` … `<!-- end PATH -->`).
     #[arg(long, default_value = "VALIDATION.md")]
     pub report: PathBuf,
@@ -43,6 +47,9 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
             #[cfg(feature = "charts")]
             differ.extend(stale_plots(dir)?);
         } else {
+            if args.run_snapshots {
+                figure::snapshot::run_missing(dir).map_err(fail)?;
+            }
             written.extend(
                 figure::write(dir)
                     .map_err(fail)?

@@ -11,6 +11,7 @@ pub mod grid;
 pub mod points;
 pub mod references;
 pub mod report;
+pub mod snapshot;
 pub mod spec;
 pub mod sweep;
 

@@ -22,6 +22,21 @@ pub struct FigureFile {
     /// The time-series plots (`chart::series`, the same feature).
     #[serde(default)]
     pub series_plot: Vec<SeriesPlotSpec>,
+    /// The snapshots of one run with VTK frames ([`super::snapshot`], `chart::snapshot`).
+    #[serde(default)]
+    pub snapshot_plot: Vec<SnapshotPlotSpec>,
+}
+
+/// A snapshot (seed Fig. 2.1): the grains of the one run of `campaign` at the frame nearest
+/// `time_s`, with the slab velocities, and that run's profiles, drawn from its run folder
+/// `run` (relative to figure.toml). The run folder holds VTK frames, so it is not
+/// committed: `surfdem figure DIR --run-snapshots` makes it where it is missing.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SnapshotPlotSpec {
+    pub campaign: String,
+    pub run: String,
+    pub time_s: f64,
 }
 
 /// A time-series plot (seed Fig. 4.6): one wave period of u∞ and q_x, a line per value of

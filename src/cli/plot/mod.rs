@@ -11,7 +11,7 @@ mod series;
 use super::CliError;
 use crate::chart::{flux, profiles, repose, snapshot, ChartError};
 use serde_json::{json, Value};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 #[derive(clap::Args)]
 pub struct Args {
@@ -99,14 +99,6 @@ pub struct Args {
     pub z_max_mm: Option<f64>,
 }
 
-/// The folder's name for titles (`.` resolved).
-fn folder_name(dir: &Path) -> String {
-    std::fs::canonicalize(dir)
-        .ok()
-        .and_then(|p| p.file_name().map(|n| n.to_string_lossy().into_owned()))
-        .unwrap_or_else(|| dir.display().to_string())
-}
-
 /// The campaign-figure options: (flag, given, also used by --series).
 fn campaign_flags(args: &Args) -> [(&'static str, bool, bool); 14] {
     [
@@ -172,7 +164,7 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
             "{flag} is for a campaign folder: give --x KEY --y COLUMN (or --series KEY) too"
         )));
     }
-    let name = folder_name(&args.dir);
+    let name = crate::chart::data::folder_name(&args.dir);
     let repose = args.dir.join("repose.csv");
     if repose.exists() {
         written.extend(repose::figure(&repose, &args.dir.join("repose.svg"))?);
@@ -181,10 +173,15 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
         written.extend(flux::figure(&args.dir, &name)?);
     }
     if args.dir.join("profiles.csv").exists() {
-        written.extend(profiles::figure(&args.dir, &name, args.z_max_mm)?);
+        written.extend(profiles::figure(
+            &args.dir,
+            &name,
+            args.z_max_mm,
+            &args.dir,
+        )?);
     }
     if args.snapshot || args.time.is_some() || args.dir.join("grains.pvd").exists() {
-        written.extend(snapshot::figure(&args.dir, &name, args.time)?);
+        written.extend(snapshot::figure(&args.dir, &name, args.time, &args.dir)?);
     }
     Ok(listed(written))
 }
