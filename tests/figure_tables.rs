@@ -10,11 +10,13 @@ fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
 }
 
-/// The figure folders: those under campaign/transport with a figure.toml.
+/// The figure folders: campaign/accuracy and those under campaign/transport with a
+/// figure.toml.
 fn figure_folders() -> Vec<PathBuf> {
     let mut dirs: Vec<PathBuf> = std::fs::read_dir(root().join("campaign/transport"))
         .expect("campaign/transport is committed")
         .map(|e| e.expect("a readable entry").path())
+        .chain(std::iter::once(root().join("campaign/accuracy")))
         .filter(|p| p.join(FIGURE_FILE).is_file())
         .collect();
     dirs.sort();
