@@ -9,6 +9,7 @@ pub mod crossings;
 pub mod fits;
 pub mod grid;
 pub mod points;
+pub mod provenance;
 pub mod references;
 pub mod report;
 pub mod snapshot;
@@ -47,17 +48,18 @@ pub fn load(dir: &Path) -> Result<spec::FigureFile, FigureError> {
     toml::from_str(&text).map_err(|e| err(e.message().to_string()))
 }
 
-/// Every table of the figure in `dir`: its path and its Markdown.
+/// Every table of the figure in `dir`: its path and its Markdown, each file ending in the
+/// stamp of the runs its tables read ([`provenance::stamp`]).
 pub fn tables(dir: &Path) -> Result<Vec<(PathBuf, String)>, FigureError> {
     let figure = load(dir)?;
-    let comparisons = figure
-        .comparison
-        .iter()
-        .map(|c| Ok((dir.join(&c.file), comparison::render(dir, c)?)));
+    let comparisons = figure.comparison.iter().map(|c| {
+        let folders = c.rows.iter().flat_map(|r| r.runs.0.clone()).collect();
+        Ok((dir.join(&c.file), comparison::render(dir, c)?, folders))
+    });
     let sweeps = figure
         .sweep
         .iter()
-        .map(|t| Ok((dir.join(&t.file), sweep::render(dir, t)?)));
+        .map(|t| Ok((dir.join(&t.file), sweep::render(dir, t)?, t.runs.clone())));
     let others = figure.table.iter().map(|t| {
         let text = match t {
             spec::TableSpec::Grid(g) => grid::render(dir, g)?,
@@ -67,28 +69,43 @@ pub fn tables(dir: &Path) -> Result<Vec<(PathBuf, String)>, FigureError> {
             spec::TableSpec::References(r) => references::render(dir, r)?,
             spec::TableSpec::Claims(c) => claims::render(dir, c)?,
         };
-        Ok((dir.join(t.file()), text))
+        Ok((dir.join(t.file()), text, t.folders()))
     });
-    let made: Vec<(PathBuf, String)> = comparisons
+    let made: Vec<(PathBuf, String, Vec<String>)> = comparisons
         .chain(sweeps)
         .chain(others)
-        .collect::<Result<_, _>>()?;
-    Ok(joined(made))
+        .collect::<Result<_, FigureError>>()?;
+    joined(made)
+        .into_iter()
+        .map(|(path, text, folders)| {
+            let stamp = provenance::stamp(dir, &folders)?;
+            Ok(if stamp.is_empty() {
+                (path, text)
+            } else {
+                (path, format!("{text}\n{stamp}\n"))
+            })
+        })
+        .collect()
 }
 
-/// The tables with those that name one file joined into it by a blank line, in order; an
-/// empty table (a fit with too few runs yet) is left out of its file.
-fn joined(made: Vec<(PathBuf, String)>) -> Vec<(PathBuf, String)> {
-    let mut out: Vec<(PathBuf, String)> = Vec::new();
-    for (path, text) in made {
-        match out.iter_mut().find(|(p, _)| *p == path) {
-            Some(_) if text.is_empty() => {}
-            Some((_, t)) if t.is_empty() => *t = text,
-            Some((_, t)) => {
+/// The tables with those that name one file joined into it by a blank line, in order, with
+/// the folders they read; an empty table (a fit with too few runs yet) is left out of its
+/// file.
+fn joined(made: Vec<(PathBuf, String, Vec<String>)>) -> Vec<(PathBuf, String, Vec<String>)> {
+    let mut out: Vec<(PathBuf, String, Vec<String>)> = Vec::new();
+    for (path, text, folders) in made {
+        match out.iter_mut().find(|(p, _, _)| *p == path) {
+            Some((_, _, f)) if text.is_empty() => f.extend(folders),
+            Some((_, t, f)) if t.is_empty() => {
+                *t = text;
+                f.extend(folders);
+            }
+            Some((_, t, f)) => {
                 t.push('\n');
                 t.push_str(&text);
+                f.extend(folders);
             }
-            None => out.push((path, text)),
+            None => out.push((path, text, folders)),
         }
     }
     out

@@ -161,6 +161,26 @@ pub enum TableSpec {
 }
 
 impl TableSpec {
+    /// The campaign folders it reads, relative to figure.toml (none for references and
+    /// claims, which read no runs).
+    pub fn folders(&self) -> Vec<String> {
+        match self {
+            TableSpec::Grid(t) => t.from.runs.clone(),
+            TableSpec::SlopeCrossings(t) => t.from.runs.clone(),
+            TableSpec::Points(t) => {
+                let mut runs = t.from.runs.clone();
+                for c in &t.columns {
+                    if let PointCell::Eq318Fitted { fit, .. } = c {
+                        runs.extend(fit.runs.iter().cloned());
+                    }
+                }
+                runs
+            }
+            TableSpec::Fit(t) => t.from.runs.clone(),
+            TableSpec::References(_) | TableSpec::Claims(_) => Vec::new(),
+        }
+    }
+
     /// The Markdown file it writes, relative to figure.toml.
     pub fn file(&self) -> &str {
         match self {

@@ -64,6 +64,7 @@ pub fn summary(
     json!({
         "status": "completed",
         "surfdem_version": env!("CARGO_PKG_VERSION"),
+        "surfdem_commit": env!("SURFDEM_COMMIT"),
         "scene_file": scene.loaded.path.display().to_string(),
         "scene": scene.loaded.file,
         "seed": scene.loaded.file.run.seed,
@@ -95,6 +96,7 @@ pub fn failed(scene: &Scene, model: &Model, reason: &str) -> serde_json::Value {
         "status": "failed",
         "reason": reason,
         "surfdem_version": env!("CARGO_PKG_VERSION"),
+        "surfdem_commit": env!("SURFDEM_COMMIT"),
         "scene_file": scene.loaded.path.display().to_string(),
         "seed": scene.loaded.file.run.seed,
         "dt_s": scene.dt,
