@@ -66,7 +66,7 @@ fn allocations_during(threads: usize, f: impl FnOnce()) -> usize {
 /// after); the fast engine's pass-1 buffers grow to the largest pair list seen.
 #[test]
 fn dry_bed_steps_without_allocating() {
-    let _one = ONE_AT_A_TIME.lock().unwrap();
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     for (engine, threads) in [(Engine::Reference, 1), (Engine::Fast, 1), (Engine::Fast, 2)] {
         let path = std::path::Path::new(ROOT).join("benches/data/bed-2000.csv");
         let mut world = surfdem::bed::benchmark::read(&path)
@@ -96,7 +96,7 @@ fn dry_bed_steps_without_allocating() {
 /// `surfdem run` does, with each engine: 400 steps after 100 of warm-up.
 #[test]
 fn coupled_models_step_without_allocating() {
-    let _one = ONE_AT_A_TIME.lock().unwrap();
+    let _one = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     for (bed, engine, threads) in [Bed::Spheres, Bed::Composites].into_iter().flat_map(|b| {
         [
             (b, Engine::Reference, 1),

@@ -18,7 +18,7 @@ impl Threads {
     /// The allowed counts (`[run] threads`, `--threads`).
     pub const RANGE: std::ops::RangeInclusive<usize> = 1..=64;
 
-    /// `n` worker threads (1 to 64); 1 builds no pool.
+    /// `n` worker threads (1 to 64), every one started before it returns; 1 builds no pool.
     pub fn new(n: usize) -> Result<Threads, EngineError> {
         if !Self::RANGE.contains(&n) {
             return Err(EngineError::BadThreads(n));
@@ -32,6 +32,13 @@ impl Threads {
                     .map_err(|e| EngineError::ThreadPool(n, e.to_string()))
             })
             .transpose()?;
+        // rayon starts its workers in the background, and a starting thread allocates (its
+        // name, its stack guard). Waiting here for each to run once keeps that out of the
+        // steps on a loaded machine, where a worker could still be starting many steps in
+        // (tests/no_allocation.rs saw it 1 time in 5 with both cores busy).
+        if let Some(p) = &pool {
+            p.broadcast(|_| ());
+        }
         Ok(Threads {
             pool: pool.map(Arc::new),
         })
