@@ -223,7 +223,7 @@ fn a_bad_claim_quote_names_the_file_the_claim_and_the_column() {
     std::fs::create_dir_all(&dir).unwrap();
     std::fs::write(dir.join("t.md"), "| a | b |\n|---|---|\n| x | — |\n").unwrap();
     let claim = |column: &str| {
-        format!("[[table]]\nkind = \"claims\"\nfile = \"c.md\"\nheader = [\"a\"]\n[[table.rows]]\nclaim = \"slope\"\nseed = \"7\"\nours = [{{ file = \"t.md\", row = \"x\", column = \"{column}\" }}]\nverdict = {{ rule = \"inside\", seed = 7.0 }}\nsection = \"s\"\n")
+        format!("[[table]]\nkind = \"claims\"\nfile = \"c.md\"\nheader = [\"a\", \"b\", \"c\", \"d\", \"e\"]\n[[table.rows]]\nclaim = \"slope\"\nseed = \"7\"\nours = [{{ file = \"t.md\", row = \"x\", column = \"{column}\" }}]\nverdict = {{ rule = \"inside\", seed = 7.0 }}\nsection = \"s\"\n")
     };
     for (column, named) in [("z", "\"z\""), ("b", "no number")] {
         std::fs::write(dir.join(FIGURE_FILE), claim(column)).unwrap();
@@ -233,4 +233,9 @@ fn a_bad_claim_quote_names_the_file_the_claim_and_the_column() {
             "{e}"
         );
     }
+    // A claims table has five heads.
+    let one_head = claim("b").replace("[\"a\", \"b\", \"c\", \"d\", \"e\"]", "[\"a\"]");
+    std::fs::write(dir.join(FIGURE_FILE), one_head).unwrap();
+    let e = figure::tables(&dir).unwrap_err().to_string();
+    assert!(e.contains("figure.toml") && e.contains("has 5"), "{e}");
 }

@@ -11,6 +11,16 @@ use std::path::Path;
 /// The table as Markdown; a quote that finds no table, column or row names figure.toml,
 /// the claim and the file.
 pub fn render(dir: &Path, spec: &ClaimsSpec) -> Result<String, FigureError> {
+    if spec.header.len() != 5 {
+        return Err(spec_error(
+            dir,
+            format!(
+                "{}: header has {} heads; a claims table has 5 (claim, seed, ours, verdict, section)",
+                spec.file,
+                spec.header.len()
+            ),
+        ));
+    }
     let mut rows = Vec::new();
     for claim in &spec.rows {
         let err = |m: String| spec_error(dir, format!("claim {:?}: {m}", claim.claim));
