@@ -211,8 +211,10 @@ fn walls_at(
             .ok_or_else(|| err(format!("no column {name:?}")))
     };
     let (cx, cstatus, cwall) = (col(x)?, col("status")?, col("wall_s")?);
-    let selected = select.map(|s| Ok::<_, FigureError>((col(&s.key)?, s.value.as_str())));
-    let selected = selected.transpose()?;
+    let selected = match select {
+        Some(s) => Some((col(&s.key)?, s.value.as_str())),
+        None => None,
+    };
     let mut walls = Vec::new();
     for rec in reader.records() {
         let rec = rec.map_err(|e| err(e.to_string()))?;

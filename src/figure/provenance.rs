@@ -49,11 +49,8 @@ pub fn stamp(dir: &Path, folders: &[String]) -> Result<String, FigureError> {
     if total == 0 {
         return Ok(String::new());
     }
-    let made = match by.len() {
-        1 => format!(
-            "Runs: {total}, {}",
-            by.keys().next().unwrap_or(&String::new())
-        ),
+    let made = match by.keys().collect::<Vec<_>>().as_slice() {
+        [one] => format!("Runs: {total}, {one}"),
         _ => {
             let parts: Vec<String> = by.iter().map(|(m, n)| format!("{n} {m}")).collect();
             format!("Runs: {total}: {}", parts.join(", "))
