@@ -78,7 +78,7 @@ fn one_engine_default_for_scenes_worlds_repose_and_checkpoints() {
         grains: 20,
         ..surfdem::repose::ReposeSetup::seed_spheres()
     };
-    let (mut repose, _) = surfdem::repose::world(&setup).unwrap();
+    let mut repose = surfdem::scene::repose::world(&setup).unwrap();
     assert_eq!(repose.engine(), Engine::default());
     repose.set_engine(Engine::Reference);
     let bytes = postcard::to_stdvec(&repose).unwrap();

@@ -7,8 +7,19 @@ use scene_support::scratch;
 use std::f64::consts::PI;
 use std::process::Command;
 use surfdem::repose::{
-    critical_angle, run, stop_angle, Failure, GrainShape, Hold, ReposeSetup, Tilt,
+    critical_angle, stop_angle, Failure, GrainShape, Hold, ReposeError, ReposeResult, ReposeSetup,
+    Tilt,
 };
+
+/// One tilt test on the bed the scene builder makes for `s` (`surfdem repose`'s path).
+fn run(s: &ReposeSetup) -> Result<ReposeResult, ReposeError> {
+    Ok(surfdem::repose::run(s, surfdem::scene::repose::world(s)?))
+}
+
+/// The bed of `s` settled (`surfdem::repose::settled_bed` on the scene builder's bed).
+fn settled_bed(s: &ReposeSetup) -> (surfdem::engine::World, bool, f64, f64) {
+    surfdem::repose::settled_bed(s, surfdem::scene::repose::world(s).unwrap())
+}
 
 /// A 60-grain bed in a 4 d × 3 d box (bed ≈ 4.5 d thick, stoppers every 4 d), k1 = 1e4 N/m
 /// and 15 steps per collision (a 6× cheaper step count than the seed's k1 = 1e5 at 30 steps;
@@ -252,6 +263,63 @@ fn command(name: &str, text: &str, args: &[&str], out: bool) -> (Option<i32>, St
 /// reporting one setup and a bed of the grains plus the stopper row (six spheres one
 /// diameter apart across a box six diameters wide); an out-of-range value is refused as
 /// `surfdem repose` refuses it, naming the file, the field and the range.
+/// A repose scene is a scene (issue 37; spec/repose.md, "Through the scene builder"): its
+/// transport-scene form, written as a TOML scene file and read by the scene loader, builds
+/// the world `surfdem repose` steps, bit for bit; the bed has `grains` mobile grains over
+/// one row of touching stoppers at x = L_x/2, and dt is the engine's own t_c /
+/// steps_per_collision, with no margin (`engine::timestep::choose_dt`).
+#[test]
+fn a_repose_scene_builds_through_the_scene_builder() {
+    use surfdem::engine::timestep::{choose_dt, smallest_collision_time};
+    use surfdem::engine::{DtCheck, DtPolicy, World};
+    use surfdem::particle::BodyKind;
+    let composite = GrainShape::Composite {
+        ratio: 0.5,
+        gamma2: 5.0 * PI / 8.0,
+    };
+    for shape in [GrainShape::Sphere, composite] {
+        let s = ReposeSetup {
+            grains: 40,
+            shape,
+            ..ReposeSetup::seed_spheres()
+        };
+        let w = surfdem::scene::repose::world(&s).unwrap();
+        let file = surfdem::scene::repose::scene_file(&s);
+        let path = scratch(&format!("repose-as-scene-{}", w.len())).join("scene.toml");
+        std::fs::write(&path, toml::to_string(&file).unwrap()).unwrap();
+        let scene = surfdem::scene::Scene::new(surfdem::scene::load(&path).unwrap()).unwrap();
+        let set = scene.particle_set().unwrap();
+        let tc = smallest_collision_time(&set.bodies, s.k1);
+        let again = World::new(scene.config().unwrap(), set).unwrap();
+        assert_eq!(again.len(), w.len());
+        for i in 0..w.len() {
+            assert_eq!(again.position(i), w.position(i), "body {i}");
+            assert_eq!(again.orientation(i), w.orientation(i), "body {i}");
+        }
+        assert_eq!(again.config(), w.config());
+        let check = DtCheck {
+            steps_per_collision: s.steps_per_collision,
+            policy: DtPolicy::Refuse,
+        };
+        assert_eq!(w.config().dt, choose_dt(None, tc, check).unwrap().0);
+        let d = 2.0 * s.radius;
+        let (lx, ds) = (s.box_d[0] * d, s.stopper_d * d);
+        let kind = &w.bodies().kind;
+        let stoppers: Vec<usize> = (0..w.len())
+            .filter(|&i| kind[i] == BodyKind::Fixed)
+            .collect();
+        assert_eq!(w.len() - stoppers.len(), s.grains);
+        // 6 d of box along y over stoppers 1 d wide: six, touching.
+        assert_eq!(stoppers.len(), 6);
+        for &i in &stoppers {
+            let c = w.position(i);
+            // The world keeps positions wrapped into the box: x to within round-off.
+            assert!((c.x - 0.5 * lx).abs() <= 1e-12 * lx, "stopper {i}: {c:?}");
+            assert_eq!(c.z, 0.5 * ds, "stopper {i}");
+        }
+    }
+}
+
 #[test]
 fn check_validates_a_repose_scene_with_its_ranges() {
     let (code, out, err) = command("check-ok", &scene_text(""), &["check"], false);
@@ -398,10 +466,10 @@ fn gentle_deposition_keeps_composite_overlaps_below_one_percent() {
         };
         s.lattice_gap = 0.05;
         s.seed = seed;
-        let (today, _, _, h_today) = surfdem::repose::settled_bed(&s).unwrap();
+        let (today, _, _, h_today) = settled_bed(&s);
         s.settle_max_speed = Some(0.3);
         s.settle_max_s = 5.0;
-        let (gentle, settled, ke, h_gentle) = surfdem::repose::settled_bed(&s).unwrap();
+        let (gentle, settled, ke, h_gentle) = settled_bed(&s);
         let (o_today, o_gentle) = (
             today.stats().max_overlap_fraction,
             gentle.stats().max_overlap_fraction,

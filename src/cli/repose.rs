@@ -50,15 +50,20 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
     let jobs = repeats::jobs(&scene.setups, repeats);
     // A bar of runs on a terminal; the per-run line otherwise (a log).
     let bar = crate::progress::bar(jobs.len() as u64, false, "{bar:40} {pos}/{len} runs  {msg}");
-    let results = repeats::run_all(&jobs, args.threads, |job, r| {
-        let line = report::run_line(job, r);
-        if bar.is_hidden() {
-            eprintln!("surfdem repose: {line}");
-        } else {
-            bar.inc(1);
-            bar.set_message(line);
-        }
-    })
+    let results = repeats::run_all(
+        &jobs,
+        args.threads,
+        crate::scene::repose::world,
+        |job, r| {
+            let line = report::run_line(job, r);
+            if bar.is_hidden() {
+                eprintln!("surfdem repose: {line}");
+            } else {
+                bar.inc(1);
+                bar.set_message(line);
+            }
+        },
+    )
     .map_err(|e| CliError(e.to_string()))?;
     bar.finish_and_clear();
     report::write(

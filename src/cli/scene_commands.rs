@@ -173,7 +173,7 @@ fn check_repose(args: &CheckArgs) -> Result<Value, CliError> {
     let beds: Vec<usize> = loaded
         .setups
         .iter()
-        .map(|s| crate::repose::build(s).map(|(bed, _)| bed.len()))
+        .map(|s| scene::repose::world(s).map(|bed| bed.len()))
         .collect::<Result<_, _>>()
         .map_err(|e| CliError(format!("{}: {e}", args.scene.display())))?;
     Ok(json!({

@@ -20,7 +20,6 @@
 //! After failure gravity is rotated back by Δθ per hold (seed §5.5); the stop angle for v*
 //! is the first tilt on the way back at which the bed is at rest (end speed < v*).
 
-mod bed;
 mod failure;
 mod protocol;
 pub mod repeats;
@@ -28,7 +27,6 @@ pub mod report;
 pub mod table;
 mod validate;
 
-pub use bed::{build, world};
 pub use failure::{critical_angle, displacement_angle, following_holds, stop_angle, Failure, Hold};
 pub use protocol::{run, settled_bed};
 pub use validate::validate;
@@ -37,6 +35,7 @@ use crate::constants::QUARTZ_DENSITY;
 use crate::contact::ContactError;
 use crate::engine::EngineError;
 use crate::particle::ParticleError;
+use crate::shape::composite::Composite;
 use crate::validate::OutOfRange;
 
 /// A parameter outside its range, or a failure of a lower layer.
@@ -54,6 +53,9 @@ pub enum ReposeError {
     /// The worker threads could not start.
     #[error("{0}")]
     Threads(String),
+    /// The bed could not be built (the scene builder's message).
+    #[error("{0}")]
+    Bed(String),
 }
 
 /// Grain shape.
@@ -116,6 +118,17 @@ pub struct ReposeSetup {
 }
 
 impl ReposeSetup {
+    /// Sphericity of the grain shape (1 for a sphere; `Composite::sphericity` at R1 =
+    /// `radius`).
+    pub fn sphericity(&self) -> f64 {
+        match self.shape {
+            GrainShape::Sphere => 1.0,
+            GrainShape::Composite { ratio, gamma2 } => {
+                Composite::new(self.radius, ratio, gamma2).map_or(f64::NAN, |c| c.sphericity())
+            }
+        }
+    }
+
     /// The seed's bed (§5.5): 250 quartz grains R1 = 2.5 mm, k1 = 1e5 N/m, e = 0.6, μ = 1,
     /// tilted 0.1° per second; box, stoppers and thresholds are our choices (spec/repose.md).
     pub fn seed_spheres() -> Self {

@@ -1,7 +1,7 @@
 //! One run of the tilt test: settle, ramp to θ0, tilt up hold by hold until failure, rotate
 //! back until the bed is at rest (seed §5.5; spec/repose.md, "Protocol" 4–8).
 
-use super::{critical_angle, stop_angle, world, Hold, ReposeError, ReposeResult, ReposeSetup};
+use super::{critical_angle, stop_angle, Hold, ReposeResult, ReposeSetup};
 use crate::constants::GRAVITY;
 use crate::engine::rest::{until_rest, RestRule};
 use crate::engine::World;
@@ -114,10 +114,9 @@ fn mobile(w: &World) -> Vec<usize> {
         .collect()
 }
 
-/// The bed of `s` built and settled, nothing more: (world, settled, KE per grain in
-/// units of m g d, mean grain height in d). For comparing deposition protocols.
-pub fn settled_bed(s: &ReposeSetup) -> Result<(World, bool, f64, f64), ReposeError> {
-    let (mut w, _) = world(s)?;
+/// The bed `w` of `s` settled, nothing more: (world, settled, KE per grain in units of
+/// m g d, mean grain height in d). For comparing deposition protocols.
+pub fn settled_bed(s: &ReposeSetup, mut w: World) -> (World, bool, f64, f64) {
     let d = 2.0 * s.radius;
     let movers = mobile(&w);
     let nm = movers.len() as f64;
@@ -125,14 +124,14 @@ pub fn settled_bed(s: &ReposeSetup) -> Result<(World, bool, f64, f64), ReposeErr
     let ke_per_grain = |w: &World| w.kinetic_energy() / nm / (mass * GRAVITY * d);
     let (settled, ke) = settle(&mut w, s, &ke_per_grain);
     let height = movers.iter().map(|&i| w.position(i).z).sum::<f64>() / nm / d;
-    Ok((w, settled, ke, height))
+    (w, settled, ke, height)
 }
 
-/// Settles, ramps to θ0, tilts up until every v* has failed or the hold at `tilt.max_deg`
-/// has run, then (with `tilt.rotate_back`) rotates back until the bed is at rest.
-pub fn run(s: &ReposeSetup) -> Result<ReposeResult, ReposeError> {
+/// Settles the bed `w` of `s` (as `scene::repose::world` builds it), ramps to θ0, tilts up
+/// until every v* has failed or the hold at `tilt.max_deg` has run, then (with
+/// `tilt.rotate_back`) rotates back until the bed is at rest.
+pub fn run(s: &ReposeSetup, mut w: World) -> ReposeResult {
     let start = std::time::Instant::now();
-    let (mut w, sphericity) = world(s)?;
     let dt = w.config().dt;
     let d = 2.0 * s.radius;
     let movers = mobile(&w);
@@ -200,11 +199,11 @@ pub fn run(s: &ReposeSetup) -> Result<ReposeResult, ReposeError> {
         .map(|&v| critical_angle(&holds, v, m))
         .collect();
     let stops = speeds.iter().map(|&v| stop_angle(&holds, v, m)).collect();
-    Ok(ReposeResult {
+    ReposeResult {
         critical_angle_deg: angles[0],
         angles_by_threshold: angles,
         stop_by_threshold: stops,
-        sphericity,
+        sphericity: s.sphericity(),
         settled,
         settle_s,
         settle_ke: ke,
@@ -215,5 +214,5 @@ pub fn run(s: &ReposeSetup) -> Result<ReposeResult, ReposeError> {
         simulated_s: w.time(),
         wall_s: start.elapsed().as_secs_f64(),
         holds,
-    })
+    }
 }

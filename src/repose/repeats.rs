@@ -4,6 +4,7 @@
 //! finish in, so nothing depends on the thread count but the wall times.
 
 use super::{run, ReposeError, ReposeResult, ReposeSetup};
+use crate::engine::World;
 
 /// Every run of `setups`, `repeats` seeds a shape, in (shape, seed) order.
 pub fn jobs(setups: &[ReposeSetup], repeats: usize) -> Vec<ReposeSetup> {
@@ -18,10 +19,12 @@ pub fn jobs(setups: &[ReposeSetup], repeats: usize) -> Vec<ReposeSetup> {
         .collect()
 }
 
-/// Runs `jobs` on `threads` threads; `on_done` sees each run as it finishes.
+/// Runs `jobs` on `threads` threads, each on the bed `bed` builds for it
+/// (`scene::repose::world`); `on_done` sees each run as it finishes.
 pub fn run_all(
     jobs: &[ReposeSetup],
     threads: usize,
+    bed: impl Fn(&ReposeSetup) -> Result<World, ReposeError> + Sync,
     on_done: impl Fn(&ReposeSetup, &ReposeResult) + Sync,
 ) -> Result<Vec<ReposeResult>, ReposeError> {
     use rayon::prelude::*;
@@ -32,7 +35,7 @@ pub fn run_all(
     pool.install(|| {
         jobs.par_iter()
             .map(|job| {
-                let r = run(job)?;
+                let r = run(job, bed(job)?);
                 on_done(job, &r);
                 Ok(r)
             })

@@ -437,7 +437,7 @@ struct GrainShape {
 impl GrainShape {
     fn new(c: &BedCompositeShape) -> Result<GrainShape, OutOfRange> {
         let unit = Composite::new(1.0, c.ratio, c.gamma2_rad)?;
-        let nominal = (6.0 * unit.volume() / std::f64::consts::PI).cbrt();
+        let nominal = unit.equal_volume_diameter();
         let [z1, z2] = unit.sphere_centres_from_cm();
         let bound = 2.0 * (z1.abs() + unit.r1).max(z2.abs() + unit.r2);
         Ok(GrainShape {

@@ -1,7 +1,15 @@
 //! Angle-of-repose scenes (seed §5.5; spec/repose.md): their TOML schema, parsed and
 //! validated into [`ReposeSetup`]s, one per shape, for `surfdem repose`.
 
-use crate::repose::{self, Failure, GrainShape, ReposeSetup, Tilt};
+use super::file::{
+    BedCompositeShape, BedSection, DistributionSection, DomainSection, DtPolicy, EffectsSection,
+    FixedSection, MaterialSection, RunSection, SceneFile, Stepper,
+};
+use super::load::LoadedScene;
+use super::Scene;
+use crate::engine::World;
+use crate::repose::{self, Failure, GrainShape, ReposeError, ReposeSetup, Tilt};
+use crate::shape::composite::Composite;
 use serde::Deserialize;
 use std::path::Path;
 
@@ -69,7 +77,7 @@ struct FailureSpec {
 
 #[derive(Deserialize)]
 #[serde(deny_unknown_fields)]
-struct Scene {
+struct ReposeFile {
     grains: usize,
     radius_m: f64,
     seed: u64,
@@ -116,7 +124,7 @@ pub fn is_repose_file(path: &Path) -> bool {
 pub fn load(path: &Path) -> Result<ReposeScene, String> {
     let name = path.display();
     let text = std::fs::read_to_string(path).map_err(|e| format!("{name}: cannot read: {e}"))?;
-    let scene: Scene = toml::from_str(&text).map_err(|e| {
+    let scene: ReposeFile = toml::from_str(&text).map_err(|e| {
         let at = e
             .span()
             .map(|s| format!(" (line {})", line_of(&text, s.start)))
@@ -181,12 +189,114 @@ pub fn load(path: &Path) -> Result<ReposeScene, String> {
     for s in &setups {
         repose::validate(s).map_err(|e| format!("{name}: {}", field_names(e)))?;
         // Builds the bed once so lattice and box problems are reported before any run.
-        repose::build(s).map_err(|e| format!("{name}: {}", field_names(e)))?;
+        world(s).map_err(|e| format!("{name}: {}", field_names(e)))?;
     }
     Ok(ReposeScene {
         setups,
         repeats: scene.repeats,
     })
+}
+
+/// The transport-scene form of one repose setup (spec/repose.md, "Through the scene
+/// builder"): the periodic box and the stoppers in metres, the grains a generated bed of
+/// identical grains on the stoppers (a composite's equal-volume diameter holding R1 =
+/// `radius`), gravity, contacts, the plane and rotation on, no fluid. The bed is not
+/// settled here: the tilt test settles it by its own rest rule. `[run]`'s duration and
+/// output cadence are one hold (the tilt test decides how many holds it runs).
+pub fn scene_file(s: &ReposeSetup) -> SceneFile {
+    let d = 2.0 * s.radius;
+    let [lx, ly] = [s.box_d[0] * d, s.box_d[1] * d];
+    let stopper = s.stopper_d * d;
+    let (diameter, composite) = match s.shape {
+        GrainShape::Sphere => (d, None),
+        GrainShape::Composite { ratio, gamma2 } => {
+            let unit = Composite::new(1.0, ratio, gamma2).ok();
+            let nominal = unit.map_or(f64::NAN, |c| c.equal_volume_diameter());
+            let shape = BedCompositeShape {
+                ratio,
+                gamma2_rad: gamma2,
+            };
+            (s.radius * nominal, Some(shape))
+        }
+    };
+    SceneFile {
+        run: RunSection {
+            duration_s: s.tilt.hold_s,
+            dt_s: None,
+            stepper: Stepper::VelocityVerlet,
+            steps_per_collision: s.steps_per_collision,
+            overlap_limit: 0.05,
+            dt_policy: DtPolicy::Refuse,
+            output_interval_s: s.tilt.hold_s,
+            profile_interval_s: None,
+            checkpoint_interval_s: None,
+            trace_interval_s: None,
+            seed: s.seed,
+            engine: Default::default(),
+            threads: 1,
+        },
+        domain: DomainSection {
+            lx_m: lx,
+            ly_m: ly,
+            alpha_deg: 0.0,
+            beta_deg: 0.0,
+        },
+        effects: EffectsSection {
+            gravity: true,
+            contacts: true,
+            plane: true,
+            rotation: true,
+            ..Default::default()
+        },
+        material: Some(MaterialSection {
+            density_kg_m3: s.density,
+            k1_n_m: s.k1,
+            restitution: s.restitution,
+            k3_n_m: None,
+            kt_n_m: None,
+            friction: s.friction,
+        }),
+        fluid: None,
+        forcing: None,
+        bed: Some(BedSection {
+            file: None,
+            grains: Some(s.grains),
+            distribution: Some(DistributionSection::Identical {
+                diameter_m: diameter,
+            }),
+            composite,
+            // One row along y at x = lx/2: a spacing of lx gives a single column in x.
+            fixed: Some(FixedSection {
+                diameter_m: stopper,
+                spacing_x_m: lx,
+                spacing_y_m: stopper,
+            }),
+            lattice_gap: s.lattice_gap,
+            lattice_jitter: s.lattice_jitter,
+            settle: None,
+            seeded_shift: false,
+        }),
+        grains: Vec::new(),
+    }
+}
+
+/// The world of one repose setup, validated and built by the scene builder from
+/// [`scene_file`]; an error is the builder's message (the caller names the file).
+pub fn world(s: &ReposeSetup) -> Result<World, ReposeError> {
+    repose::validate(s)?;
+    let loaded = LoadedScene {
+        path: Default::default(),
+        text: String::new(),
+        file: scene_file(s),
+    };
+    let scene = Scene::new(loaded).map_err(|e| ReposeError::Bed(e.message))?;
+    let set = scene
+        .particle_set()
+        .map_err(|e| ReposeError::Bed(e.message))?;
+    let config = scene
+        .config()
+        .expect("a repose scene has grains and a material");
+    Ok(World::new(config, set)?)
 }
 
 /// Library messages use the library's names; map the composite's to the scene's keys.

@@ -108,6 +108,11 @@ impl Composite {
         [(part1, -1.0), (part2, 1.0)]
     }
 
+    /// Equal-volume diameter (6 V / π)^{1/3} (m): the size a bed's distribution gives.
+    pub fn equal_volume_diameter(&self) -> f64 {
+        (6.0 * self.volume() / PI).cbrt()
+    }
+
     /// Volume V = V1 + V2 (m³), eq 5.2.
     pub fn volume(&self) -> f64 {
         self.parts().iter().map(|(cap, _)| cap.volume()).sum()
