@@ -239,3 +239,96 @@ fn a_bad_claim_quote_names_the_file_the_claim_and_the_column() {
     let e = figure::tables(&dir).unwrap_err().to_string();
     assert!(e.contains("figure.toml") && e.contains("has 5"), "{e}");
 }
+
+/// The YADE comparison (campaign/transport/yade) is one of the figure folders above, and its
+/// steady windows are those `yade/compare.py` computed in Python from the same flux.csv
+/// files when the runs were made (its results.json at commit b52c09c: q_kg_m_s and
+/// q_se_kg_m_s of each run), to 1e-9 relative: the mean over the last half of the run and
+/// the standard error from 0.5 s block means.
+#[test]
+fn the_yade_steady_windows_are_compare_py_s() {
+    let yade = root().join("campaign/transport/yade");
+    assert!(figure_folders().contains(&yade));
+    let compare_py = [
+        (
+            "out-yade-theta0.5",
+            0.16597776960000002,
+            0.00520170466658736,
+        ),
+        (
+            "out-surfdem-theta0.5",
+            0.3893328388866203,
+            0.008583390889357983,
+        ),
+        ("out-yade-theta1.0", 0.8212225059999999, 0.01151021352693631),
+        (
+            "out-surfdem-theta1.0",
+            1.6336175152702725,
+            0.022181457388695213,
+        ),
+        (
+            "out-surfdem-theta0.5-di-felice",
+            0.350350685857523,
+            0.008814315750005434,
+        ),
+        (
+            "out-yade-theta0.5-expoRZ0",
+            0.18359207719999998,
+            0.0075782168866798975,
+        ),
+        (
+            "out-surfdem-theta0.5-slab0.25mm",
+            0.36591727194582174,
+            0.008755697604043362,
+        ),
+        (
+            "out-surfdem-theta0.5-no-added-mass",
+            0.37971153759025367,
+            0.014234158860036586,
+        ),
+        (
+            "out-surfdem-theta0.5-drag0.67",
+            0.4023595291099825,
+            0.012282053188010726,
+        ),
+        (
+            "out-surfdem-theta1.0-deep",
+            1.7396105343462451,
+            0.015949367551916848,
+        ),
+    ];
+    for (folder, q, se) in compare_py {
+        let w = figure::steady::flux_window(&yade.join(folder), 0.5)
+            .unwrap()
+            .unwrap_or_else(|| panic!("{folder}: no flux.csv"));
+        let se_got = w.se.expect("ten blocks");
+        assert!(
+            (w.mean / q - 1.0).abs() < 1e-9,
+            "{folder}: q {} {q}",
+            w.mean
+        );
+        assert!(
+            (se_got / se - 1.0).abs() < 1e-9,
+            "{folder}: se {se_got} {se}"
+        );
+    }
+}
+
+/// The YADE README quotes the table VALIDATION.md does, by its path from the README's folder
+/// (`surfdem figure campaign/transport/yade --report campaign/transport/yade/README.md`
+/// pastes it): its copy equals the file.
+#[test]
+fn the_yade_readme_quotes_its_table_as_made() {
+    let readme = root().join("campaign/transport/yade/README.md");
+    let text = std::fs::read_to_string(&readme).unwrap();
+    let blocks = report::blocks(&text).unwrap();
+    assert!(
+        blocks.iter().any(|b| b.path == "table.md"),
+        "README.md quotes no table"
+    );
+    let stale = report::stale_in_file(&readme).unwrap_or_else(|e| panic!("{e}"));
+    assert!(
+        stale.is_empty(),
+        "campaign/transport/yade/README.md's copies of {stale:?} differ from the files; run `surfdem figure campaign/transport/yade --report campaign/transport/yade/README.md`"
+    );
+}

@@ -178,12 +178,20 @@ fn value(p: &Point) -> String {
 /// r = m / m₀ and its 95 % half-width r √((c/m)² + (c₀/m₀)²) (a missing half-width, one
 /// run, counts as 0; so does a zero mean's relative width).
 pub fn ratio(p: &Point, baseline: &Point) -> (f64, f64) {
-    let relative = |q: &Point| match (q.ci95, q.mean) {
-        (Some(c), m) if m != 0.0 => c / m,
+    propagated_ratio((p.mean, p.ci95), (baseline.mean, baseline.ci95))
+}
+
+/// r = m / m₀ of two independent values `(m, c)` and `(m₀, c₀)` with their widths (95 %
+/// half-widths or standard errors, the same for both), and r's width to first order,
+/// r √((c/m)² + (c₀/m₀)²). A missing width counts as 0, and so does a zero mean's relative
+/// width.
+pub fn propagated_ratio(value: (f64, Option<f64>), over: (f64, Option<f64>)) -> (f64, f64) {
+    let relative = |(m, c): (f64, Option<f64>)| match c {
+        Some(c) if m != 0.0 => c / m,
         _ => 0.0,
     };
-    let r = p.mean / baseline.mean;
-    (r, r * relative(p).hypot(relative(baseline)))
+    let r = value.0 / over.0;
+    (r, r * relative(value).hypot(relative(over)))
 }
 
 /// The `wall_s` of the finished runs of `folder` (manifest.csv) whose `x` column reads

@@ -14,6 +14,7 @@ pub mod references;
 pub mod report;
 pub mod snapshot;
 pub mod spec;
+pub mod steady;
 pub mod sweep;
 
 use crate::campaign::summarise::{grouped, Point, Query};
@@ -68,6 +69,7 @@ pub fn tables(dir: &Path) -> Result<Vec<(PathBuf, String)>, FigureError> {
             spec::TableSpec::Fit(f) => fits::render(dir, f)?,
             spec::TableSpec::References(r) => references::render(dir, r)?,
             spec::TableSpec::Claims(c) => claims::render(dir, c)?,
+            spec::TableSpec::Steady(t) => steady::render(dir, t)?,
         };
         Ok((dir.join(t.file()), text, t.folders()))
     });

@@ -158,11 +158,16 @@ pub enum TableSpec {
     /// No runs: a row per seed claim, ours quoted from other committed tables with a
     /// verdict by a stated rule ([`super::claims`]; the report's claims at a glance).
     Claims(ClaimsSpec),
+    /// A row per line naming its run folders (surfdem's or another code's, each with a
+    /// flux.csv): means of q_x over the last half of each run with block standard errors,
+    /// Φ, ratios of one run to another, and closed-form laws at the row's θ
+    /// ([`super::steady`]; the YADE comparison).
+    Steady(SteadySpec),
 }
 
 impl TableSpec {
     /// The campaign folders it reads, relative to figure.toml (none for references and
-    /// claims, which read no runs).
+    /// claims, which read no runs; a steady table's are run folders).
     pub fn folders(&self) -> Vec<String> {
         match self {
             TableSpec::Grid(t) => t.from.runs.clone(),
@@ -177,6 +182,11 @@ impl TableSpec {
                 runs
             }
             TableSpec::Fit(t) => t.from.runs.clone(),
+            TableSpec::Steady(t) => t
+                .rows
+                .iter()
+                .flat_map(|r| r.runs.values().cloned())
+                .collect(),
             TableSpec::References(_) | TableSpec::Claims(_) => Vec::new(),
         }
     }
@@ -190,6 +200,7 @@ impl TableSpec {
             TableSpec::Fit(t) => &t.file,
             TableSpec::References(t) => &t.file,
             TableSpec::Claims(t) => &t.file,
+            TableSpec::Steady(t) => &t.file,
         }
     }
 }
@@ -350,6 +361,95 @@ pub enum Verdict {
     Factor { seed: f64, factor: f64 },
     /// The cell's magnitude is below `limit`.
     Below { limit: f64 },
+}
+
+/// A steady table: a row per line, each naming its run folders; every cell reads the mean
+/// of q_x over the last half of a run (the steady window) with its standard error from
+/// block means of `block_s` seconds.
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SteadySpec {
+    pub file: String,
+    /// The length of the blocks whose means give the standard error, s.
+    pub block_s: f64,
+    /// The grain and fluid that scale Φ = q / (ρs √((s − 1) g D³)), every constant stated:
+    /// the case's, shared by every row; a surfdem run whose scene has another grain or
+    /// fluid density is refused.
+    pub grain: Grain,
+    pub header: Vec<String>,
+    pub columns: Vec<SteadyCell>,
+    pub rows: Vec<SteadyRow>,
+}
+
+/// D, ρs, ρ and g.
+#[derive(Debug, Clone, Copy, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Grain {
+    pub diameter_m: f64,
+    pub grain_density_kg_m3: f64,
+    pub fluid_density_kg_m3: f64,
+    pub gravity_m_s2: f64,
+}
+
+/// A steady table's line: its label, its Shields number (the laws' θ; a run whose
+/// summary.json records another `theta` is refused), an optional note, and its run folders
+/// by the names its cells use (relative to figure.toml).
+#[derive(Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SteadyRow {
+    pub label: String,
+    pub theta: f64,
+    #[serde(default)]
+    pub note: String,
+    pub runs: std::collections::BTreeMap<String, String>,
+}
+
+/// A steady table's column, tagged by `cell`; `run` and `over` name a row's runs, and
+/// `decimals` are fixed decimals.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(tag = "cell", rename_all = "snake_case", deny_unknown_fields)]
+pub enum SteadyCell {
+    Label,
+    Note,
+    /// The row's θ.
+    Theta {
+        decimals: usize,
+    },
+    /// The window mean of q_x ± its standard error, kg m⁻¹ s⁻¹.
+    Q {
+        run: String,
+        decimals: usize,
+    },
+    /// Φ of the window mean ± its standard error.
+    Phi {
+        run: String,
+        decimals: usize,
+    },
+    /// `run`'s mean over `over`'s, ± the first-order standard error (`1` for a run over
+    /// itself).
+    Ratio {
+        run: String,
+        over: String,
+        decimals: usize,
+    },
+    /// A closed-form law's Φ at the row's θ.
+    Law {
+        law: SteadyLaw,
+        decimals: usize,
+    },
+}
+
+/// The bedload laws of the catalogue a steady table sets beside the runs
+/// (`theory::transport_laws::BedloadLaw`, what `surfdem formula NAME --theta` evaluates).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SteadyLaw {
+    /// Wong & Parker (2006): Φ = 3.97 (θ − 0.0495)^1.5.
+    WongParker,
+    /// Meyer-Peter & Müller (1948): Φ = 8 (θ − 0.047)^1.5.
+    Mpm,
+    /// Wilson (1987): Φ = 12 θ^1.5.
+    Wilson,
 }
 
 /// A references column: its head and its stand-in.

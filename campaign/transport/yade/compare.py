@@ -1,21 +1,19 @@
 # Issue 34: YADE/HydroForceEngine against surfdem on the steady sheet-flow case (README.md).
+# What is left in Python is what needs the raw profiles.csv, which is not committed: the
+# time-mean profiles, the solids-fraction crossings and sheet thickness, and the steadiness
+# checks (the flux over the window's quarters beside the top slab's fluid velocity). The
+# transport (the mean flux over the steady window, its block standard error, Phi, the ratios
+# and the laws) is `surfdem figure campaign/transport/yade`'s table.md, made from the
+# committed flux.csv files (figure.toml; spec/figures.md, "Steady").
 # Reads the raw run folders (yade-thetaX, surfdem-thetaX), copies the small outputs into
-# out-yade-thetaX/ (flux.csv, summary.json) and out-surfdem-thetaX/ (summary.json), writes the
-# time-mean profiles and results.json here and prints the tables of README.md:
+# out-NAME/ (flux.csv and summary.json), writes the time-mean profiles and results.json here
+# and prints the profile tables of README.md:
 #   python3 campaign/transport/yade/compare.py /work/yade-runs
-# For each theta: the mean bedload flux q over the steady window (the last half of each run)
-# and Phi = q / (rho_s sqrt((s - 1) g D50^3)); the laws from `surfdem formula`; the time-mean
-# solids-fraction profile over the same window on surfdem's 1 mm slabs (and YADE's fine grid).
 # Plain Python (csv, json, statistics): no numpy needed.
-import csv, json, math, os, shutil, statistics, subprocess, sys
+import csv, json, math, os, shutil, statistics, sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 RUNS = sys.argv[1] if len(sys.argv) > 1 else '/work/yade-runs'
-SURFDEM = os.environ.get('SURFDEM', '/work/bin/surfdem-002cb6e-v3')
-RHO_S, RHO, G, D50 = 2650.0, 1024.76, 9.81, 1.1e-3
-S = RHO_S / RHO
-Q_SCALE = RHO_S * math.sqrt((S - 1) * G * D50 ** 3)
-BLOCK_S = 0.5                       # block length for the standard error of the mean flux
 
 
 def read(path):
@@ -23,15 +21,8 @@ def read(path):
         return list(csv.DictReader(f))
 
 
-def window_stats(t, q, t0, t1):
-    sel = [x for s, x in zip(t, q) if t0 <= s <= t1]
-    blocks = {}
-    for s, x in zip(t, q):
-        if t0 <= s <= t1:
-            blocks.setdefault(int((s - t0) / BLOCK_S), []).append(x)
-    bm = [statistics.fmean(v) for k, v in sorted(blocks.items()) if len(v) > 1]
-    se = statistics.stdev(bm) / math.sqrt(len(bm)) if len(bm) > 1 else float('nan')
-    return statistics.fmean(sel), se
+def window_mean(t, q, t0, t1):
+    return statistics.fmean([x for s, x in zip(t, q) if t0 <= s <= t1])
 
 
 def crossing(z, phi, level):
@@ -57,11 +48,6 @@ def mean_profile(rows, t0, t1, zkey, phikey, extra=()):
     return zs, [[v / n[z] for v in acc[z]] for z in zs], max(n.values())
 
 
-def law(name, theta):
-    out = subprocess.run([SURFDEM, 'formula', name, '--theta', str(theta)], capture_output=True, text=True, check=True)
-    return json.loads(out.stdout)['phi']
-
-
 def run_flux(kind, folder):
     rows = read(os.path.join(folder, 'flux.csv'))
     t = [float(r['t_s']) for r in rows]
@@ -70,19 +56,19 @@ def run_flux(kind, folder):
 
 
 def analyse(kind, name):
-    """One run folder RUNS/name of `kind` (yade or surfdem): flux and profile statistics."""
+    """One run folder RUNS/name of `kind` (yade or surfdem): steadiness and profile statistics."""
     folder = os.path.join(RUNS, name)
     summ = json.load(open(os.path.join(folder, 'summary.json')))
     keep = os.path.join(HERE, 'out-' + name)       # the small outputs kept here
     os.makedirs(keep, exist_ok=True)
-    for f in (('flux.csv', 'summary.json') if kind == 'yade' else ('summary.json',)):
+    for f in ('flux.csv', 'summary.json'):
         shutil.copyfile(os.path.join(folder, f), os.path.join(keep, f))
     t, q = run_flux(kind, folder)
     T = t[-1]
-    qm, se = window_stats(t, q, T / 2, T)                     # steady window: last half
-    q_prev, _ = window_stats(t, q, T / 4, T / 2)                # the quarter before it
-    q3, _ = window_stats(t, q, T / 2, 3 * T / 4)
-    q4, _ = window_stats(t, q, 3 * T / 4, T)
+    # steady window: the last half (its mean flux is table.md's); the quarter before it
+    q_prev = window_mean(t, q, T / 4, T / 2)
+    q3 = window_mean(t, q, T / 2, 3 * T / 4)
+    q4 = window_mean(t, q, 3 * T / 4, T)
     prof = read(os.path.join(folder, 'profiles.csv'))
     if kind == 'yade':
         slab = [r for r in prof if r['grid'] == 'slab']
@@ -104,8 +90,7 @@ def analyse(kind, name):
     u_top = statistics.fmean([u for s, u in ut if T / 2 <= s <= T])
     u_top3 = statistics.fmean([u for s, u in ut if T / 2 <= s < 3 * T / 4])
     u_top4 = statistics.fmean([u for s, u in ut if 3 * T / 4 <= s <= T])
-    d = {'duration_s': T, 'window_s': [T / 2, T], 'q_kg_m_s': qm, 'q_se_kg_m_s': se, 'phi_transport': qm / Q_SCALE,
-         'phi_transport_se': se / Q_SCALE, 'q_previous_quarter_kg_m_s': q_prev, 'q_third_quarter_kg_m_s': q3,
+    d = {'duration_s': T, 'window_s': [T / 2, T], 'q_previous_quarter_kg_m_s': q_prev, 'q_third_quarter_kg_m_s': q3,
          'q_last_quarter_kg_m_s': q4, 'profiles_averaged': nprof, 'u_top_slab_m_s': u_top,
          'u_top_slab_previous_quarter_m_s': u_top_prev, 'u_top_slab_third_quarter_m_s': u_top3,
          'u_top_slab_last_quarter_m_s': u_top4, 'wall_time_s': wall,
@@ -137,18 +122,16 @@ for theta in ('0.5', '1.0'):
         dphi = [a - b for a, b in zip(s['slab_phi'], y['slab_phi'])]
         i = max(range(len(dphi)), key=lambda k: abs(dphi[k]))
         rel = [abs(a - b) / b for a, b in zip(s['slab_phi'], y['slab_phi']) if b > 0.05]
-        res['compare'] = {'ratio_surfdem_over_yade': s['q_kg_m_s'] / y['q_kg_m_s'],
-                          'max_abs_dphi': abs(dphi[i]), 'max_abs_dphi_z_m': y['slab_z_m'][i],
+        res['compare'] = {'max_abs_dphi': abs(dphi[i]), 'max_abs_dphi_z_m': y['slab_z_m'][i],
                           'max_rel_dphi_where_yade_phi_gt_0.05': max(rel)}
         with open(os.path.join(HERE, 'profile-mean-theta%s.csv' % theta), 'w') as f:
             f.write('z_m,phi_yade,phi_surfdem,u_fluid_yade_m_s,u_fluid_surfdem_m_s,grain_u_yade_m_s,grain_u_surfdem_m_s\n')
             for k, z in enumerate(y['slab_z_m']):
                 f.write('%.4f,%.5f,%.5f,%.5g,%.5g,%.5g,%.5g\n' % (z, y['slab_phi'][k], s['slab_phi'][k], y['slab_u_fluid_m_s'][k],
                                                                 s['slab_u_fluid_m_s'][k], y['slab_grain_u_m_s'][k], s['slab_grain_u_m_s'][k]))
-    res['laws'] = {n: law(n, theta) for n in ('wong-parker', 'mpm', 'wilson')}
     results[theta] = res
 
-# Sensitivity and bed-depth runs (README.md, "What the gap is made of"): not part of the comparison.
+# Sensitivity and bed-depth runs (README.md, "What the gap is made of"): their profiles.
 SENSITIVITY = (('surfdem', 'surfdem-theta0.5-di-felice', '0.5'), ('yade', 'yade-theta0.5-expoRZ0', '0.5'),
                ('surfdem', 'surfdem-theta0.5-slab0.25mm', '0.5'), ('surfdem', 'surfdem-theta0.5-no-added-mass', '0.5'),
                ('surfdem', 'surfdem-theta0.5-drag0.67', '0.5'),
@@ -161,28 +144,19 @@ for kind, name, theta in SENSITIVITY:
 
 json.dump(results, open(os.path.join(HERE, 'results.json'), 'w'), indent=1)
 
-print('| θ | Φ YADE | Φ surfdem | Wong–Parker | MPM | Wilson | surfdem/YADE |')
-print('|---|---|---|---|---|---|---|')
-for th, r in results.items():
-    if th == 'sensitivity': continue
-    y, s, l = r.get('yade'), r.get('surfdem'), r['laws']
-    f = lambda d: '%.3f ± %.3f' % (d['phi_transport'], d['phi_transport_se']) if d else 'n/a'
-    ratio = '%.2f' % r['compare']['ratio_surfdem_over_yade'] if 'compare' in r else 'n/a'
-    print('| %s | %s | %s | %.3f | %.3f | %.3f | %s |' % (th, f(y), f(s), l['wong-parker'], l['mpm'], l['wilson'], ratio))
-print()
-print('| θ | code | q last half | q previous quarter | q 3rd / 4th quarter | u top slab: prev. quarter / 3rd / 4th | z(φ=0.3) | z(φ=0.5) | z(φ=0.05) | sheet 0.5→0.05 | wall |')
-print('|---|---|---|---|---|---|---|---|---|---|---|')
+print('| θ | code | q previous quarter | q 3rd / 4th quarter | u top slab: prev. quarter / 3rd / 4th | z(φ=0.3) | z(φ=0.5) | z(φ=0.05) | sheet 0.5→0.05 | wall |')
+print('|---|---|---|---|---|---|---|---|---|---|')
 for th, r in results.items():
     if th == 'sensitivity': continue
     for kind in ('yade', 'surfdem'):
         d = r.get(kind)
         if not d: continue
-        print('| %s | %s | %.4f | %.4f | %.4f / %.4f | %.3f / %.3f / %.3f | %.2f mm | %.2f mm | %.2f mm | %.2f mm | %.0f s |' % (
-            th, kind, d['q_kg_m_s'], d['q_previous_quarter_kg_m_s'], d['q_third_quarter_kg_m_s'], d['q_last_quarter_kg_m_s'],
+        print('| %s | %s | %.4f | %.4f / %.4f | %.3f / %.3f / %.3f | %.2f mm | %.2f mm | %.2f mm | %.2f mm | %.0f s |' % (
+            th, kind, d['q_previous_quarter_kg_m_s'], d['q_third_quarter_kg_m_s'], d['q_last_quarter_kg_m_s'],
             d['u_top_slab_previous_quarter_m_s'], d['u_top_slab_third_quarter_m_s'], d['u_top_slab_last_quarter_m_s'], 1e3 * d['z_phi_0.3_m'], 1e3 * d['z_phi_0.5_m'],
             1e3 * d['z_phi_0.05_m'], 1e3 * d['sheet_thickness_m'], d['wall_time_s'] or float('nan')))
         if 'fine_z_phi_0.3_m' in d:
-            print('| %s | yade (fine grid) | | | | | %.2f mm | %.2f mm | %.2f mm | %.2f mm | |' % (
+            print('| %s | yade (fine grid) | | | | %.2f mm | %.2f mm | %.2f mm | %.2f mm | |' % (
                 th, 1e3 * d['fine_z_phi_0.3_m'], 1e3 * d['fine_z_phi_0.5_m'], 1e3 * d['fine_z_phi_0.05_m'], 1e3 * d['fine_sheet_thickness_m']))
     if 'compare' in r:
         c = r['compare']
@@ -190,9 +164,9 @@ for th, r in results.items():
             th, c['max_abs_dphi'], 1e3 * c['max_abs_dphi_z_m'], c['max_rel_dphi_where_yade_phi_gt_0.05']))
 
 print()
-print('| run | θ | Φ (last half) | q 3rd / 4th quarter | z(φ=0.5) | z(φ=0.05) | sheet 0.5→0.05 | wall |')
-print('|---|---|---|---|---|---|---|---|')
+print('| run | θ | q 3rd / 4th quarter | z(φ=0.5) | z(φ=0.05) | sheet 0.5→0.05 | wall |')
+print('|---|---|---|---|---|---|---|')
 for name, d in results['sensitivity'].items():
-    print('| %s | %.1f | %.3f ± %.3f | %.4f / %.4f | %.2f mm | %.2f mm | %.2f mm | %.0f s |' % (
-        name, d['theta'], d['phi_transport'], d['phi_transport_se'], d['q_third_quarter_kg_m_s'], d['q_last_quarter_kg_m_s'],
+    print('| %s | %.1f | %.4f / %.4f | %.2f mm | %.2f mm | %.2f mm | %.0f s |' % (
+        name, d['theta'], d['q_third_quarter_kg_m_s'], d['q_last_quarter_kg_m_s'],
         1e3 * d['z_phi_0.5_m'], 1e3 * d['z_phi_0.05_m'], 1e3 * d['sheet_thickness_m'], d['wall_time_s']))
