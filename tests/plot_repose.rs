@@ -56,3 +56,30 @@ fn repose_folder_plots_one_dot_per_run_against_sphericity() {
         2,
     );
 }
+
+/// `surfdem plot OUT --pool A B` on repose folders (the one Fig. 5.4 of several shapes'
+/// folders, which `campaign/pool.py` used to pool) draws what one folder holding A's runs
+/// then B's draws, byte for byte; a pool folder without repose.csv among repose folders is
+/// refused, naming it.
+#[test]
+fn repose_folders_pool_into_one_figure() {
+    let dir = scratch("plot_repose_pool");
+    let header = "shape,ratio,gamma2_rad,sphericity,seed,critical_angle_deg\n";
+    let a = "sphere,1,0,1,1,25\nsphere,1,0,1,2,24\n";
+    let b = "composite,0.5,1.9634954084936207,0.798,1,33\ncomposite,0.5,1.9634954084936207,0.798,2,34.5\n";
+    for (name, rows) in [("a", a), ("b", b), ("one", &format!("{a}{b}")[..])] {
+        std::fs::create_dir_all(dir.join(name)).unwrap();
+        std::fs::write(dir.join(name).join("repose.csv"), format!("{header}{rows}")).unwrap();
+    }
+    ok(&dir, &["plot", "one"]);
+    ok(&dir, &["plot", "pooled", "--pool", "a", "b"]);
+    for file in ["repose.svg", "repose.png"] {
+        let read = |d: &str| std::fs::read(dir.join(d).join(file)).unwrap();
+        assert!(read("pooled") == read("one"), "{file} differs");
+    }
+    std::fs::create_dir_all(dir.join("empty")).unwrap();
+    let out = scene_support::surfdem(&dir, &["plot", "pooled", "--pool", "a", "empty"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(2), "{err}");
+    assert!(err.contains("empty/repose.csv"), "{err}");
+}

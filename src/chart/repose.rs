@@ -1,4 +1,4 @@
-//! Seed Fig. 5.4 from a `surfdem repose` folder: critical angle against sphericity, every
+//! Seed Fig. 5.4 from `surfdem repose` folders: critical angle against sphericity, every
 //! run (hollow circles), the mean ± one standard deviation per shape, and the seed's two
 //! quoted values (triangles). Runs that held to `max_deg` (no critical angle) are left out.
 
@@ -10,18 +10,23 @@ use std::path::{Path, PathBuf};
 /// The seed's values (§5.5.1, §5.5.1.1): (sphericity, critical angle in degrees).
 const SEED_ANGLES: [(f64, f64); 2] = [(1.0, 26.0), (0.798, 32.9)];
 
-pub fn figure(csv_path: &Path, svg: &Path) -> Result<Vec<PathBuf>, ChartError> {
-    let c = data::read_columns(csv_path, &["sphericity", "critical_angle_deg"])?;
-    let runs: Vec<(f64, f64)> = c[0]
-        .iter()
-        .zip(&c[1])
-        .filter(|(_, a)| a.is_finite())
-        .map(|(&s, &a)| (s, a))
-        .collect();
+pub fn figure(csv_paths: &[PathBuf], svg: &Path) -> Result<Vec<PathBuf>, ChartError> {
+    // Every run of every file, in order (several folders pool into one figure).
+    let mut runs: Vec<(f64, f64)> = Vec::new();
+    for path in csv_paths {
+        let c = data::read_columns(path, &["sphericity", "critical_angle_deg"])?;
+        runs.extend(
+            c[0].iter()
+                .zip(&c[1])
+                .filter(|(_, a)| a.is_finite())
+                .map(|(&s, &a)| (s, a)),
+        );
+    }
     if runs.is_empty() {
+        let names: Vec<String> = csv_paths.iter().map(|p| p.display().to_string()).collect();
         return Err(ChartError(format!(
             "{}: no run has a critical angle (every bed held to max_deg)",
-            csv_path.display()
+            names.join(", ")
         )));
     }
     let mut shapes: Vec<f64> = runs.iter().map(|r| r.0).collect();

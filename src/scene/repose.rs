@@ -122,12 +122,17 @@ pub fn is_repose_file(path: &Path) -> bool {
 /// Parses and validates a repose scene; an error is one line naming the file (and the
 /// line of a TOML error) and the key with its allowed range.
 pub fn load(path: &Path) -> Result<ReposeScene, String> {
-    let name = path.display();
-    let text = std::fs::read_to_string(path).map_err(|e| format!("{name}: cannot read: {e}"))?;
-    let scene: ReposeFile = toml::from_str(&text).map_err(|e| {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| format!("{}: cannot read: {e}", path.display()))?;
+    parse(&path.display().to_string(), &text)
+}
+
+/// [`load`] of scene `text`, its errors naming `name`.
+pub fn parse(name: &str, text: &str) -> Result<ReposeScene, String> {
+    let scene: ReposeFile = toml::from_str(text).map_err(|e| {
         let at = e
             .span()
-            .map(|s| format!(" (line {})", line_of(&text, s.start)))
+            .map(|s| format!(" (line {})", line_of(text, s.start)))
             .unwrap_or_default();
         format!("{name}{at}: {}", e.message().replace('\n', " "))
     })?;

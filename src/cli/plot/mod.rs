@@ -38,6 +38,7 @@ pub struct Args {
     pub seed: Option<u64>,
     /// Campaign folder: more campaign folders whose runs are pooled with DIR's (repeats
     /// of one setting run as separate campaigns), as `campaign --summarise DIR…` does.
+    /// Repose folders: their runs drawn in DIR's Fig. 5.4 (DIR/repose.svg) after DIR's own.
     #[arg(long, num_args = 1..)]
     pub pool: Vec<PathBuf>,
     /// Campaign folder: each run's period N alone (0 = the first, transient or not, e.g.
@@ -119,11 +120,18 @@ fn campaign_flags(args: &Args) -> [(&'static str, bool, bool); 14] {
     ]
 }
 
-/// Options of a campaign plot given without --x and --y (or --series).
-fn campaign_only(args: &Args) -> Option<&'static str> {
-    campaign_flags(args)
-        .into_iter()
-        .find_map(|(name, set, _)| set.then_some(name))
+/// The repose.csv of each --pool folder when they are repose folders (`surfdem repose`
+/// output), none otherwise; Err names a pool folder that lacks one when another has one.
+fn repose_pool(args: &Args) -> Result<Vec<PathBuf>, CliError> {
+    let csvs: Vec<PathBuf> = args.pool.iter().map(|d| d.join("repose.csv")).collect();
+    match csvs.iter().find(|p| !p.exists()) {
+        Some(missing) if csvs.iter().any(|p| p.exists()) => Err(CliError(format!(
+            "--pool: {} is missing: pool repose folders with repose folders",
+            missing.display()
+        ))),
+        Some(_) => Ok(Vec::new()),
+        None => Ok(csvs),
+    }
 }
 
 /// Options of an --x/--y figure that a --series figure has no use for.
@@ -159,15 +167,28 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
         reference::check(args)?;
         return Ok(listed(campaign::figure(args, x, y)?));
     }
-    if let Some(flag) = campaign_only(args) {
+    // Repose folders pool into one Fig. 5.4 (DIR's own runs first, if it has any).
+    let pooled = repose_pool(args)?;
+    let flag = campaign_flags(args).into_iter().find_map(|(name, set, _)| {
+        (set && (name != "--pool" || pooled.is_empty())).then_some(name)
+    });
+    if let Some(flag) = flag {
         return Err(CliError(format!(
             "{flag} is for a campaign folder: give --x KEY --y COLUMN (or --series KEY) too"
         )));
     }
     let name = crate::chart::data::folder_name(&args.dir);
-    let repose = args.dir.join("repose.csv");
-    if repose.exists() {
-        written.extend(repose::figure(&repose, &args.dir.join("repose.svg"))?);
+    let own = args.dir.join("repose.csv");
+    let repose_csvs: Vec<PathBuf> = own
+        .exists()
+        .then_some(own)
+        .into_iter()
+        .chain(pooled)
+        .collect();
+    if !repose_csvs.is_empty() {
+        std::fs::create_dir_all(&args.dir)
+            .map_err(|e| CliError(format!("{}: cannot create: {e}", args.dir.display())))?;
+        written.extend(repose::figure(&repose_csvs, &args.dir.join("repose.svg"))?);
     }
     if args.dir.join("flux.csv").exists() || written.is_empty() {
         written.extend(flux::figure(&args.dir, &name)?);
