@@ -19,9 +19,11 @@ r v2-sph-cheap $S 10 $CHEAP
 r v2-comp5-cheap $C 10 tilt.start_deg=20.0 shape.gamma2_rad=[$G5] $CHEAP
 r v2-sph-seedmat $S 4 tilt.rotate_back=false
 r v2-comp5-seedmat $C 4 tilt.start_deg=20.0 shape.gamma2_rad=[$G5] tilt.rotate_back=false
-gk() { python3 -c "import math; print(repr($1*math.pi/8))"; }
+# gamma2 = k pi/8 as scenes/repose-composite.toml lists them (k = 1..8).
+G=(0 0.39269908169872414 0.7853981633974483 1.1780972450961724 1.5707963267948966
+   1.9634954084936207 2.356194490192345 2.748893571891069 3.141592653589793)
 for k in 1 2 3 4 6 7 8; do
-  r v2-comp${k}-cheap $C 5 tilt.start_deg=20.0 shape.gamma2_rad=[$(gk $k)] $CHEAP tilt.rotate_back=false
+  r v2-comp${k}-cheap $C 5 tilt.start_deg=20.0 shape.gamma2_rad=[${G[$k]}] $CHEAP tilt.rotate_back=false
 done
 r v2-sph-seedmat-seeds5-10 $S 6 seed=5 tilt.rotate_back=false
 r v2-sph-k1e4 $S 4 material.k1_n_m=1e4 tilt.rotate_back=false
