@@ -6,13 +6,17 @@
 //! (`campaign::summarise::grouped`, as `campaign --summarise` gives them). Its ratio to the
 //! baseline is r = m / m₀, with a half-width from first-order propagation of the two
 //! independent relative half-widths, r √((c/m)² + (c₀/m₀)²): a row of one run has no
-//! half-width of its own, so its interval is the baseline's scatter alone. A row's wall
-//! time is the mean `wall_s` of its finished runs at x (manifest.csv; one core a run).
+//! half-width of its own, so its interval is the baseline's scatter alone. A paired column
+//! instead divides each run by the baseline's run of the same seed, which shares its bed,
+//! and gives the mean and 95 % half-width over seeds of those ratios (as the sweep tables'
+//! `paired_over_flat`). A row's wall time is the mean `wall_s` of its finished runs at x
+//! (manifest.csv; one core a run).
 
 use super::spec::{Cell, ComparisonSpec, RowSpec, Select};
 use super::FigureError;
 use crate::campaign::summarise::Point;
 use crate::io::table_text::{fixed, markdown_table, significant, MISSING};
+use crate::observe::stats::mean_ci;
 use std::path::Path;
 
 /// One row's summary: its points by x.
@@ -47,9 +51,11 @@ pub fn render(dir: &Path, spec: &ComparisonSpec) -> Result<String, FigureError> 
             let reference = if row.baseline {
                 None
             } else {
-                baseline
-                    .as_ref()
-                    .map(|b| (b, baseline_row.and_then(|r| r.at.as_deref())))
+                baseline.as_ref().map(|summary| Baseline {
+                    summary,
+                    at: baseline_row.and_then(|r| r.at.as_deref()),
+                    x: baseline_row.and_then(|r| r.x.as_deref()),
+                })
             };
             let cells: Result<Vec<String>, FigureError> = spec
                 .columns
@@ -104,24 +110,34 @@ fn key<'a>(
     })
 }
 
-/// One cell of `row`: its label, case, or value, ratio or wall time at the cell's x (or the
-/// row's `at`). `reference` is the baseline's summary and its `at` (`None` on a baseline
-/// row): a ratio is to the baseline at the cell's x, or else at the baseline's `at`.
+/// A row's baseline: its summary, its `at` and its swept key.
+#[derive(Clone, Copy)]
+struct Baseline<'a> {
+    summary: &'a Summary,
+    at: Option<&'a str>,
+    x: Option<&'a str>,
+}
+
+/// One cell of `row`: its label, case, or value, ratio, paired ratio or wall time at the
+/// cell's x (or the row's `at`). `reference` is the baseline (`None` on a baseline row): a
+/// ratio is to the baseline at the cell's x, or else at the baseline's `at`.
 fn cell<'a>(
     dir: &Path,
     row: &'a RowSpec,
     c: &'a Cell,
     s: &Summary,
-    reference: Option<(&Summary, Option<&str>)>,
+    reference: Option<Baseline>,
 ) -> Result<String, FigureError> {
     let x = |own: &'a Option<String>| column_x(dir, row, own);
+    let baseline_at = |own: &Option<String>| {
+        reference.and_then(|b| b.summary.at(own.as_deref().or(b.at).unwrap_or_default()))
+    };
     Ok(match c {
         Cell::Label => row.label.clone(),
         Cell::Case => row.case.clone().unwrap_or_default(),
         Cell::Value(own) => s.at(x(own)?).map_or(MISSING.into(), value),
         Cell::Ratio(own) => {
-            let baseline_point =
-                reference.and_then(|(r, at)| r.at(own.as_deref().or(at).unwrap_or_default()));
+            let baseline_point = baseline_at(own);
             match (row.baseline, s.at(x(own)?), baseline_point) {
                 (true, Some(_), _) => "1".into(),
                 // Two single runs have no scatter to give the ratio an interval.
@@ -135,6 +151,15 @@ fn cell<'a>(
                 _ => MISSING.into(),
             }
         }
+        // Seeds pair only within one campaign design: a row that sweeps another key than
+        // its baseline (the spheres against the composites) has other beds at each seed.
+        Cell::Paired(own) => match (row.baseline, s.at(x(own)?), baseline_at(own)) {
+            (true, Some(_), _) => "1".into(),
+            (false, Some(p), Some(b)) if row.x.as_deref() == reference.and_then(|r| r.x) => {
+                paired(p, b)
+            }
+            _ => MISSING.into(),
+        },
         Cell::Wall(own) => {
             let x_key = key(dir, row, "x", &row.x)?;
             let mut walls = Vec::new();
@@ -172,6 +197,21 @@ fn value(p: &Point) -> String {
             significant(c, 2)
         ),
         None => format!("{} (n = {n})", significant(p.mean, 4)),
+    }
+}
+
+/// `×m ± c (n = k)` over the seeds both points have of each run over the baseline's run of
+/// its seed (`sweep::paired_over_flat`), m and c to 3 decimals, c the 95 % Student-t
+/// half-width; `×m (n = 1)` for one pair, `—` for none.
+fn paired(p: &Point, baseline: &Point) -> String {
+    let ratios = super::sweep::paired_over_flat(p, baseline);
+    let n = ratios.len();
+    match n {
+        0 => MISSING.into(),
+        _ => match mean_ci(&ratios) {
+            (m, Some(c)) => format!("×{} ± {} (n = {n})", fixed(m, 3), fixed(c, 3)),
+            (m, None) => format!("×{} (n = {n})", fixed(m, 3)),
+        },
     }
 }
 
@@ -291,9 +331,16 @@ mod tests {
             points: vec![at("1.1", 0.9, None)],
         };
         let dir = Path::new(".");
+        let base = |summary| {
+            Some(Baseline {
+                summary,
+                at: Some("blend"),
+                x: Some("k"),
+            })
+        };
         let ratio_cell = |row: &RowSpec, own: Option<&str>, s: &Summary| {
             let c = Cell::Ratio(own.map(String::from));
-            cell(dir, row, &c, s, Some((&blend, Some("blend")))).unwrap()
+            cell(dir, row, &c, s, base(&blend)).unwrap()
         };
         assert_eq!(ratio_cell(&row("1.1"), None, &spheres), "×1.200 ± 0.120");
         // The column's own x: both at 1.1 (0.9 / 0.5), one run each, so no interval.
@@ -306,19 +353,87 @@ mod tests {
             points: vec![at("blend", 0.75, None)],
         };
         let c = Cell::Ratio(None);
-        let got = cell(dir, &row("1.1"), &c, &spheres, Some((&one, Some("blend"))));
+        let got = cell(dir, &row("1.1"), &c, &spheres, base(&one));
         assert_eq!(got.unwrap(), "×1.200 (one run each)");
         // No baseline point at the baseline's `at`: missing.
         let nothing = Summary { points: vec![] };
         let c = Cell::Ratio(None);
-        let got = cell(
-            dir,
-            &row("1.1"),
-            &c,
-            &spheres,
-            Some((&nothing, Some("blend"))),
-        );
+        let got = cell(dir, &row("1.1"), &c, &spheres, base(&nothing));
         assert_eq!(got.unwrap(), MISSING);
+    }
+
+    /// By hand: three seeds of a row (1.2, 2.4, 3.0) over the baseline's of the same seeds
+    /// (1.0, 2.0, 2.5, listed in another order), each ×1.2: the ratio of the means, 2.2/1.833,
+    /// is also 1.2 but carries the seeds' scatter, the paired mean carries none (± 0.000,
+    /// n = 3). With ratios 1.1 and 1.3 (seed 3's run missing): mean 1.2, s = √0.02, half-width
+    /// t(0.975, 1) s/√2 = 12.706 × 0.1 = 1.2706. A seed with one pair has no interval; a row
+    /// that sweeps another key than its baseline is not paired; the baseline reads 1.
+    #[test]
+    fn a_paired_ratio_divides_each_run_by_the_baselines_run_of_its_seed() {
+        use crate::figure::testing::point;
+        let at = |x: &str, runs: &[(&str, f64)]| Point {
+            x: x.into(),
+            ..point(x, runs)
+        };
+        let blend = Summary {
+            points: vec![at(
+                "blend",
+                &[
+                    ("a=blend,seed=2", 2.0),
+                    ("a=blend,seed=1", 1.0),
+                    ("a=blend,seed=3", 2.5),
+                ],
+            )],
+        };
+        let row = |x: &str| RowSpec {
+            label: "projected".into(),
+            case: None,
+            runs: List(vec!["unused".into()]),
+            x: Some(x.into()),
+            y: Some("y".into()),
+            period: None,
+            select: None,
+            at: Some("projected".into()),
+            baseline: false,
+        };
+        let reference = Some(Baseline {
+            summary: &blend,
+            at: Some("blend"),
+            x: Some("a"),
+        });
+        let dir = Path::new(".");
+        let c = Cell::Paired(None);
+        let paired_cell = |row: &RowSpec, s: &Summary| cell(dir, row, &c, s, reference).unwrap();
+        let same = Summary {
+            points: vec![at(
+                "projected",
+                &[
+                    ("a=projected,seed=1", 1.2),
+                    ("a=projected,seed=2", 2.4),
+                    ("a=projected,seed=3", 3.0),
+                ],
+            )],
+        };
+        assert_eq!(paired_cell(&row("a"), &same), "×1.200 ± 0.000 (n = 3)");
+        let scattered = Summary {
+            points: vec![at(
+                "projected",
+                &[("a=projected,seed=1", 1.1), ("a=projected,seed=2", 2.6)],
+            )],
+        };
+        assert_eq!(paired_cell(&row("a"), &scattered), "×1.200 ± 1.271 (n = 2)");
+        let one = Summary {
+            points: vec![at("projected", &[("a=projected,seed=3", 2.0)])],
+        };
+        assert_eq!(paired_cell(&row("a"), &one), "×0.800 (n = 1)");
+        // Another key (the spheres' U_max against the composites' drag area): not paired.
+        let spheres = Summary {
+            points: vec![at("projected", &[("u=1.1,seed=1", 1.2)])],
+        };
+        assert_eq!(paired_cell(&row("u"), &spheres), MISSING);
+        let mut base_row = row("a");
+        base_row.baseline = true;
+        assert_eq!(cell(dir, &base_row, &c, &same, None).unwrap(), "1");
     }
 
     #[test]

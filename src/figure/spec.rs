@@ -812,8 +812,8 @@ impl From<OneOrMany> for List {
     }
 }
 
-/// A column: `label`, `case`, or `value`, `ratio`, `wall`, each optionally at its own x
-/// value (`value@0.8`; without one, the row's `at`).
+/// A column: `label`, `case`, or `value`, `ratio`, `paired`, `wall`, each optionally at its
+/// own x value (`value@0.8`; without one, the row's `at`).
 #[derive(Debug, Clone, PartialEq, Eq, Deserialize)]
 #[serde(try_from = "String")]
 pub enum Cell {
@@ -823,6 +823,9 @@ pub enum Cell {
     Value(Option<String>),
     /// The ratio to the baseline row, with its half-width.
     Ratio(Option<String>),
+    /// Per seed, each run over the baseline's run of the same seed: the mean ± 95 %
+    /// half-width over seeds, and n (`—` for a row that sweeps another key).
+    Paired(Option<String>),
     /// The mean wall time of a run, s.
     Wall(Option<String>),
 }
@@ -854,9 +857,10 @@ impl TryFrom<String> for Cell {
             ("case", None) => Ok(Cell::Case),
             ("value", x) => Ok(Cell::Value(x)),
             ("ratio", x) => Ok(Cell::Ratio(x)),
+            ("paired", x) => Ok(Cell::Paired(x)),
             ("wall", x) => Ok(Cell::Wall(x)),
             _ => Err(format!(
-                "column {s:?}: allowed label, case, value, ratio, wall (the last three optionally @X)"
+                "column {s:?}: allowed label, case, value, ratio, paired, wall (the last four optionally @X)"
             )),
         }
     }
