@@ -143,7 +143,7 @@ pub fn check(args: &CheckArgs) -> Result<Value, CliError> {
     let scene = load(&args.scene)?;
     let mut model = crate::sim::Model::new(&scene).map_err(|e| CliError(e.to_string()))?;
     let report = model.world().and_then(|w| w.time_step_report());
-    let fx = scene.effects;
+    let effects = scene.effects;
     let cost = cost(&scene, &mut model);
     Ok(json!({
         "scene_file": args.scene.display().to_string(),
@@ -152,7 +152,7 @@ pub fn check(args: &CheckArgs) -> Result<Value, CliError> {
             "grains": model.world().map(|w| w.len()),
             "fluid_slabs": model.column().map(|c| c.len()),
             "settle_phase": scene.settle.is_some(),
-            "effects": fx,
+            "effects": effects,
         },
         "time_step": {
             "dt_s": scene.dt,

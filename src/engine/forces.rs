@@ -147,12 +147,12 @@ impl World {
     /// the plane results in element order. A fixed order makes the sum reproducible bit
     /// for bit.
     fn start_sums(&mut self) {
-        let fx = self.config.effects;
+        let effects = self.config.effects;
         let b = &self.bodies;
         for k in 0..b.mass.len() {
-            self.force[k] = fx.gravity.map_or(Vector3::zeros(), |g| g * b.mass[k]);
+            self.force[k] = effects.gravity.map_or(Vector3::zeros(), |g| g * b.mass[k]);
         }
-        if fx.rotation {
+        if effects.rotation {
             self.torque.iter_mut().for_each(|t| *t = Vector3::zeros());
         }
     }

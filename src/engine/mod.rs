@@ -188,11 +188,11 @@ impl World {
         for p in &mut bodies.position {
             *p = bx.to_stored(p);
         }
-        let fx = &config.effects;
+        let effects = &config.effects;
         // The world checks the dt it is given with the one rule (`timestep::choose_dt`);
         // under `DtPolicy::Warn` it is built and `time_step_report` says the limit was
         // exceeded (the command line tells the user, spec/scene.md).
-        let collision_time = (fx.contacts || fx.plane)
+        let collision_time = (effects.contacts || effects.plane)
             .then(|| timestep::smallest_collision_time(&bodies, config.contact.normal.k1))
             .flatten();
         let report = match timestep::choose_dt(Some(config.dt), collision_time, config.dt_check) {
@@ -208,7 +208,7 @@ impl World {
             // Only without a requested dt.
             Err(timestep::DtRefusal::Required) => None,
         };
-        let neighbours = if fx.contacts {
+        let neighbours = if effects.contacts {
             let rmax = elements.radius.iter().cloned().fold(0.0, f64::max);
             let skin = config.skin.unwrap_or(0.2 * rmax);
             Some(NeighbourSearch::new(&bx, rmax, skin)?)
@@ -217,7 +217,7 @@ impl World {
         };
         let ne = elements.radius.len();
         let nb = bodies.mass.len();
-        let plane = if fx.plane {
+        let plane = if effects.plane {
             PlaneContacts {
                 a_max: vec![0.0; ne],
                 xi: vec![Vector3::zeros(); ne],

@@ -350,39 +350,39 @@ fn generated_bed(
     let mut rng = Pcg64::seed_from_u64(seed);
     let mut out = Vec::new();
     let mut z_base = 0.0;
-    if let Some(fx) = &bed.fixed {
+    if let Some(fixed) = &bed.fixed {
         within(
             s,
             "bed.fixed.diameter_m",
             "bed.fixed.diameter_m",
-            fx.diameter_m,
+            fixed.diameter_m,
         )?;
         within(
             s,
             "bed.fixed.spacing_m",
             "bed.fixed.spacing_x_m",
-            fx.spacing_x_m,
+            fixed.spacing_x_m,
         )?;
         within(
             s,
             "bed.fixed.spacing_m",
             "bed.fixed.spacing_y_m",
-            fx.spacing_y_m,
+            fixed.spacing_y_m,
         )?;
         let layer = FixedLayer {
-            diameter: fx.diameter_m,
-            spacing: [fx.spacing_x_m, fx.spacing_y_m],
+            diameter: fixed.diameter_m,
+            spacing: [fixed.spacing_x_m, fixed.spacing_y_m],
         };
         for c in fixed_centres(&layer, lx, ly).map_err(|e| s.range_error(e))? {
             out.push(BodySpec::Sphere {
                 fixed: true,
-                diameter: fx.diameter_m,
+                diameter: fixed.diameter_m,
                 position: c,
                 velocity: Vector3::zeros(),
                 omega: Vector3::zeros(),
             });
         }
-        z_base = fx.diameter_m;
+        z_base = fixed.diameter_m;
     }
     within(s, "bed.lattice_gap", "bed.lattice_gap", bed.lattice_gap)?;
     within(

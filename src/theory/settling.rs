@@ -118,16 +118,16 @@ impl Settler {
         let mut iterations = 0;
         while iterations < MAX_ITERATIONS {
             iterations += 1;
-            let fx = f(x);
-            if fx == 0.0 {
+            let residual = f(x);
+            if residual == 0.0 {
                 break;
             }
-            if fx > 0.0 {
+            if residual > 0.0 {
                 hi = x;
             } else {
                 lo = x;
             }
-            let newton = x - fx / df(x);
+            let newton = x - residual / df(x);
             let next = if (lo..=hi).contains(&newton) {
                 newton
             } else {
