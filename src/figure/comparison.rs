@@ -246,25 +246,18 @@ fn walls_at(
     if !path.is_file() {
         return Ok(Vec::new());
     }
+    let mut csv = super::csv_file::CsvFile::open(&path)?;
+    let (cx, cstatus, cwall) = (csv.column(x)?, csv.column("status")?, csv.column("wall_s")?);
+    let selected = match select {
+        Some(s) => Some((csv.column(&s.key)?, s.value.as_str())),
+        None => None,
+    };
     let err = |m: String| FigureError::Runs {
         file: path.display().to_string(),
         message: m,
     };
-    let mut reader = csv::Reader::from_path(&path).map_err(|e| err(e.to_string()))?;
-    let header = reader.headers().map_err(|e| err(e.to_string()))?.clone();
-    let col = |name: &str| {
-        header
-            .iter()
-            .position(|h| h == name)
-            .ok_or_else(|| err(format!("no column {name:?}")))
-    };
-    let (cx, cstatus, cwall) = (col(x)?, col("status")?, col("wall_s")?);
-    let selected = match select {
-        Some(s) => Some((col(&s.key)?, s.value.as_str())),
-        None => None,
-    };
     let mut walls = Vec::new();
-    for rec in reader.records() {
+    for rec in csv.reader.records() {
         let rec = rec.map_err(|e| err(e.to_string()))?;
         let kept = selected.is_none_or(|(c, v)| &rec[c] == v);
         if &rec[cstatus] == "done" && &rec[cx] == value && kept {

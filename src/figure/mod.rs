@@ -6,6 +6,7 @@
 pub mod claims;
 pub mod comparison;
 pub mod crossings;
+mod csv_file;
 pub mod fits;
 pub mod grid;
 pub mod points;

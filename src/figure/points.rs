@@ -40,13 +40,8 @@ pub fn read_seed(path: &Path) -> Result<Vec<SeedValue>, FigureError> {
         file: path.display().to_string(),
         message: m,
     };
-    let mut reader = csv::Reader::from_path(path).map_err(|e| err(e.to_string()))?;
-    let header: Vec<String> = reader
-        .headers()
-        .map_err(|e| err(e.to_string()))?
-        .iter()
-        .map(str::to_string)
-        .collect();
+    let mut csv = super::csv_file::CsvFile::open(path)?;
+    let header: Vec<String> = csv.header.iter().map(str::to_string).collect();
     if header != SEED_COLUMNS {
         return Err(err(format!(
             "columns {header:?}: must be {}",
@@ -54,7 +49,7 @@ pub fn read_seed(path: &Path) -> Result<Vec<SeedValue>, FigureError> {
         )));
     }
     let mut out = Vec::new();
-    for (k, rec) in reader.records().enumerate() {
+    for (k, rec) in csv.reader.records().enumerate() {
         let rec = rec.map_err(|e| err(e.to_string()))?;
         let number = |i: usize| {
             rec[i].parse::<f64>().map_err(|_| {

@@ -211,21 +211,15 @@ pub fn flux_window(folder: &Path, block_s: f64) -> Result<Option<Window>, Figure
     if !flux.is_file() {
         return Ok(None);
     }
+    let mut csv = super::csv_file::CsvFile::open(&flux)?;
+    let (ct, cq) = (csv.column("t_s")?, csv.column("q_x_kg_m_s")?);
+    let header = csv.header.clone();
     let err = |m: String| FigureError::Runs {
         file: flux.display().to_string(),
         message: m,
     };
-    let mut reader = csv::Reader::from_path(&flux).map_err(|e| err(e.to_string()))?;
-    let header = reader.headers().map_err(|e| err(e.to_string()))?.clone();
-    let col = |name: &str| {
-        header
-            .iter()
-            .position(|h| h == name)
-            .ok_or_else(|| err(format!("no column {name:?}")))
-    };
-    let (ct, cq) = (col("t_s")?, col("q_x_kg_m_s")?);
     let (mut t, mut q) = (Vec::new(), Vec::new());
-    for (k, rec) in reader.records().enumerate() {
+    for (k, rec) in csv.reader.records().enumerate() {
         let rec = rec.map_err(|e| err(e.to_string()))?;
         let number = |c: usize| {
             rec[c].parse::<f64>().map_err(|_| {
