@@ -461,8 +461,6 @@ rows = {rows}
             r#"[{ cell = "phi", run = "c", decimals = 3 }]"#,
             r#"[{ label = "x", theta = 0.5, runs = { a = "a" } }]"#,
         );
-        let e = render(&dir, &bad).unwrap_err().to_string();
-        assert!(e.contains("figure.toml") && e.contains("\"c\""), "{e}");
         let denser = spec.grain.grain_density_kg_m3 + 1.0;
         let other = SteadySpec {
             grain: Grain {
@@ -474,20 +472,18 @@ rows = {rows}
                 r#"[{ label = "x", theta = 0.5, runs = { a = "a" } }]"#,
             )
         };
-        let e = render(&dir, &other).unwrap_err().to_string();
-        assert!(
-            e.contains("a/summary.json") && e.contains("material.density_kg_m3"),
-            "{e}"
-        );
         let theta = table(
             r#"[{ cell = "phi", run = "b", decimals = 3 }]"#,
             r#"[{ label = "x", theta = 1.0, runs = { b = "b" } }]"#,
         );
-        let e = render(&dir, &theta).unwrap_err().to_string();
-        assert!(
-            e.contains("b/summary.json") && e.contains("theta = 0.5"),
-            "{e}"
-        );
+        for (refused, named) in [
+            (bad, ["figure.toml", "\"c\""]),
+            (other, ["a/summary.json", "material.density_kg_m3"]),
+            (theta, ["b/summary.json", "theta = 0.5"]),
+        ] {
+            let e = render(&dir, &refused).unwrap_err().to_string();
+            assert!(named.iter().all(|n| e.contains(n)), "{named:?}: {e}");
+        }
         let _ = std::fs::remove_dir_all(&dir);
     }
 }
