@@ -230,6 +230,7 @@ pub fn scene_file(s: &ReposeSetup) -> SceneFile {
             dt_s: None,
             stepper: Stepper::VelocityVerlet,
             steps_per_collision: s.steps_per_collision,
+            // The scene default; the tilt test records the largest overlap instead.
             overlap_limit: 0.05,
             dt_policy: DtPolicy::Refuse,
             output_interval_s: s.tilt.hold_s,
