@@ -188,6 +188,10 @@ fn judge(rule: Verdict, v: &Value) -> Result<(bool, String), String> {
                 significant(limit, 2)
             ),
         ),
+        Verdict::AboveZero => {
+            let low = v.interval.map_or(v.value, |(lo, _)| lo);
+            (low > 0.0, format!("{} > 0", significant(low, 2)))
+        }
     })
 }
 
@@ -276,6 +280,13 @@ mod tests {
         assert!(verdict(factor, &["0.49"]).unwrap().starts_with("missed"));
         let below = Verdict::Below { limit: 0.03 };
         assert_eq!(verdict(below, &["0.027"]).unwrap(), "met (0.027 < 0.03)");
+        // Above zero: the value, or the interval's lower end where the cell gives one.
+        let up = Verdict::AboveZero;
+        assert_eq!(verdict(up, &["0.1825 (1)"]).unwrap(), "met (0.18 > 0)");
+        assert_eq!(
+            verdict(up, &["0.18 ± 0.02 (3)", "0.05 ± 0.07 (3)", "−0.01 (1)"]).unwrap(),
+            "met at 1 of 3"
+        );
     }
 
     /// A quote finds the first table with the column and the row's leading cells, or every

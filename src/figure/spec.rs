@@ -361,6 +361,9 @@ pub enum Verdict {
     Factor { seed: f64, factor: f64 },
     /// The cell's magnitude is below `limit`.
     Below { limit: f64 },
+    /// The cell's value is above 0, and so is its interval's lower end where it gives one
+    /// (a flux that runs one way: Fig. 4.4's transverse flux down the slope).
+    AboveZero,
 }
 
 /// A steady table: a row per line, each naming its run folders; every cell reads the mean
