@@ -337,6 +337,30 @@ fn check_validates_a_repose_scene_with_its_ranges() {
     }
 }
 
+/// `--set` into the scene's own folder would write the scene as run over the scene itself:
+/// refused in one line, the scene file left as it was (no data lost).
+#[test]
+fn set_refuses_to_overwrite_its_own_scene() {
+    let dir = scratch("repose-test-set-onto-itself");
+    let scene = dir.join("scene.toml");
+    let text = scene_text("");
+    std::fs::write(&scene, &text).unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_surfdem"))
+        .args(["repose", "--set", "tilt.step_deg=0.5", "--out"])
+        .arg(&dir)
+        .arg(&scene)
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert_eq!(err.trim_end().lines().count(), 1, "one line: {err}");
+    assert!(
+        err.contains("overwrite") && err.contains("scene.toml"),
+        "{err}"
+    );
+    assert_eq!(std::fs::read_to_string(&scene).unwrap(), text);
+}
+
 #[test]
 fn cli_rejects_an_unknown_key_with_file_and_key_on_one_line() {
     let text = scene_text("").replace("[tilt]\n", "[tilt]\nhold_time = 2.0\n");

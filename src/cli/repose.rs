@@ -103,6 +103,11 @@ pub fn run(args: &Args) -> Result<Value, CliError> {
         false => args.out.join("scene.toml"),
     };
     if !args.set.is_empty() {
+        if record.canonicalize().ok() == args.scene.canonicalize().ok() {
+            return Err(CliError(format!(
+                "{name}: --set would overwrite the scene itself with the scene as run: give another --out"
+            )));
+        }
         crate::io::write_atomic(&record, &text)
             .map_err(|e| CliError(format!("{}: cannot write: {e}", record.display())))?;
     }
