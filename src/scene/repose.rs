@@ -192,8 +192,8 @@ pub fn parse(name: &str, text: &str) -> Result<ReposeScene, String> {
         })
         .collect();
     for s in &setups {
-        repose::validate(s).map_err(|e| format!("{name}: {}", field_names(e)))?;
-        // Builds the bed once so lattice and box problems are reported before any run.
+        // Validates the setup and builds its bed once, so that range, lattice and box
+        // problems are reported before any run.
         world(s).map_err(|e| format!("{name}: {}", field_names(e)))?;
     }
     Ok(ReposeScene {
