@@ -362,8 +362,8 @@ fn results_periods_are_recomputed_from_flux_csv_and_equal_the_summary() {
             cells += 1;
         }
     }
-    // 2 runs × 2 periods × 21 statistics.
-    assert_eq!(cells, 84, "{results}");
+    // 2 runs × 2 periods × 22 statistics.
+    assert_eq!(cells, 88, "{results}");
     for run in std::fs::read_dir(dir.join("out/runs")).unwrap() {
         let summary = run.unwrap().path().join("summary.json");
         let mut s: serde_json::Value = serde_json::from_str(&read(&summary)).unwrap();

@@ -200,3 +200,47 @@ fn half_period_protocol_counts_flowing_halves_after_the_first() {
     assert!(close(mean, 3.0 * unit));
     assert_eq!(half_period_mean(&p[..1]), None);
 }
+
+/// Seed Fig. 4.4 top: q_t over the period's net transport. q = Q0 + Q sin(2πt/T) moves
+/// Q0 T net (the sine's whole periods cancel to round-off) and q_y = q̄_y gives
+/// q_t = −q̄_y T, so the fraction is −q̄_y / Q0 in every period, whatever Q, and keeps
+/// q_t's sign when the net runs offshore; a period with no flux at all gives None.
+#[test]
+fn transverse_net_fraction_is_q_t_over_the_net_transport() {
+    let (t_wave, n, q0, q_amp, q_y_mean) = (6.0, 600, 0.05, 0.8, -0.01);
+    let dt = t_wave / n as f64;
+    let series = |q0: f64, q_amp: f64, q_y: f64| -> Vec<Sample> {
+        (0..2 * n)
+            .map(|i| {
+                let t = i as f64 * dt;
+                let w = 2.0 * PI * t / t_wave;
+                Sample {
+                    t,
+                    u: w.cos(),
+                    a: -w.sin() * 2.0 * PI / t_wave,
+                    q: q0 + q_amp * w.sin(),
+                    q_y,
+                    sorting: 0.0,
+                    sheet_d50: 0.0,
+                }
+            })
+            .collect()
+    };
+    for s in period_stats(&series(q0, q_amp, q_y_mean), dt, t_wave) {
+        let fraction = s.transverse_net_fraction.unwrap();
+        // Sums of 600 terms of size ≤ 0.85: round-off ~1e-13 on a net of 0.3.
+        assert!(
+            (fraction - (-q_y_mean / q0)).abs() < 1e-9,
+            "{fraction} against {}",
+            -q_y_mean / q0
+        );
+    }
+    // Offshore net flux: the fraction keeps q_t's sign (down the slope), not the net's.
+    for s in period_stats(&series(-q0, q_amp, q_y_mean), dt, t_wave) {
+        assert!((s.transverse_net_fraction.unwrap() - (-q_y_mean / q0)).abs() < 1e-9);
+    }
+    for s in period_stats(&series(0.0, 0.0, 0.0), dt, t_wave) {
+        assert_eq!(s.transverse_net_fraction, None);
+        assert_eq!(s.transverse_fraction, None);
+    }
+}

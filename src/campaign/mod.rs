@@ -115,7 +115,7 @@ pub fn write_manifest(out: &Path, axes: &[String], rows: &[Row]) -> Result<(), C
 }
 
 /// The per-period statistics that results.csv carries (`PeriodStats`).
-const PERIOD_COLUMNS: [&str; 21] = [
+const PERIOD_COLUMNS: [&str; 22] = [
     "period",
     "transient",
     "net_flux_kg_m_s",
@@ -124,6 +124,7 @@ const PERIOD_COLUMNS: [&str; 21] = [
     "total_transport_kg_m",
     "transverse_transport_kg_m",
     "transverse_fraction",
+    "transverse_net_fraction",
     "peak_flux_kg_m_s",
     "peak_onshore_flux_kg_m_s",
     "peak_offshore_flux_kg_m_s",

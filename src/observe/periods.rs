@@ -5,7 +5,8 @@
 //! their magnitudes' sum ∫ |q_x| dt (the total transport of seed Fig. 3.7 and the q_c
 //! of eq 4.2), the transverse transport q_t = −∫ q_y dt (eq 4.2's, along the seed's
 //! transverse axis z′ = −y: positive down a slope α > 0, spec/bed-frame.md) and its
-//! fraction q_t/q_c of the total (the ordinate of seed Fig. 4.4 bottom, k α by eq 4.2),
+//! fraction q_t/q_c of the total (the ordinate of seed Fig. 4.4 bottom, k α by eq 4.2)
+//! and q_t/|∫ q_x dt| of the net (Fig. 4.4 top),
 //! peak flux (the signed q_x of largest magnitude) and the peak onshore and offshore
 //! fluxes (largest and smallest q_x, 0 if none; §4.3.2.3 compares onshore peaks across
 //! slopes), transport in each half cycle (King's
@@ -72,6 +73,9 @@ pub struct PeriodStats {
     pub transverse_transport_kg_m: f64,
     /// q_t / q_c with q_c the total transport (None when nothing moved): eq 4.2 gives k α.
     pub transverse_fraction: Option<f64>,
+    /// q_t / |∫ q_x dt|, over the period's net transport (seed Fig. 4.4 top; None when the
+    /// net is zero).
+    pub transverse_net_fraction: Option<f64>,
     pub peak_flux_kg_m_s: f64,
     /// Largest q_x ≥ 0 (0 if none): the peak onshore flux of §4.3.2.3.
     pub peak_onshore_flux_kg_m_s: f64,
@@ -154,6 +158,7 @@ pub fn period_stats(samples: &[Sample], dt: f64, period: f64) -> Vec<PeriodStats
                 .collect();
             let q_c = q.iter().map(|x| x.abs()).sum::<f64>() * dt;
             let q_t = -s.iter().map(|x| x.q_y).sum::<f64>() * dt;
+            let q_net = integral(&q).abs();
             PeriodStats {
                 period: k,
                 t_start_s: s[0].t,
@@ -164,6 +169,7 @@ pub fn period_stats(samples: &[Sample], dt: f64, period: f64) -> Vec<PeriodStats
                 total_transport_kg_m: q_c,
                 transverse_transport_kg_m: q_t,
                 transverse_fraction: (q_c > 0.0).then(|| q_t / q_c),
+                transverse_net_fraction: (q_net > 0.0).then(|| q_t / q_net),
                 peak_flux_kg_m_s: peak,
                 peak_onshore_flux_kg_m_s: q.iter().fold(0.0, |m: f64, &x| m.max(x)),
                 peak_offshore_flux_kg_m_s: q.iter().fold(0.0, |m: f64, &x| m.min(x)),
