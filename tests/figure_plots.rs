@@ -220,3 +220,53 @@ fn a_snapshot_plot_is_what_surfdem_plot_draws_from_its_run() {
     let e = run_missing(&dir).unwrap_err().to_string();
     assert!(e.contains("figure.toml") && e.contains("2 runs"), "{e}");
 }
+
+/// A plot's `series` (issue 36: spheres beside composites): each is one legend entry from
+/// its own folder, and `select` keeps one case of a folder that sweeps several. Folder a
+/// holds φ = 90 (0.2, 0.4) and φ = 0 (5.0) at x = 1; b holds 0.3. The plot is the same,
+/// byte for byte, when a's φ = 0 row is deleted (select dropped it, and only it), and not
+/// the same without the select (the 5.0 stretches the axis). A series plot that also names
+/// `from.runs` is refused, naming the file.
+#[test]
+fn a_series_plot_draws_one_legend_entry_per_series_and_keeps_the_selected_case() {
+    let dir = scratch("figure_plot_series");
+    for d in ["a", "b"] {
+        std::fs::create_dir_all(dir.join(d)).unwrap();
+    }
+    let a_rows =
+        "\"k=1,phi=90,seed=1\",1,90,1,1,false,0.2\n\"k=1,phi=90,seed=2\",1,90,2,1,false,0.4\n";
+    let a_phi0 = "\"k=1,phi=0,seed=1\",1,0,1,1,false,5.0\n";
+    let header = "name,k,phi,seed,period,transient,q\n";
+    std::fs::write(
+        dir.join("a/results.csv"),
+        format!("{header}{a_rows}{a_phi0}"),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("b/results.csv"),
+        "name,k,seed,period,transient,q\n\"k=1,seed=1\",1,1,1,false,0.3\n",
+    )
+    .unwrap();
+    let svg_of = |runs: &str, select: &str| {
+        let text = format!(
+            "[[plot]]\nfile = \"p\"\nfrom = {{ runs = [{runs}], x = \"k\" }}\ny = \"q\"\ntitle = \"t\"\nx_label = \"x\"\ny_label = \"y\"\nseries = [{{ label = \"spheres\", runs = \"a\"{select} }}, {{ label = \"composites\", runs = [\"b\"] }}]\n"
+        );
+        std::fs::write(dir.join(FIGURE_FILE), text).unwrap();
+        draw_all(&dir, &dir).map(|_| std::fs::read_to_string(dir.join("p.svg")).unwrap())
+    };
+    let select = r#", select = { key = "phi", value = "90" }"#;
+    let svg = svg_of("", select).unwrap();
+    let t = texts(&svg);
+    for entry in ["spheres: mean ± 95 % CI", "composites: mean ± 95 % CI"] {
+        assert!(t.contains(&entry.to_string()), "{entry} in {t:?}");
+    }
+    assert_ne!(
+        svg,
+        svg_of("", "").unwrap(),
+        "without the select φ = 0 is drawn"
+    );
+    std::fs::write(dir.join("a/results.csv"), format!("{header}{a_rows}")).unwrap();
+    assert_eq!(svg, svg_of("", select).unwrap());
+    let e = svg_of("\"a\"", select).unwrap_err().to_string();
+    assert!(e.contains("figure.toml") && e.contains("series"), "{e}");
+}

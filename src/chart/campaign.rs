@@ -18,10 +18,20 @@ pub struct Points<'a> {
     /// The swept key of the x axis, and the file the points came from (for errors).
     pub x: &'a str,
     pub source: &'a str,
-    /// The swept key of the groups, if any: it names each group's legend entry.
-    pub group: Option<&'a str>,
+    /// How each group's legend entry is named.
+    pub legend: Legend<'a>,
     /// Every value, mean and half-width is divided by it (seed Fig. 2.3).
     pub divisor: Option<f64>,
+}
+
+/// How a chart names each group of its points in the legend.
+#[derive(Clone, Copy)]
+pub enum Legend<'a> {
+    /// "KEY = value", the group's value of this swept key ("mean ± 95 % CI over seeds"
+    /// without one).
+    Key(Option<&'a str>),
+    /// The group's name itself (a plot's `series`: "spheres", "composites").
+    Named,
 }
 
 /// The chart of `points` with its axis labels, and the range of x its points span (over
@@ -49,9 +59,10 @@ pub fn chart(
             means.push((xv, scaled(p.mean)));
             ci.push(p.ci95.map(|c| scaled(c).abs()));
         }
-        let label = match points.group {
-            Some(key) => format!("{}: mean ± 95 % CI", style::value_label(key, g)),
-            None => "mean ± 95 % CI over seeds".to_string(),
+        let label = match points.legend {
+            Legend::Key(Some(key)) => format!("{}: mean ± 95 % CI", style::value_label(key, g)),
+            Legend::Key(None) => "mean ± 95 % CI over seeds".to_string(),
+            Legend::Named => format!("{g}: mean ± 95 % CI"),
         };
         chart.series.push(Series {
             label: String::new(),

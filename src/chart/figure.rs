@@ -2,7 +2,7 @@
 //! [`super::campaign`] from the figure's committed run folders, with its lines, as
 //! NAME.svg and NAME.png. `surfdem figure DIR` draws them beside figure.toml.
 
-use super::campaign::{self, Points};
+use super::campaign::{self, Legend, Points};
 use super::laws::{self, CurveError, LAW_DASHES};
 use super::series::{self, Selection};
 use super::xy::{self, Reference};
@@ -124,12 +124,17 @@ fn svg_path(out: &Path, file: &str) -> Result<PathBuf, ChartError> {
 /// One plot of the figure in `dir`, into `out`.
 pub fn draw(dir: &Path, plot: &PlotSpec, out: &Path) -> Result<Vec<PathBuf>, ChartError> {
     let f = &plot.from;
-    let groups = fig::summarise(dir, &f.runs, &f.x, &plot.y, f.group.as_deref(), f.period)?;
+    let source = format!("{} ({})", dir.join(fig::FIGURE_FILE).display(), plot.file);
+    let (groups, legend) = if plot.series.is_empty() {
+        let groups = fig::summarise(dir, &f.runs, &f.x, &plot.y, f.group.as_deref(), f.period)?;
+        (groups, Legend::Key(f.group.as_deref()))
+    } else {
+        (series_groups(dir, plot, &source)?, Legend::Named)
+    };
     // No finished run yet: no plot, as a table leaves out what has no runs.
     if groups.iter().all(|(_, points)| points.is_empty()) {
         return Ok(Vec::new());
     }
-    let source = format!("{} ({})", dir.join(fig::FIGURE_FILE).display(), plot.file);
     let divisor = match &plot.normalise_at {
         Some(at) => Some(mean_at(&groups, at.group.as_deref(), at.x).ok_or_else(|| {
             ChartError(format!(
@@ -143,7 +148,7 @@ pub fn draw(dir: &Path, plot: &PlotSpec, out: &Path) -> Result<Vec<PathBuf>, Cha
         groups: &groups,
         x: &f.x,
         source: &source,
-        group: f.group.as_deref(),
+        legend,
         divisor,
     };
     let (mut chart, span) = campaign::chart(&points, plot.x_label.clone(), plot.y_label.clone())?;
@@ -176,6 +181,35 @@ pub fn draw(dir: &Path, plot: &PlotSpec, out: &Path) -> Result<Vec<PathBuf>, Cha
     output::save(&svg_path(out, &plot.file)?, SIZE, |root| {
         xy::draw(root, &chart)
     })
+}
+
+/// The points of each of `plot`'s series, named by its label: its folders pooled, and with
+/// a `select` only the runs whose swept key has that value. A series plot takes its folders
+/// from the series alone, so `from.runs` and `from.group` must be empty.
+fn series_groups(
+    dir: &Path,
+    plot: &PlotSpec,
+    source: &str,
+) -> Result<Vec<(String, Vec<Point>)>, ChartError> {
+    let f = &plot.from;
+    if !f.runs.is_empty() || f.group.is_some() {
+        return Err(ChartError(format!(
+            "{source}: a plot with `series` takes its folders from them: from.runs must be [] and from.group unset"
+        )));
+    }
+    plot.series
+        .iter()
+        .map(|s| {
+            let key = s.select.as_ref().map(|sel| sel.key.as_str());
+            let groups = fig::summarise(dir, &s.runs.0, &f.x, &plot.y, key, f.period)?;
+            let points = groups
+                .into_iter()
+                .filter(|(g, _)| s.select.as_ref().is_none_or(|sel| *g == sel.value))
+                .flat_map(|(_, points)| points)
+                .collect();
+            Ok((s.label.clone(), points))
+        })
+        .collect()
 }
 
 /// The mean over seeds at x in `group` (the first group when none is named).

@@ -84,6 +84,21 @@ pub struct PlotSpec {
     pub normalise_at: Option<PlotPoint>,
     #[serde(default)]
     pub lines: Vec<PlotLine>,
+    /// In place of `from.runs` and `from.group`: one legend entry per series, each from its
+    /// own folders, e.g. spheres beside composites (issue 36). `from` then gives x and the
+    /// period only (`runs = []`, no `group`).
+    #[serde(default)]
+    pub series: Vec<PlotSeries>,
+}
+
+/// One series of a plot: its legend entry, its folders (pooled) and, for a folder that
+/// sweeps several cases, the one it keeps.
+#[derive(Debug, Clone, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlotSeries {
+    pub label: String,
+    pub runs: List,
+    pub select: Option<Select>,
 }
 
 /// A point of a plot: a group value (as results.csv spells it; none without groups) and x.

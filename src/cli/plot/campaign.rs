@@ -7,7 +7,7 @@
 use super::super::CliError;
 use super::{reference, Args};
 use crate::campaign::summarise;
-use crate::chart::campaign::{self, Points};
+use crate::chart::campaign::{self, Legend, Points};
 use crate::chart::{output, style, xy};
 use std::path::PathBuf;
 
@@ -56,7 +56,7 @@ pub fn figure(args: &Args, x: &str, y: &str) -> Result<Vec<PathBuf>, CliError> {
         groups: &groups,
         x,
         source: &source,
-        group: args.group.as_deref(),
+        legend: Legend::Key(args.group.as_deref()),
         divisor,
     };
     let x_label = args
