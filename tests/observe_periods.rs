@@ -3,6 +3,32 @@
 use std::f64::consts::PI;
 use surfdem::observe::periods::{period_stats, Sample};
 
+/// Two periods of u∞ = cos w, w = 2πt/T, sampled n times a period, with a∞ = du∞/dt and
+/// the fluxes q(w), q_y(w).
+fn cosine_wave(
+    t_wave: f64,
+    n: usize,
+    q: impl Fn(f64) -> f64,
+    q_y: impl Fn(f64) -> f64,
+) -> Vec<Sample> {
+    let dt = t_wave / n as f64;
+    (0..2 * n)
+        .map(|i| {
+            let t = i as f64 * dt;
+            let w = 2.0 * PI * t / t_wave;
+            Sample {
+                t,
+                u: w.cos(),
+                a: -w.sin() * 2.0 * PI / t_wave,
+                q: q(w),
+                q_y: q_y(w),
+                sorting: 0.0,
+                sheet_d50: 0.0,
+            }
+        })
+        .collect()
+}
+
 /// q = Q sin(2πt/T) sampled n times a period over two periods: net flux 0, onshore and
 /// offshore transport ±QT/π, half-cycle transports, peak Q (onshore +Q, offshore −Q);
 /// across the flow q_y = q̄_y + Q sin gives eq 4.2's q_t = −q̄_y T (along z′ = −y) and its fraction
@@ -12,21 +38,12 @@ use surfdem::observe::periods::{period_stats, Sample};
 fn sinusoidal_flux_gives_the_analytic_period_statistics() {
     let (t_wave, n, q_amp, q_y_mean) = (6.0, 600, 0.8, -0.03);
     let dt = t_wave / n as f64;
-    let samples: Vec<Sample> = (0..2 * n)
-        .map(|i| {
-            let t = i as f64 * dt;
-            let w = 2.0 * PI * t / t_wave;
-            Sample {
-                t,
-                u: w.cos(),
-                a: -w.sin() * 2.0 * PI / t_wave,
-                q: q_amp * w.sin(),
-                q_y: q_y_mean + q_amp * w.sin(),
-                sorting: 0.0,
-                sheet_d50: 0.0,
-            }
-        })
-        .collect();
+    let samples = cosine_wave(
+        t_wave,
+        n,
+        |w| q_amp * w.sin(),
+        |w| q_y_mean + q_amp * w.sin(),
+    );
     let p = period_stats(&samples, dt, t_wave);
     assert_eq!(p.len(), 2);
     assert!(p[0].transient && !p[1].transient);
@@ -209,23 +226,8 @@ fn half_period_protocol_counts_flowing_halves_after_the_first() {
 fn transverse_net_fraction_is_q_t_over_the_net_transport() {
     let (t_wave, n, q0, q_amp, q_y_mean) = (6.0, 600, 0.05, 0.8, -0.01);
     let dt = t_wave / n as f64;
-    let series = |q0: f64, q_amp: f64, q_y: f64| -> Vec<Sample> {
-        (0..2 * n)
-            .map(|i| {
-                let t = i as f64 * dt;
-                let w = 2.0 * PI * t / t_wave;
-                Sample {
-                    t,
-                    u: w.cos(),
-                    a: -w.sin() * 2.0 * PI / t_wave,
-                    q: q0 + q_amp * w.sin(),
-                    q_y,
-                    sorting: 0.0,
-                    sheet_d50: 0.0,
-                }
-            })
-            .collect()
-    };
+    let series =
+        |q0: f64, q_amp: f64, q_y: f64| cosine_wave(t_wave, n, |w| q0 + q_amp * w.sin(), |_| q_y);
     for s in period_stats(&series(q0, q_amp, q_y_mean), dt, t_wave) {
         let fraction = s.transverse_net_fraction.unwrap();
         // Sums of 600 terms of size ≤ 0.85: round-off ~1e-13 on a net of 0.3.
