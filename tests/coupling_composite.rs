@@ -264,7 +264,9 @@ fn eq_5_2_and_section_5_6_1_shape_from_the_elements_matches_shape_composite() {
     // the area weight's range.
     let c = Composite::new(0.5e-3, 0.6, 1.9).unwrap();
     let world = single_composite_world(&c, UnitQuaternion::from_euler_angles(0.4, 1.1, -0.3), 0.01);
-    let coupled = CoupledWorld::new(world, column(20, 1e-3), ForceTerms::ALL, still()).unwrap();
+    let coupled = CoupledWorld::new(world, column(20, 1e-3), ForceTerms::ALL, still())
+        .unwrap()
+        .with_drag_area(CompositeDragArea::Blend);
     let s = coupled.fluid_geometry(0);
     let expected = c.projected_area_min()
         + DEFAULT_AREA_WEIGHT * (c.projected_area_max() - c.projected_area_min());
@@ -357,6 +359,7 @@ fn eq_3_13_composite_settles_at_the_drag_balance_of_its_area_and_equal_volume_di
         let world = single_composite_world(&c, q, 0.27);
         let mut coupled = CoupledWorld::new(world, column(300, 1e-3), ForceTerms::ALL, still())
             .unwrap()
+            .with_drag_area(CompositeDragArea::Blend)
             .with_area_weight(w)
             .unwrap();
         coupled.run(5000);

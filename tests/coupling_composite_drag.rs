@@ -85,11 +85,12 @@ fn section_5_6_1_constant_areas_of_two_equal_balls_r_apart() {
     assert_eq!(area(CompositeDragArea::Mean, 0.3), mean);
     assert_eq!(area(CompositeDragArea::Projected, 0.3), mean);
     assert!(min < mean && mean < max);
-    // The default is today's blend at w = 0.5, bit for bit.
-    assert_eq!(CompositeDragArea::default(), CompositeDragArea::Blend);
-    let today = FluidGeometry::ball_pair(r, r, d, CompositeDragArea::Blend, 0.5);
+    // The default is the projected silhouette (issue 36's decision, spec/coupling.md); the
+    // blend at w = 0.5 is the area before it, bit for bit.
+    assert_eq!(CompositeDragArea::default(), CompositeDragArea::Projected);
+    let before = FluidGeometry::ball_pair(r, r, d, CompositeDragArea::Blend, 0.5);
     assert_eq!(
-        today.area.to_bits(),
+        before.area.to_bits(),
         (a_min + 0.5 * (a_max - a_min)).to_bits()
     );
 }

@@ -15,10 +15,10 @@
 //! Explicit coupling: first order in dt.
 //!
 //! Composite bodies (seed §5.6.1) take V = the union of their two balls, the drag area
-//! of [`CoupledWorld::with_drag_area`] (default A = A_min + w (A_max − A_min), w =
-//! [`DEFAULT_AREA_WEIGHT`] unless set by [`CoupledWorld::with_area_weight`]; a constant
-//! fixed at set-up, or under `Projected` the silhouette along the relative velocity at
-//! the start of each step) and D = the equal-volume diameter
+//! of [`CoupledWorld::with_drag_area`] (default `Projected`: the silhouette along the
+//! relative velocity at the start of each step; or a constant fixed at set-up, e.g. the
+//! blend A = A_min + w (A_max − A_min), w = [`DEFAULT_AREA_WEIGHT`] unless set by
+//! [`CoupledWorld::with_area_weight`]) and D = the equal-volume diameter
 //! ([`FluidGeometry::ball_pair`]); the fluid force acts at the CM and exerts no torque
 //! (seed §3.2.3: no rotational drag), unless [`CoupledWorld::with_drag_torque`] puts a
 //! composite's drag at its silhouette's centroid. The slabs carry only horizontal momentum, so the
@@ -302,7 +302,7 @@ impl CoupledWorld {
             mixing_origin: 0.0,
             fluid_acceleration: FluidAcceleration::FreeStream,
             area_weight: DEFAULT_AREA_WEIGHT,
-            drag_area: CompositeDragArea::Blend,
+            drag_area: CompositeDragArea::default(),
             drag_torque: false,
             closures: Closures::SEED,
             mixing_origin_rule: MixingOrigin::SlabTop,

@@ -10,9 +10,9 @@
 //!
 //! V, A and D come from [`FluidGeometry`]: πD²/4 and D = 2r for a sphere; for a composite
 //! (seed §5.6.1) the union volume of its two balls, the drag area of the scene's
-//! [`CompositeDragArea`] (by default a constant between the minimum and maximum projected
-//! areas, weight w = [`DEFAULT_AREA_WEIGHT`]; or the silhouette seen along the relative
-//! velocity, [`Silhouette`]) and the equal-volume diameter. c_m = 0.5 for both (the seed
+//! [`CompositeDragArea`] (by default the silhouette seen along the relative velocity,
+//! [`Silhouette`]; or a constant, e.g. between the minimum and maximum projected areas with
+//! weight w = [`DEFAULT_AREA_WEIGHT`]) and the equal-volume diameter. c_m = 0.5 for both (the seed
 //! gives no other value). The force acts at the CM: no fluid torque (seed §3.2.3, no
 //! rotational drag; the drag torque of a force at the silhouette's centroid waits for an
 //! external torque in the engine, spec/coupling.md "Composite drag area").
@@ -129,8 +129,7 @@ impl FluidGeometry {
 #[serde(rename_all = "snake_case")]
 pub enum CompositeDragArea {
     /// A_min + w (A_max − A_min), w = `area_weight` (the seed's "representative constant
-    /// value between the maximum and minimum projected area"; the default).
-    #[default]
+    /// value between the maximum and minimum projected area"; the default until issue 36).
     Blend,
     /// A_min = π max(r1, r2)², the silhouette seen along the axis.
     Min,
@@ -138,7 +137,9 @@ pub enum CompositeDragArea {
     Max,
     /// The silhouette averaged over all directions ([`ball_pair_mean_projected_area`]).
     Mean,
-    /// The silhouette seen along the relative velocity, each step ([`Silhouette`]).
+    /// The silhouette seen along the relative velocity, each step ([`Silhouette`]; the
+    /// default: spec/coupling.md, "The default").
+    #[default]
     Projected,
 }
 

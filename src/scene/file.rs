@@ -175,7 +175,7 @@ pub struct FluidSection {
     #[serde(default = "default_theta")]
     pub theta: f64,
     /// Which drag area a composite takes (seed §5.6.1; spec/coupling.md, "Composite drag
-    /// area"): "blend" (default), "min", "max", "mean" or "projected".
+    /// area"): "projected" (default), "blend", "min", "max" or "mean".
     #[serde(default)]
     pub composite_drag_area: CompositeDragArea,
     /// w in the blend's A_min + w (A_max − A_min) (seed §5.6.1); default
