@@ -14,8 +14,8 @@
 //! [`Silhouette`]; or a constant, e.g. between the minimum and maximum projected areas with
 //! weight w = [`DEFAULT_AREA_WEIGHT`]) and the equal-volume diameter. c_m = 0.5 for both (the seed
 //! gives no other value). The force acts at the CM: no fluid torque (seed §3.2.3, no
-//! rotational drag; the drag torque of a force at the silhouette's centroid waits for an
-//! external torque in the engine, spec/coupling.md "Composite drag area").
+//! rotational drag), unless a composite's drag is put at its silhouette's centroid
+//! ([`Silhouette::drag_torque`]; spec/coupling.md, "Drag torque").
 //!
 //! Added mass is implicit: its du_s/dt term moves to the left-hand side, so the
 //! grain is integrated with mass ρs V + c_m ρ V (`FluidForce::added_mass`) and an
