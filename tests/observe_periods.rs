@@ -230,16 +230,18 @@ fn transverse_net_fraction_is_q_t_over_the_net_transport() {
         |q0: f64, q_amp: f64, q_y: f64| cosine_wave(t_wave, n, |w| q0 + q_amp * w.sin(), |_| q_y);
     for s in period_stats(&series(q0, q_amp, q_y_mean), dt, t_wave) {
         let fraction = s.transverse_net_fraction.unwrap();
-        // Sums of 600 terms of size ≤ 0.85: round-off ~1e-13 on a net of 0.3.
+        // Sums of 600 terms of size ≤ 0.85: round-off ~1e-13 on a net of 0.3, so ~1e-13
+        // relative on the fraction of 0.2; 1e-11 leaves a hundredfold margin.
         assert!(
-            (fraction - (-q_y_mean / q0)).abs() < 1e-9,
-            "{fraction} against {}",
-            -q_y_mean / q0
+            (fraction - (-q_y_mean / q0)).abs() < 1e-11,
+            "{fraction} against {} ({:e} off)",
+            -q_y_mean / q0,
+            fraction + q_y_mean / q0
         );
     }
     // Offshore net flux: the fraction keeps q_t's sign (down the slope), not the net's.
     for s in period_stats(&series(-q0, q_amp, q_y_mean), dt, t_wave) {
-        assert!((s.transverse_net_fraction.unwrap() - (-q_y_mean / q0)).abs() < 1e-9);
+        assert!((s.transverse_net_fraction.unwrap() - (-q_y_mean / q0)).abs() < 1e-11);
     }
     for s in period_stats(&series(0.0, 0.0, 0.0), dt, t_wave) {
         assert_eq!(s.transverse_net_fraction, None);

@@ -158,18 +158,18 @@ pub fn period_stats(samples: &[Sample], dt: f64, period: f64) -> Vec<PeriodStats
                 .collect();
             let q_c = q.iter().map(|x| x.abs()).sum::<f64>() * dt;
             let q_t = -s.iter().map(|x| x.q_y).sum::<f64>() * dt;
-            let q_net = integral(&q).abs();
+            let net = integral(&q);
             PeriodStats {
                 period: k,
                 t_start_s: s[0].t,
                 transient: k == 0,
-                net_flux_kg_m_s: integral(&q) / (per as f64 * dt),
+                net_flux_kg_m_s: net / (per as f64 * dt),
                 onshore_transport_kg_m: q.iter().filter(|&&x| x > 0.0).sum::<f64>() * dt,
                 offshore_transport_kg_m: q.iter().filter(|&&x| x < 0.0).sum::<f64>() * dt,
                 total_transport_kg_m: q_c,
                 transverse_transport_kg_m: q_t,
                 transverse_fraction: (q_c > 0.0).then(|| q_t / q_c),
-                transverse_net_fraction: (q_net > 0.0).then(|| q_t / q_net),
+                transverse_net_fraction: (net.abs() > 0.0).then(|| q_t / net.abs()),
                 peak_flux_kg_m_s: peak,
                 peak_onshore_flux_kg_m_s: q.iter().fold(0.0, |m: f64, &x| m.max(x)),
                 peak_offshore_flux_kg_m_s: q.iter().fold(0.0, |m: f64, &x| m.min(x)),
